@@ -1,0 +1,99 @@
+//! Syntax tree of the Python subset that ESyS decks use. Every node keeps its byte span so the
+//! evaluator can point at the exact expression that failed.
+
+#[derive(Debug, Clone, Copy)]
+pub struct Sp {
+    pub start: usize,
+    pub end: usize,
+}
+
+#[derive(Debug, Clone)]
+pub enum Expr {
+    Name(String, Sp),
+    Int(i64, Sp),
+    Float(f64, Sp),
+    Str(String, Sp),
+    List(Vec<Expr>, Sp),
+    Tuple(Vec<Expr>, Sp),
+    Dict(Vec<(Expr, Expr)>, Sp),
+    Attr(Box<Expr>, String, Sp),
+    Subscript(Box<Expr>, Box<Expr>, Sp),
+    Slice(Option<Box<Expr>>, Option<Box<Expr>>, Option<Box<Expr>>, Sp),
+    Call(Box<Expr>, Vec<Arg>, Sp),
+    Unary(&'static str, Box<Expr>, Sp),
+    Binary(&'static str, Box<Expr>, Box<Expr>, Sp),
+    /// Chained comparison `a < b <= c`.
+    Compare(Box<Expr>, Vec<(&'static str, Expr)>, Sp),
+    And(Box<Expr>, Box<Expr>, Sp),
+    Or(Box<Expr>, Box<Expr>, Sp),
+    IfExp(Box<Expr>, Box<Expr>, Box<Expr>, Sp),
+    /// `[elt for target in iter if cond]`
+    ListComp(Box<Expr>, Box<Expr>, Box<Expr>, Option<Box<Expr>>, Sp),
+    Lambda(Vec<Param>, Box<Expr>, Sp),
+}
+
+impl Expr {
+    pub fn sp(&self) -> Sp {
+        use Expr::*;
+        match self {
+            Name(_, s) | Int(_, s) | Float(_, s) | Str(_, s) | List(_, s) | Tuple(_, s) | Dict(_, s) => *s,
+            Attr(_, _, s) | Subscript(_, _, s) | Slice(_, _, _, s) | Call(_, _, s) | Unary(_, _, s) => *s,
+            Binary(_, _, _, s) | Compare(_, _, s) | And(_, _, s) | Or(_, _, s) | IfExp(_, _, _, s) => *s,
+            ListComp(_, _, _, _, s) | Lambda(_, _, s) => *s,
+        }
+    }
+}
+
+#[derive(Debug, Clone)]
+pub enum Arg {
+    Pos(Expr),
+    Kw(String, Expr, Sp),
+    Star(Expr),
+    StarStar(Expr),
+}
+
+#[derive(Debug, Clone)]
+pub struct Param {
+    pub name: String,
+    pub default: Option<Expr>,
+    /// `*args`
+    pub star: bool,
+    /// `**kwargs`
+    pub starstar: bool,
+}
+
+#[derive(Debug, Clone)]
+pub enum Stmt {
+    Expr(Expr),
+    /// `a = b = value`; each target may be a tuple/list for unpacking.
+    Assign(Vec<Expr>, Expr, Sp),
+    AugAssign(Expr, &'static str, Expr, Sp),
+    If(Vec<(Expr, Vec<Stmt>)>, Option<Vec<Stmt>>, Sp),
+    For(Expr, Expr, Vec<Stmt>, Option<Vec<Stmt>>, Sp),
+    While(Expr, Vec<Stmt>, Sp),
+    Break(Sp),
+    Continue(Sp),
+    Pass,
+    Return(Option<Expr>, Sp),
+    Def(std::rc::Rc<FuncDef>),
+    Class(String, Vec<Expr>, Vec<Stmt>, Sp),
+    /// `import a.b as c`: (dotted module, alias)
+    Import(Vec<(String, Option<String>, Sp)>, Sp),
+    /// `from m import a as b, *`
+    FromImport(String, Vec<(String, Option<String>)>, Sp),
+    /// Python 2 `print x, y` (trailing comma = no newline) and Python 3 `print(...)` both end here
+    /// only in the Python 2 form; the call form is an ordinary call.
+    Print(Vec<Expr>, bool, Sp),
+    Global(Vec<String>),
+    Del(Vec<Expr>, Sp),
+    Assert(Expr, Option<Expr>, Sp),
+    Raise(Option<Expr>, Sp),
+}
+
+#[derive(Debug)]
+pub struct FuncDef {
+    pub name: String,
+    pub params: Vec<Param>,
+    pub body: Vec<Stmt>,
+    pub sp: Sp,
+}

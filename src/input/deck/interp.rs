@@ -1,0 +1,2073 @@
+//! The deck evaluator: runs the parsed Python subset, binding `esys.lsm` calls through the
+//! [`crate::api`] table onto a [`Simulation`]. Anything outside the subset is an error at its
+//! `file:line:col`, never silently skipped.
+
+use super::ast::*;
+use super::value::*;
+use crate::api;
+use crate::error::{Error, Source, Span};
+use crate::interactions::registry;
+use crate::math::{v3, Vec3};
+use crate::model::particles::ParticleData;
+use crate::output::fmt::g6;
+use crate::output::savers::{self, Format, Saver};
+use crate::sim::Simulation;
+use std::cell::RefCell;
+use std::collections::HashMap;
+use std::io::Write as _;
+use std::path::PathBuf;
+use std::rc::Rc;
+use std::sync::Arc;
+
+pub enum Ctl {
+    Err(Error),
+    Return(Value),
+    Break,
+    Continue,
+    Exit(i32),
+}
+
+impl From<Error> for Ctl {
+    fn from(e: Error) -> Ctl {
+        Ctl::Err(e)
+    }
+}
+
+type R<T> = std::result::Result<T, Ctl>;
+
+struct Frame {
+    locals: Option<HashMap<String, Value>>,
+    globals: Dict,
+    global_names: Vec<String>,
+}
+
+pub struct Interp {
+    pub deck_dir: PathBuf,
+    pub argv: Vec<String>,
+    pub threads_note: Option<usize>,
+    modules: HashMap<String, Rc<Module>>,
+    src: Vec<Arc<Source>>,
+    frames: Vec<Frame>,
+    runnables: Vec<(Rc<RefCell<Simulation>>, Value, bool)>,
+    pub sims: Vec<Rc<RefCell<Simulation>>>,
+    /// Only check: parse and bind, do not run time steps.
+    pub check_only: bool,
+    pub progress: bool,
+    pub ran: bool,
+}
+
+fn sp_span(src: &Arc<Source>, s: Sp) -> Span {
+    Span::new(src, s.start, s.end)
+}
+
+impl Interp {
+    pub fn new(deck_dir: PathBuf, argv: Vec<String>) -> Interp {
+        Interp {
+            deck_dir,
+            argv,
+            threads_note: None,
+            modules: HashMap::new(),
+            src: Vec::new(),
+            frames: Vec::new(),
+            runnables: Vec::new(),
+            sims: Vec::new(),
+            check_only: false,
+            progress: false,
+            ran: false,
+        }
+    }
+
+    fn err(&self, s: Sp, msg: impl Into<String>) -> Ctl {
+        Ctl::Err(Error::at(&sp_span(self.src.last().expect("a source is active"), s), msg))
+    }
+
+    /// Run a deck file as `__main__`.
+    pub fn run_main(&mut self, src: Arc<Source>) -> crate::error::Result<i32> {
+        let stmts = super::parse(&src)?;
+        let globals: Dict = Rc::new(RefCell::new(HashMap::new()));
+        globals.borrow_mut().insert("__name__".into(), Value::str("__main__"));
+        self.src.push(src);
+        self.frames.push(Frame { locals: None, globals, global_names: vec![] });
+        let r = self.exec_block(&stmts);
+        let _ = std::io::stdout().flush();
+        match r {
+            Ok(()) => Ok(0),
+            Err(Ctl::Exit(c)) => Ok(c),
+            Err(Ctl::Err(e)) => Err(e),
+            Err(Ctl::Return(_)) => Ok(0),
+            Err(Ctl::Break) | Err(Ctl::Continue) => Err(Error::msg("'break' or 'continue' outside a loop")),
+        }
+    }
+
+    // ---------------------------------------------------------------- statements
+
+    fn exec_block(&mut self, b: &[Stmt]) -> R<()> {
+        for s in b {
+            self.exec(s)?;
+        }
+        Ok(())
+    }
+
+    fn exec(&mut self, s: &Stmt) -> R<()> {
+        match s {
+            Stmt::Expr(e) => {
+                self.eval(e)?;
+            }
+            Stmt::Assign(targets, value, _) => {
+                let v = self.eval(value)?;
+                for t in targets {
+                    self.assign(t, v.clone())?;
+                }
+            }
+            Stmt::AugAssign(t, op, value, sp) => {
+                let cur = self.eval(t)?;
+                let rhs = self.eval(value)?;
+                let v = if let (Value::List(l), "+") = (&cur, *op) {
+                    let extra = self.iterate(&rhs, *sp)?;
+                    l.borrow_mut().extend(extra);
+                    cur.clone()
+                } else {
+                    self.binop(op, cur, rhs, *sp)?
+                };
+                self.assign(t, v)?;
+            }
+            Stmt::If(arms, orelse, _) => {
+                for (c, body) in arms {
+                    if self.eval(c)?.truthy() {
+                        return self.exec_block(body);
+                    }
+                }
+                if let Some(b) = orelse {
+                    self.exec_block(b)?;
+                }
+            }
+            Stmt::For(target, iter, body, orelse, sp) => {
+                let it = self.eval(iter)?;
+                let items = self.iterate(&it, *sp)?;
+                let mut broke = false;
+                for v in items {
+                    self.assign(target, v)?;
+                    match self.exec_block(body) {
+                        Ok(()) | Err(Ctl::Continue) => {}
+                        Err(Ctl::Break) => {
+                            broke = true;
+                            break;
+                        }
+                        Err(e) => return Err(e),
+                    }
+                }
+                if !broke {
+                    if let Some(b) = orelse {
+                        self.exec_block(b)?;
+                    }
+                }
+            }
+            Stmt::While(cond, body, _) => {
+                while self.eval(cond)?.truthy() {
+                    match self.exec_block(body) {
+                        Ok(()) | Err(Ctl::Continue) => {}
+                        Err(Ctl::Break) => break,
+                        Err(e) => return Err(e),
+                    }
+                }
+            }
+            Stmt::Break(_) => return Err(Ctl::Break),
+            Stmt::Continue(_) => return Err(Ctl::Continue),
+            Stmt::Pass => {}
+            Stmt::Return(v, _) => {
+                let v = match v {
+                    Some(e) => self.eval(e)?,
+                    None => Value::None,
+                };
+                return Err(Ctl::Return(v));
+            }
+            Stmt::Def(fd) => {
+                let mut defaults = Vec::new();
+                for p in &fd.params {
+                    defaults.push(match &p.default {
+                        Some(d) => Some(self.eval(d)?),
+                        None => None,
+                    });
+                }
+                let f = Function { def: fd.clone(), defaults, globals: self.frame().globals.clone(), src: self.src.last().unwrap().clone() };
+                self.store(&fd.name, Value::Func(Rc::new(f)));
+            }
+            Stmt::Class(name, bases, body, _) => {
+                let mut bs = Vec::new();
+                for b in bases {
+                    bs.push(self.eval(b)?);
+                }
+                let globals = self.frame().globals.clone();
+                self.frames.push(Frame { locals: Some(HashMap::new()), globals, global_names: vec![] });
+                let r = self.exec_block(body);
+                let fr = self.frames.pop().unwrap();
+                r?;
+                let cls = Class { name: name.clone(), bases: bs, attrs: RefCell::new(fr.locals.unwrap()) };
+                self.store(name, Value::Class(Rc::new(cls)));
+            }
+            Stmt::Import(items, _) => {
+                for (m, alias, sp) in items {
+                    let module = self.import(m, *sp)?;
+                    match alias {
+                        Some(a) => self.store(a, Value::Module(module)),
+                        None => {
+                            let top = m.split('.').next().unwrap();
+                            let v = Value::Module(self.import(top, *sp)?);
+                            self.store(top, v);
+                        }
+                    }
+                }
+            }
+            Stmt::FromImport(m, names, sp) => {
+                if m == "__future__" {
+                    return Ok(());
+                }
+                let module = self.import(m, *sp)?;
+                for (n, alias) in names {
+                    if n == "*" {
+                        let all: Vec<(String, Value)> =
+                            module.dict.borrow().iter().filter(|(k, _)| !k.starts_with('_')).map(|(k, v)| (k.clone(), v.clone())).collect();
+                        for (k, v) in all {
+                            self.store(&k, v);
+                        }
+                    } else {
+                        let v = module.dict.borrow().get(n).cloned();
+                        let v = match v {
+                            Some(v) => v,
+                            None => match self.import(&format!("{m}.{n}"), *sp) {
+                                Ok(sub) => Value::Module(sub),
+                                Err(_) => return Err(self.err(*sp, format!("cannot import name '{n}' from '{m}'"))),
+                            },
+                        };
+                        self.store(alias.as_ref().unwrap_or(n), v);
+                    }
+                }
+            }
+            Stmt::Print(items, newline, _) => {
+                let mut parts = Vec::new();
+                for e in items {
+                    let v = self.eval(e)?;
+                    parts.push(self.to_str(&v));
+                }
+                let mut out = parts.join(" ");
+                if *newline {
+                    out.push('\n');
+                } else {
+                    out.push(' ');
+                }
+                print!("{out}");
+            }
+            Stmt::Global(names) => {
+                self.frames.last_mut().unwrap().global_names.extend(names.iter().cloned());
+            }
+            Stmt::Del(targets, sp) => {
+                for t in targets {
+                    match t {
+                        Expr::Name(n, _) => {
+                            let fr = self.frames.last_mut().unwrap();
+                            match &mut fr.locals {
+                                Some(l) => {
+                                    l.remove(n);
+                                }
+                                None => {
+                                    fr.globals.borrow_mut().remove(n);
+                                }
+                            }
+                        }
+                        _ => return Err(self.err(*sp, "unsupported Python construct: 'del' of anything but a name")),
+                    }
+                }
+            }
+            Stmt::Assert(c, m, sp) => {
+                if !self.eval(c)?.truthy() {
+                    let msg = match m {
+                        Some(e) => {
+                            let v = self.eval(e)?;
+                            self.to_str(&v)
+                        }
+                        None => String::new(),
+                    };
+                    return Err(self.err(*sp, format!("AssertionError: {msg}")));
+                }
+            }
+            Stmt::Raise(v, sp) => {
+                let msg = match v {
+                    Some(e) => {
+                        if let Expr::Call(f, args, _) = e {
+                            if let Expr::Name(n, _) = &**f {
+                                if n == "SystemExit" {
+                                    let code = match args.first() {
+                                        Some(Arg::Pos(a)) => {
+                                            let v = self.eval(a)?;
+                                            match v {
+                                                Value::Int(i) => i as i32,
+                                                Value::None => 0,
+                                                other => {
+                                                    eprintln!("{}", self.to_str(&other));
+                                                    1
+                                                }
+                                            }
+                                        }
+                                        _ => 0,
+                                    };
+                                    return Err(Ctl::Exit(code));
+                                }
+                                let parts: Vec<String> = args
+                                    .iter()
+                                    .filter_map(|a| if let Arg::Pos(x) = a { Some(x) } else { None })
+                                    .map(|x| self.eval(x).map(|v| self.to_str(&v)))
+                                    .collect::<R<_>>()?;
+                                return Err(self.err(*sp, format!("the deck raised {n}: {}", parts.join(", "))));
+                            }
+                        }
+                        let v = self.eval(e)?;
+                        self.to_str(&v)
+                    }
+                    None => "exception".into(),
+                };
+                return Err(self.err(*sp, format!("the deck raised {msg}")));
+            }
+        }
+        Ok(())
+    }
+
+    fn frame(&self) -> &Frame {
+        self.frames.last().unwrap()
+    }
+
+    fn store(&mut self, name: &str, v: Value) {
+        let fr = self.frames.last_mut().unwrap();
+        if fr.global_names.iter().any(|g| g == name) {
+            fr.globals.borrow_mut().insert(name.into(), v);
+            return;
+        }
+        match &mut fr.locals {
+            Some(l) => {
+                l.insert(name.into(), v);
+            }
+            None => {
+                fr.globals.borrow_mut().insert(name.into(), v);
+            }
+        }
+    }
+
+    fn assign(&mut self, t: &Expr, v: Value) -> R<()> {
+        match t {
+            Expr::Name(n, _) => {
+                self.store(n, v);
+                Ok(())
+            }
+            Expr::Tuple(items, sp) | Expr::List(items, sp) => {
+                let vals = self.iterate(&v, *sp)?;
+                if vals.len() != items.len() {
+                    return Err(self.err(*sp, format!("cannot unpack {} values into {} targets", vals.len(), items.len())));
+                }
+                for (t, v) in items.iter().zip(vals) {
+                    self.assign(t, v)?;
+                }
+                Ok(())
+            }
+            Expr::Attr(obj, name, sp) => {
+                let o = self.eval(obj)?;
+                match o {
+                    Value::Instance(inst) => {
+                        inst.attrs.borrow_mut().insert(name.clone(), v);
+                        Ok(())
+                    }
+                    Value::Class(c) => {
+                        c.attrs.borrow_mut().insert(name.clone(), v);
+                        Ok(())
+                    }
+                    Value::Module(m) => {
+                        m.dict.borrow_mut().insert(name.clone(), v);
+                        Ok(())
+                    }
+                    other => Err(self.err(*sp, format!("cannot set attribute '{name}' on a {}", other.type_name()))),
+                }
+            }
+            Expr::Subscript(obj, idx, sp) => {
+                let o = self.eval(obj)?;
+                let i = self.eval(idx)?;
+                match o {
+                    Value::List(l) => {
+                        let n = l.borrow().len();
+                        let k = self.index(&i, n, *sp)?;
+                        l.borrow_mut()[k] = v;
+                        Ok(())
+                    }
+                    Value::Dict(d) => {
+                        let mut d = d.borrow_mut();
+                        if let Some(e) = d.iter_mut().find(|(k, _)| values_eq(k, &i)) {
+                            e.1 = v;
+                        } else {
+                            d.push((i, v));
+                        }
+                        Ok(())
+                    }
+                    other => Err(self.err(*sp, format!("a {} does not support item assignment", other.type_name()))),
+                }
+            }
+            other => Err(self.err(other.sp(), "cannot assign to this expression")),
+        }
+    }
+
+    // ---------------------------------------------------------------- imports
+
+    fn import(&mut self, name: &str, sp: Sp) -> R<Rc<Module>> {
+        if let Some(m) = self.modules.get(name) {
+            return Ok(m.clone());
+        }
+        let dict: Dict = Rc::new(RefCell::new(HashMap::new()));
+        let known = match name {
+            "esys" => true,
+            "esys.lsm" | "esys.lsm.util" | "esys.lsm.geometry" => {
+                for c in api::module_classes(name) {
+                    dict.borrow_mut().insert(c.into(), Value::ApiClass(c));
+                }
+                if name == "esys.lsm" {
+                    dict.borrow_mut().insert("util".into(), Value::Module(self.import("esys.lsm.util", sp)?));
+                    dict.borrow_mut().insert("geometry".into(), Value::Module(self.import("esys.lsm.geometry", sp)?));
+                }
+                true
+            }
+            "math" => {
+                for f in MATH_FUNCS {
+                    dict.borrow_mut().insert(f[5..].into(), Value::Builtin(f));
+                }
+                dict.borrow_mut().insert("pi".into(), Value::Float(std::f64::consts::PI));
+                dict.borrow_mut().insert("e".into(), Value::Float(std::f64::consts::E));
+                dict.borrow_mut().insert("inf".into(), Value::Float(f64::INFINITY));
+                true
+            }
+            "sys" => {
+                let argv: Vec<Value> = self.argv.iter().map(|a| Value::str(a)).collect();
+                dict.borrow_mut().insert("argv".into(), Value::list(argv));
+                dict.borrow_mut().insert("exit".into(), Value::Builtin("sys.exit"));
+                true
+            }
+            _ => false,
+        };
+        if name == "esys" {
+            let lsm = self.import("esys.lsm", sp)?;
+            dict.borrow_mut().insert("lsm".into(), Value::Module(lsm));
+        }
+        if known {
+            let m = Rc::new(Module { name: name.into(), dict });
+            self.modules.insert(name.into(), m.clone());
+            return Ok(m);
+        }
+        // the deck's own helper module, from its folder
+        let path = self.deck_dir.join(format!("{}.py", name.replace('.', "/")));
+        if !path.exists() {
+            return Err(self.err(
+                sp,
+                format!(
+                    "cannot import '{name}': esys-rs provides esys.lsm, esys.lsm.util, esys.lsm.geometry, math and sys, and no '{}' exists beside the deck",
+                    path.file_name().unwrap().to_string_lossy()
+                ),
+            ));
+        }
+        let src = Source::read(&path)?;
+        let stmts = super::parse(&src)?;
+        dict.borrow_mut().insert("__name__".into(), Value::str(name));
+        let m = Rc::new(Module { name: name.into(), dict: dict.clone() });
+        self.modules.insert(name.into(), m.clone());
+        self.src.push(src);
+        self.frames.push(Frame { locals: None, globals: dict, global_names: vec![] });
+        let r = self.exec_block(&stmts);
+        self.frames.pop();
+        self.src.pop();
+        r?;
+        Ok(m)
+    }
+
+    // ---------------------------------------------------------------- expressions
+
+    fn lookup(&self, n: &str, sp: Sp) -> R<Value> {
+        let fr = self.frame();
+        if let Some(l) = &fr.locals {
+            if let Some(v) = l.get(n) {
+                return Ok(v.clone());
+            }
+        }
+        if let Some(v) = fr.globals.borrow().get(n) {
+            return Ok(v.clone());
+        }
+        match n {
+            "None" => return Ok(Value::None),
+            "True" => return Ok(Value::Bool(true)),
+            "False" => return Ok(Value::Bool(false)),
+            _ => {}
+        }
+        if let Some(b) = BUILTINS.iter().find(|b| **b == n) {
+            return Ok(Value::Builtin(b));
+        }
+        Err(self.err(sp, format!("name '{n}' is not defined")))
+    }
+
+    fn eval(&mut self, e: &Expr) -> R<Value> {
+        Ok(match e {
+            Expr::Name(n, sp) => self.lookup(n, *sp)?,
+            Expr::Int(i, _) => Value::Int(*i),
+            Expr::Float(f, _) => Value::Float(*f),
+            Expr::Str(s, _) => Value::str(s),
+            Expr::List(items, _) => {
+                let v = items.iter().map(|x| self.eval(x)).collect::<R<Vec<_>>>()?;
+                Value::list(v)
+            }
+            Expr::Tuple(items, _) => {
+                let v = items.iter().map(|x| self.eval(x)).collect::<R<Vec<_>>>()?;
+                Value::Tuple(Rc::new(v))
+            }
+            Expr::Dict(items, _) => {
+                let mut v = Vec::new();
+                for (k, x) in items {
+                    v.push((self.eval(k)?, self.eval(x)?));
+                }
+                Value::Dict(Rc::new(RefCell::new(v)))
+            }
+            Expr::Attr(obj, name, sp) => {
+                let o = self.eval(obj)?;
+                self.getattr(o, name, *sp)?
+            }
+            Expr::Subscript(obj, idx, sp) => {
+                let o = self.eval(obj)?;
+                if let Expr::Slice(lo, hi, step, _) = &**idx {
+                    let lo = lo.as_ref().map(|x| self.eval(x)).transpose()?;
+                    let hi = hi.as_ref().map(|x| self.eval(x)).transpose()?;
+                    let st = step.as_ref().map(|x| self.eval(x)).transpose()?;
+                    return self.slice(o, lo, hi, st, *sp);
+                }
+                let i = self.eval(idx)?;
+                self.subscript(o, i, *sp)?
+            }
+            Expr::Slice(_, _, _, sp) => return Err(self.err(*sp, "a slice is only allowed inside [...]")),
+            Expr::Call(f, args, sp) => {
+                let fv = self.eval(f)?;
+                let mut pos = Vec::new();
+                let mut kw = Vec::new();
+                for a in args {
+                    match a {
+                        Arg::Pos(x) => pos.push(self.eval(x)?),
+                        Arg::Kw(n, x, _) => kw.push((n.clone(), self.eval(x)?)),
+                        Arg::Star(x) => {
+                            let v = self.eval(x)?;
+                            pos.extend(self.iterate(&v, *sp)?);
+                        }
+                        Arg::StarStar(x) => {
+                            let v = self.eval(x)?;
+                            match v {
+                                Value::Dict(d) => {
+                                    for (k, v) in d.borrow().iter() {
+                                        kw.push((self.to_str(k), v.clone()));
+                                    }
+                                }
+                                _ => return Err(self.err(*sp, "** needs a dict")),
+                            }
+                        }
+                    }
+                }
+                self.call_at(fv, pos, kw, *sp, Some(args))?
+            }
+            Expr::Unary(op, x, sp) => {
+                let v = self.eval(x)?;
+                match (*op, v) {
+                    ("not", v) => Value::Bool(!v.truthy()),
+                    ("-", Value::Int(i)) => Value::Int(-i),
+                    ("-", Value::Float(f)) => Value::Float(-f),
+                    ("-", Value::Bool(b)) => Value::Int(-(b as i64)),
+                    ("-", Value::Vec3(a)) => Value::Vec3(-a),
+                    ("+", v @ (Value::Int(_) | Value::Float(_))) => v,
+                    ("~", Value::Int(i)) => Value::Int(!i),
+                    (op, v) => return Err(self.err(*sp, format!("bad operand type for unary {op}: {}", v.type_name()))),
+                }
+            }
+            Expr::Binary(op, a, b, sp) => {
+                let x = self.eval(a)?;
+                let y = self.eval(b)?;
+                self.binop(op, x, y, *sp)?
+            }
+            Expr::Compare(first, rest, sp) => {
+                let mut left = self.eval(first)?;
+                for (op, e) in rest {
+                    let right = self.eval(e)?;
+                    if !self.compare(op, &left, &right, *sp)? {
+                        return Ok(Value::Bool(false));
+                    }
+                    left = right;
+                }
+                Value::Bool(true)
+            }
+            Expr::And(a, b, _) => {
+                let x = self.eval(a)?;
+                if !x.truthy() {
+                    x
+                } else {
+                    self.eval(b)?
+                }
+            }
+            Expr::Or(a, b, _) => {
+                let x = self.eval(a)?;
+                if x.truthy() {
+                    x
+                } else {
+                    self.eval(b)?
+                }
+            }
+            Expr::IfExp(c, a, b, _) => {
+                if self.eval(c)?.truthy() {
+                    self.eval(a)?
+                } else {
+                    self.eval(b)?
+                }
+            }
+            Expr::ListComp(elt, target, iter, cond, sp) => {
+                let it = self.eval(iter)?;
+                let items = self.iterate(&it, *sp)?;
+                let mut out = Vec::new();
+                for v in items {
+                    self.assign(target, v)?;
+                    if let Some(c) = cond {
+                        if !self.eval(c)?.truthy() {
+                            continue;
+                        }
+                    }
+                    out.push(self.eval(elt)?);
+                }
+                Value::list(out)
+            }
+            Expr::Lambda(params, body, _) => {
+                let def = lambda_def("<lambda>", params.clone(), (**body).clone());
+                let mut defaults = Vec::new();
+                for p in &def.params {
+                    defaults.push(match &p.default {
+                        Some(d) => Some(self.eval(d)?),
+                        None => None,
+                    });
+                }
+                Value::Func(Rc::new(Function { def, defaults, globals: self.frame().globals.clone(), src: self.src.last().unwrap().clone() }))
+            }
+        })
+    }
+
+    fn index(&self, i: &Value, n: usize, sp: Sp) -> R<usize> {
+        let Some(k) = i.as_i64() else { return Err(self.err(sp, format!("indices must be integers, found {}", i.type_name()))) };
+        let k2 = if k < 0 { k + n as i64 } else { k };
+        if k2 < 0 || k2 as usize >= n {
+            return Err(self.err(sp, format!("index {k} out of range (length {n})")));
+        }
+        Ok(k2 as usize)
+    }
+
+    fn subscript(&mut self, o: Value, i: Value, sp: Sp) -> R<Value> {
+        match &o {
+            Value::List(l) => {
+                let l = l.borrow();
+                let k = self.index(&i, l.len(), sp)?;
+                Ok(l[k].clone())
+            }
+            Value::Tuple(t) => {
+                let k = self.index(&i, t.len(), sp)?;
+                Ok(t[k].clone())
+            }
+            Value::Str(s) => {
+                let c: Vec<char> = s.chars().collect();
+                let k = self.index(&i, c.len(), sp)?;
+                Ok(Value::str(&c[k].to_string()))
+            }
+            Value::Vec3(v) => {
+                let k = self.index(&i, 3, sp)?;
+                Ok(Value::Float(v[k]))
+            }
+            Value::Dict(d) => d
+                .borrow()
+                .iter()
+                .find(|(k, _)| values_eq(k, &i))
+                .map(|(_, v)| v.clone())
+                .ok_or_else(|| self.err(sp, format!("KeyError: {}", self.repr(&i)))),
+            _ => Err(self.err(sp, format!("a {} is not subscriptable", o.type_name()))),
+        }
+    }
+
+    fn slice(&mut self, o: Value, lo: Option<Value>, hi: Option<Value>, st: Option<Value>, sp: Sp) -> R<Value> {
+        let items: Vec<Value> = match &o {
+            Value::List(l) => l.borrow().clone(),
+            Value::Tuple(t) => t.as_ref().clone(),
+            Value::Str(s) => s.chars().map(|c| Value::str(&c.to_string())).collect(),
+            _ => return Err(self.err(sp, format!("a {} cannot be sliced", o.type_name()))),
+        };
+        let n = items.len() as i64;
+        let step = st.and_then(|v| v.as_i64()).unwrap_or(1);
+        if step == 0 {
+            return Err(self.err(sp, "slice step cannot be zero"));
+        }
+        let norm = |v: Option<Value>, d: i64| -> i64 {
+            match v.and_then(|x| x.as_i64()) {
+                Some(k) if k < 0 => (k + n).max(if step > 0 { 0 } else { -1 }),
+                Some(k) => k.min(if step > 0 { n } else { n - 1 }),
+                None => d,
+            }
+        };
+        let (a, b) = if step > 0 { (norm(lo, 0), norm(hi, n)) } else { (norm(lo, n - 1), norm(hi, -1)) };
+        let mut out = Vec::new();
+        let mut k = a;
+        while (step > 0 && k < b) || (step < 0 && k > b) {
+            out.push(items[k as usize].clone());
+            k += step;
+        }
+        Ok(match o {
+            Value::List(_) => Value::list(out),
+            Value::Tuple(_) => Value::Tuple(Rc::new(out)),
+            _ => Value::str(&out.iter().map(|v| self.to_str(v)).collect::<String>()),
+        })
+    }
+
+    pub fn iterate(&mut self, v: &Value, sp: Sp) -> R<Vec<Value>> {
+        match v {
+            Value::List(l) => Ok(l.borrow().clone()),
+            Value::Tuple(t) => Ok(t.as_ref().clone()),
+            Value::Str(s) => Ok(s.chars().map(|c| Value::str(&c.to_string())).collect()),
+            Value::Dict(d) => Ok(d.borrow().iter().map(|(k, _)| k.clone()).collect()),
+            Value::Vec3(a) => Ok(vec![Value::Float(a.x), Value::Float(a.y), Value::Float(a.z)]),
+            _ => Err(self.err(sp, format!("a {} is not iterable", v.type_name()))),
+        }
+    }
+
+    fn compare(&self, op: &str, a: &Value, b: &Value, sp: Sp) -> R<bool> {
+        use std::cmp::Ordering;
+        match op {
+            "==" => Ok(values_eq(a, b)),
+            "!=" => Ok(!values_eq(a, b)),
+            "is" => Ok(matches!((a, b), (Value::None, Value::None)) || values_eq(a, b) && matches!(a, Value::Bool(_) | Value::None)),
+            "is not" => Ok(!(matches!((a, b), (Value::None, Value::None)) || values_eq(a, b) && matches!(a, Value::Bool(_) | Value::None))),
+            "in" | "not in" => {
+                let found = match b {
+                    Value::Str(s) => match a {
+                        Value::Str(x) => s.contains(&**x),
+                        _ => false,
+                    },
+                    Value::Dict(d) => d.borrow().iter().any(|(k, _)| values_eq(k, a)),
+                    other => other.seq().map(|s| s.iter().any(|x| values_eq(x, a))).unwrap_or(false),
+                };
+                Ok(if op == "in" { found } else { !found })
+            }
+            _ => {
+                let ord = match (a, b) {
+                    (Value::Str(x), Value::Str(y)) => Some(x.cmp(y)),
+                    _ => match (a.as_f64(), b.as_f64()) {
+                        (Some(x), Some(y)) => x.partial_cmp(&y),
+                        _ => None,
+                    },
+                };
+                let Some(o) = ord else {
+                    return Err(self.err(sp, format!("'{op}' not supported between {} and {}", a.type_name(), b.type_name())));
+                };
+                Ok(match op {
+                    "<" => o == Ordering::Less,
+                    ">" => o == Ordering::Greater,
+                    "<=" => o != Ordering::Greater,
+                    ">=" => o != Ordering::Less,
+                    _ => unreachable!(),
+                })
+            }
+        }
+    }
+
+    fn binop(&mut self, op: &str, a: Value, b: Value, sp: Sp) -> R<Value> {
+        use Value::*;
+        let bad = |s: &Self, a: &Value, b: &Value| s.err(sp, format!("unsupported operand types for {op}: {} and {}", a.type_name(), b.type_name()));
+        Ok(match (op, &a, &b) {
+            ("%", Str(f), _) => Value::str(&self.percent_format(f, &b, sp)?),
+            ("+", Str(x), Str(y)) => Value::str(&format!("{x}{y}")),
+            ("*", Str(x), Int(n)) | ("*", Int(n), Str(x)) => Value::str(&x.repeat((*n).max(0) as usize)),
+            ("+", List(x), List(y)) => {
+                let mut v = x.borrow().clone();
+                v.extend(y.borrow().iter().cloned());
+                Value::list(v)
+            }
+            ("+", Tuple(x), Tuple(y)) => {
+                let mut v = x.as_ref().clone();
+                v.extend(y.iter().cloned());
+                Tuple(Rc::new(v))
+            }
+            ("*", List(x), Int(n)) | ("*", Int(n), List(x)) => {
+                let base = x.borrow().clone();
+                let mut v = Vec::new();
+                for _ in 0..(*n).max(0) {
+                    v.extend(base.iter().cloned());
+                }
+                Value::list(v)
+            }
+            ("+", Vec3(x), Vec3(y)) => Vec3(x + y),
+            ("-", Vec3(x), Vec3(y)) => Vec3(x - y),
+            ("*", Vec3(x), _) if b.as_f64().is_some() => Vec3(x * b.as_f64().unwrap()),
+            ("*", _, Vec3(y)) if a.as_f64().is_some() => Vec3(y * a.as_f64().unwrap()),
+            ("/", Vec3(x), _) if b.as_f64().is_some() => Vec3(x / b.as_f64().unwrap()),
+            _ => {
+                let (ia, ib) = (a.as_i64().filter(|_| !matches!(a, Float(_))), b.as_i64().filter(|_| !matches!(b, Float(_))));
+                if let (Some(x), Some(y)) = (ia, ib) {
+                    match op {
+                        "+" => Int(x.wrapping_add(y)),
+                        "-" => Int(x.wrapping_sub(y)),
+                        "*" => Int(x.wrapping_mul(y)),
+                        "/" => {
+                            if y == 0 {
+                                return Err(self.err(sp, "division by zero"));
+                            }
+                            Float(x as f64 / y as f64)
+                        }
+                        "//" => {
+                            if y == 0 {
+                                return Err(self.err(sp, "division by zero"));
+                            }
+                            Int(x.div_euclid(y) - if (x.rem_euclid(y) != 0) && y < 0 { 1 } else { 0 })
+                        }
+                        "%" => {
+                            if y == 0 {
+                                return Err(self.err(sp, "modulo by zero"));
+                            }
+                            Int(((x % y) + y) % y)
+                        }
+                        "**" => {
+                            if y >= 0 {
+                                Int(x.wrapping_pow(y as u32))
+                            } else {
+                                Float((x as f64).powf(y as f64))
+                            }
+                        }
+                        "&" => Int(x & y),
+                        "|" => Int(x | y),
+                        "^" => Int(x ^ y),
+                        "<<" => Int(x << y),
+                        ">>" => Int(x >> y),
+                        _ => return Err(bad(self, &a, &b)),
+                    }
+                } else if let (Some(x), Some(y)) = (a.as_f64(), b.as_f64()) {
+                    match op {
+                        "+" => Float(x + y),
+                        "-" => Float(x - y),
+                        "*" => Float(x * y),
+                        "/" => {
+                            if y == 0.0 {
+                                return Err(self.err(sp, "float division by zero"));
+                            }
+                            Float(x / y)
+                        }
+                        "//" => Float((x / y).floor()),
+                        "%" => Float(x - y * (x / y).floor()),
+                        "**" => Float(x.powf(y)),
+                        _ => return Err(bad(self, &a, &b)),
+                    }
+                } else {
+                    return Err(bad(self, &a, &b));
+                }
+            }
+        })
+    }
+
+    // ---------------------------------------------------------------- strings
+
+    pub fn to_str(&self, v: &Value) -> String {
+        match v {
+            Value::Str(s) => s.to_string(),
+            _ => self.repr(v),
+        }
+    }
+
+    pub fn repr(&self, v: &Value) -> String {
+        match v {
+            Value::None => "None".into(),
+            Value::Bool(b) => if *b { "True" } else { "False" }.into(),
+            Value::Int(i) => i.to_string(),
+            Value::Float(f) => py_float(*f),
+            Value::Str(s) => format!("'{s}'"),
+            Value::List(l) => format!("[{}]", l.borrow().iter().map(|x| self.repr(x)).collect::<Vec<_>>().join(", ")),
+            Value::Tuple(t) => {
+                if t.len() == 1 {
+                    format!("({},)", self.repr(&t[0]))
+                } else {
+                    format!("({})", t.iter().map(|x| self.repr(x)).collect::<Vec<_>>().join(", "))
+                }
+            }
+            Value::Dict(d) => format!("{{{}}}", d.borrow().iter().map(|(k, x)| format!("{}: {}", self.repr(k), self.repr(x))).collect::<Vec<_>>().join(", ")),
+            // ESyS's Vec3 prints as C++ `<<` does: "x y z"
+            Value::Vec3(a) => format!("{} {} {}", g6(a.x), g6(a.y), g6(a.z)),
+            Value::BBox(a, b) => format!("{} {} {} {} {} {}", g6(a.x), g6(a.y), g6(a.z), g6(b.x), g6(b.y), g6(b.z)),
+            Value::Class(c) => format!("<class '{}'>", c.name),
+            Value::Instance(i) => format!("<{} object>", i.class.name),
+            Value::Module(m) => format!("<module '{}'>", m.name),
+            Value::ApiClass(n) => format!("<class 'esys.lsm.{n}'>"),
+            Value::Func(f) => format!("<function {}>", f.def.name),
+            other => format!("<{} object>", other.type_name()),
+        }
+    }
+
+    /// printf-style `%` formatting (`%d %i %f %e %g %s %r %x %%` with flags, width, precision).
+    fn percent_format(&self, f: &str, args: &Value, sp: Sp) -> R<String> {
+        let items: Vec<Value> = match args {
+            Value::Tuple(t) => t.as_ref().clone(),
+            other => vec![other.clone()],
+        };
+        let mut it = items.into_iter();
+        let mut out = String::new();
+        let cs: Vec<char> = f.chars().collect();
+        let mut k = 0;
+        while k < cs.len() {
+            if cs[k] != '%' {
+                out.push(cs[k]);
+                k += 1;
+                continue;
+            }
+            k += 1;
+            let mut flags = String::new();
+            while k < cs.len() && "-+ 0#".contains(cs[k]) {
+                flags.push(cs[k]);
+                k += 1;
+            }
+            let mut width = String::new();
+            while k < cs.len() && cs[k].is_ascii_digit() {
+                width.push(cs[k]);
+                k += 1;
+            }
+            let mut prec: Option<usize> = None;
+            if k < cs.len() && cs[k] == '.' {
+                k += 1;
+                let mut p = String::new();
+                while k < cs.len() && cs[k].is_ascii_digit() {
+                    p.push(cs[k]);
+                    k += 1;
+                }
+                prec = Some(p.parse().unwrap_or(0));
+            }
+            let Some(&conv) = cs.get(k) else { return Err(self.err(sp, "incomplete format")) };
+            k += 1;
+            if conv == '%' {
+                out.push('%');
+                continue;
+            }
+            let v = it.next().ok_or_else(|| self.err(sp, "not enough arguments for format string"))?;
+            let num = |s: &Self| v.as_f64().ok_or_else(|| s.err(sp, format!("%{conv} format: a number is required, not {}", v.type_name())));
+            let body = match conv {
+                'd' | 'i' | 'u' => {
+                    let x = num(self)?;
+                    let i = x.trunc() as i64;
+                    if flags.contains('+') && i >= 0 {
+                        format!("+{i}")
+                    } else {
+                        i.to_string()
+                    }
+                }
+                'x' => format!("{:x}", num(self)? as i64),
+                'f' | 'F' => {
+                    let s = format!("{:.*}", prec.unwrap_or(6), num(self)?);
+                    if flags.contains('+') && !s.starts_with('-') {
+                        format!("+{s}")
+                    } else {
+                        s
+                    }
+                }
+                'e' | 'E' => {
+                    let s = crate::output::fmt::fmt_e(num(self)?, prec.unwrap_or(6));
+                    if conv == 'E' {
+                        s.to_uppercase()
+                    } else {
+                        s
+                    }
+                }
+                'g' | 'G' => crate::output::fmt::fmt_g(num(self)?, prec.unwrap_or(6)),
+                's' => {
+                    let s = self.to_str(&v);
+                    match prec {
+                        Some(p) => s.chars().take(p).collect(),
+                        None => s,
+                    }
+                }
+                'r' => self.repr(&v),
+                c => return Err(self.err(sp, format!("unsupported format character '{c}'"))),
+            };
+            let w: usize = width.parse().unwrap_or(0);
+            let len = body.chars().count();
+            if len < w {
+                if flags.contains('-') {
+                    out.push_str(&body);
+                    out.push_str(&" ".repeat(w - len));
+                } else if flags.contains('0') && conv != 's' {
+                    let (sign, digits) = if body.starts_with(['-', '+']) { body.split_at(1) } else { ("", body.as_str()) };
+                    out.push_str(sign);
+                    out.push_str(&"0".repeat(w - len));
+                    out.push_str(digits);
+                } else {
+                    out.push_str(&" ".repeat(w - len));
+                    out.push_str(&body);
+                }
+            } else {
+                out.push_str(&body);
+            }
+        }
+        if it.next().is_some() {
+            return Err(self.err(sp, "not all arguments converted during string formatting"));
+        }
+        Ok(out)
+    }
+
+    /// `str.format`: `{}`, `{0}`, `{name}`, with `:spec` of the printf kinds.
+    fn str_format(&self, f: &str, pos: &[Value], kw: &[(String, Value)], sp: Sp) -> R<String> {
+        let mut out = String::new();
+        let cs: Vec<char> = f.chars().collect();
+        let mut k = 0;
+        let mut auto = 0;
+        while k < cs.len() {
+            match cs[k] {
+                '{' if cs.get(k + 1) == Some(&'{') => {
+                    out.push('{');
+                    k += 2;
+                }
+                '}' if cs.get(k + 1) == Some(&'}') => {
+                    out.push('}');
+                    k += 2;
+                }
+                '{' => {
+                    let end = cs[k..].iter().position(|&c| c == '}').ok_or_else(|| self.err(sp, "unmatched '{' in format string"))? + k;
+                    let field: String = cs[k + 1..end].iter().collect();
+                    let (name, spec) = field.split_once(':').unwrap_or((&field, ""));
+                    let v = if name.is_empty() {
+                        auto += 1;
+                        pos.get(auto - 1).cloned()
+                    } else if let Ok(i) = name.parse::<usize>() {
+                        pos.get(i).cloned()
+                    } else {
+                        kw.iter().find(|(n, _)| n == name).map(|(_, v)| v.clone())
+                    }
+                    .ok_or_else(|| self.err(sp, format!("format field '{{{field}}}' has no matching argument")))?;
+                    if spec.is_empty() {
+                        out.push_str(&self.to_str(&v));
+                    } else {
+                        let pf = format!("%{}", spec.replace('>', ""));
+                        out.push_str(&self.percent_format(&pf, &v, sp)?);
+                    }
+                    k = end + 1;
+                }
+                c => {
+                    out.push(c);
+                    k += 1;
+                }
+            }
+        }
+        Ok(out)
+    }
+
+    // ---------------------------------------------------------------- attributes and calls
+
+    fn getattr(&mut self, o: Value, name: &str, sp: Sp) -> R<Value> {
+        match &o {
+            Value::Module(m) => {
+                if let Some(v) = m.dict.borrow().get(name) {
+                    return Ok(v.clone());
+                }
+                if m.name.starts_with("esys") {
+                    return Err(self.err(sp, format!("module '{}' has no attribute '{}' in esys-rs (ESyS-Particle 2.3.5 surface)", m.name, name)));
+                }
+                Err(self.err(sp, format!("module '{}' has no attribute '{}'", m.name, name)))
+            }
+            Value::Instance(inst) => {
+                if let Some(v) = inst.attrs.borrow().get(name) {
+                    return Ok(v.clone());
+                }
+                match inst.class.lookup(name) {
+                    Some(Value::Func(f)) => Ok(Value::Method(Box::new(o.clone()), f)),
+                    Some(v) => Ok(v),
+                    None => Err(self.err(sp, format!("'{}' object has no attribute '{}'", inst.class.name, name))),
+                }
+            }
+            Value::Class(c) => c.lookup(name).ok_or_else(|| self.err(sp, format!("class '{}' has no attribute '{}'", c.name, name))),
+            Value::ApiClass("Runnable") if name == "__init__" => Ok(Value::NativeMethod(Box::new(o.clone()), Rc::from(name))),
+            Value::Sim(_) => {
+                if api::lsmmpi_method(name).is_none() {
+                    return Err(self.err(sp, format!("LsmMpi has no method '{name}' in ESyS-Particle 2.3.5 (as provided by esys-rs)")));
+                }
+                Ok(Value::NativeMethod(Box::new(o.clone()), Rc::from(name)))
+            }
+            Value::Str(_) | Value::List(_) | Value::Dict(_) | Value::Vec3(_) | Value::BBox(..) | Value::Particle(..) | Value::File(_) | Value::Prms(_) | Value::Tuple(_) => {
+                Ok(Value::NativeMethod(Box::new(o.clone()), Rc::from(name)))
+            }
+            _ => Err(self.err(sp, format!("a {} has no attribute '{}'", o.type_name(), name))),
+        }
+    }
+
+    pub fn call(&mut self, f: Value, pos: Vec<Value>, kw: Vec<(String, Value)>, sp: Sp) -> R<Value> {
+        self.call_at(f, pos, kw, sp, None)
+    }
+
+    fn call_at(&mut self, f: Value, pos: Vec<Value>, kw: Vec<(String, Value)>, sp: Sp, args: Option<&Vec<Arg>>) -> R<Value> {
+        // point binding errors at the offending argument where we can
+        let arg_sp = |k: Option<usize>| -> Sp {
+            match (k, args) {
+                (Some(k), Some(a)) if k < a.len() => match &a[k] {
+                    Arg::Pos(e) | Arg::Star(e) | Arg::StarStar(e) => e.sp(),
+                    Arg::Kw(_, _, s) => *s,
+                },
+                _ => sp,
+            }
+        };
+        match f {
+            Value::Func(func) => self.call_function(&func, None, pos, kw, sp),
+            Value::Method(recv, func) => self.call_function(&func, Some(*recv), pos, kw, sp),
+            Value::Class(c) => {
+                let inst = Value::Instance(Rc::new(Instance { class: c.clone(), attrs: RefCell::new(HashMap::new()) }));
+                if let Some(Value::Func(init)) = c.lookup("__init__") {
+                    self.call_function(&init, Some(inst.clone()), pos, kw, sp)?;
+                }
+                Ok(inst)
+            }
+            Value::Builtin(name) => self.builtin(name, pos, kw, sp),
+            Value::ApiClass(name) => {
+                if name == "Runnable" {
+                    return Ok(Value::None);
+                }
+                let (_, sig) = api::class(name).expect("api classes come from the table");
+                let a = bind(sig, &pos, &kw).map_err(|e| self.err(arg_sp(e.arg), e.msg))?;
+                self.construct(name, a, sp)
+            }
+            Value::NativeMethod(recv, name) => self.native_method(*recv, &name, pos, kw, sp, &arg_sp),
+            other => Err(self.err(sp, format!("a {} is not callable", other.type_name()))),
+        }
+    }
+
+    fn call_function(&mut self, f: &Rc<Function>, recv: Option<Value>, pos: Vec<Value>, kw: Vec<(String, Value)>, sp: Sp) -> R<Value> {
+        let mut args: Vec<Value> = Vec::new();
+        if let Some(r) = recv {
+            args.push(r);
+        }
+        args.extend(pos);
+        let mut locals = HashMap::new();
+        let params = &f.def.params;
+        let mut k = 0;
+        for (pi, p) in params.iter().enumerate() {
+            if p.star {
+                locals.insert(p.name.clone(), Value::Tuple(Rc::new(args[k.min(args.len())..].to_vec())));
+                k = args.len();
+                continue;
+            }
+            if p.starstar {
+                continue;
+            }
+            if k < args.len() {
+                locals.insert(p.name.clone(), args[k].clone());
+                k += 1;
+            } else if let Some((_, v)) = kw.iter().find(|(n, _)| *n == p.name) {
+                locals.insert(p.name.clone(), v.clone());
+            } else if let Some(Some(d)) = f.defaults.get(pi) {
+                locals.insert(p.name.clone(), d.clone());
+            } else {
+                return Err(self.err(sp, format!("{}() missing required argument '{}'", f.def.name, p.name)));
+            }
+        }
+        if k < args.len() {
+            return Err(self.err(sp, format!("{}() takes {} positional arguments but {} were given", f.def.name, params.len(), args.len())));
+        }
+        for (n, _) in &kw {
+            if !params.iter().any(|p| &p.name == n) && !params.iter().any(|p| p.starstar) {
+                return Err(self.err(sp, format!("{}() got an unexpected keyword argument '{}'", f.def.name, n)));
+            }
+        }
+        self.src.push(f.src.clone());
+        self.frames.push(Frame { locals: Some(locals), globals: f.globals.clone(), global_names: vec![] });
+        let r = self.exec_block(&f.def.body);
+        self.frames.pop();
+        self.src.pop();
+        match r {
+            Ok(()) => Ok(Value::None),
+            Err(Ctl::Return(v)) => Ok(v),
+            Err(e) => Err(e),
+        }
+    }
+
+    fn construct(&mut self, name: &'static str, a: Args, sp: Sp) -> R<Value> {
+        Ok(match name {
+            "Vec3" => Value::Vec3(v3(a.f64("x"), a.f64("y"), a.f64("z"))),
+            "BoundingBox" => Value::BBox(a.vec3("minPt"), a.vec3("maxPt")),
+            "LsmMpi" => {
+                let dims = a.get("mpiDimList").seq().unwrap_or_default();
+                let d: Vec<i64> = dims.iter().map(|v| v.as_i64().unwrap_or(0)).collect();
+                if d.len() != 3 {
+                    return Err(self.err(sp, format!("LsmMpi(): mpiDimList must have 3 entries, found {}", d.len())));
+                }
+                let sim = Rc::new(RefCell::new(Simulation::new(a.i64("numWorkerProcesses"), [d[0], d[1], d[2]])));
+                sim.borrow_mut().out_dir = std::env::current_dir().unwrap_or_else(|_| PathBuf::from("."));
+                self.sims.push(sim.clone());
+                Value::Sim(sim)
+            }
+            "RotSphere" | "NRotSphere" => {
+                let mut d = ParticleData::new(a.i64("id"), a.vec3("posn"), a.f64("radius"), a.f64("mass"));
+                d.tag = -1; // ESyS's default tag for these objects
+                Value::Particle(Rc::new(RefCell::new(d)), name == "RotSphere")
+            }
+            _ => {
+                for p in a.params {
+                    if matches!(p.def, api::Def::Warn(_)) && a.omitted(p.name) {
+                        eprintln!(
+                            "--- WARNING --- ESyS-Particle 2.0 by default scales elastic stiffness according to particle dimensions. To disable scaling set \"scaling=False\" in the {name} argument list"
+                        );
+                    }
+                }
+                Value::Prms(Rc::new(Prms { class: name, args: a }))
+            }
+        })
+    }
+
+    fn native_method(&mut self, recv: Value, name: &str, pos: Vec<Value>, kw: Vec<(String, Value)>, sp: Sp, arg_sp: &dyn Fn(Option<usize>) -> Sp) -> R<Value> {
+        let nargs = |s: &Self, n: usize| -> R<()> {
+            if pos.len() != n || !kw.is_empty() {
+                Err(s.err(sp, format!("{name}() takes {n} argument(s)")))
+            } else {
+                Ok(())
+            }
+        };
+        match &recv {
+            Value::ApiClass("Runnable") => Ok(Value::None),
+            Value::Sim(sim) => {
+                let sig = api::lsmmpi_method(name).expect("checked in getattr");
+                let a = bind(sig, &pos, &kw).map_err(|e| self.err(arg_sp(e.arg), e.msg))?;
+                self.sim_method(sim.clone(), name, a, sp, arg_sp)
+            }
+            Value::Str(s) => match name {
+                "format" => Ok(Value::str(&self.str_format(s, &pos, &kw, sp)?)),
+                "join" => {
+                    nargs(self, 1)?;
+                    let items = self.iterate(&pos[0], sp)?;
+                    Ok(Value::str(&items.iter().map(|v| self.to_str(v)).collect::<Vec<_>>().join(s)))
+                }
+                "split" => {
+                    let parts: Vec<Value> = match pos.first() {
+                        Some(Value::Str(d)) => s.split(&**d).map(Value::str).collect(),
+                        _ => s.split_whitespace().map(Value::str).collect(),
+                    };
+                    Ok(Value::list(parts))
+                }
+                "strip" => Ok(Value::str(s.trim())),
+                "rstrip" => Ok(Value::str(s.trim_end())),
+                "lstrip" => Ok(Value::str(s.trim_start())),
+                "upper" => Ok(Value::str(&s.to_uppercase())),
+                "lower" => Ok(Value::str(&s.to_lowercase())),
+                "startswith" | "endswith" | "replace" | "find" => {
+                    let a: Vec<String> = pos.iter().map(|v| self.to_str(v)).collect();
+                    if a.is_empty() {
+                        return Err(self.err(sp, format!("{name}() needs an argument")));
+                    }
+                    Ok(match name {
+                        "startswith" => Value::Bool(s.starts_with(&a[0])),
+                        "endswith" => Value::Bool(s.ends_with(&a[0])),
+                        "find" => Value::Int(s.find(&a[0]).map(|i| i as i64).unwrap_or(-1)),
+                        _ => Value::str(&s.replace(&a[0], a.get(1).map(|x| x.as_str()).unwrap_or(""))),
+                    })
+                }
+                _ => Err(self.err(sp, format!("str has no method '{name}' in the deck language"))),
+            },
+            Value::List(l) => match name {
+                "append" => {
+                    nargs(self, 1)?;
+                    l.borrow_mut().push(pos[0].clone());
+                    Ok(Value::None)
+                }
+                "extend" => {
+                    nargs(self, 1)?;
+                    let items = self.iterate(&pos[0], sp)?;
+                    l.borrow_mut().extend(items);
+                    Ok(Value::None)
+                }
+                "pop" => {
+                    let n = l.borrow().len();
+                    if n == 0 {
+                        return Err(self.err(sp, "pop from empty list"));
+                    }
+                    let k = match pos.first() {
+                        Some(i) => self.index(i, n, sp)?,
+                        None => n - 1,
+                    };
+                    Ok(l.borrow_mut().remove(k))
+                }
+                "insert" => {
+                    nargs(self, 2)?;
+                    let n = l.borrow().len() as i64;
+                    let k = pos[0].as_i64().unwrap_or(0).clamp(0, n) as usize;
+                    l.borrow_mut().insert(k, pos[1].clone());
+                    Ok(Value::None)
+                }
+                "index" => {
+                    nargs(self, 1)?;
+                    l.borrow().iter().position(|x| values_eq(x, &pos[0])).map(|i| Value::Int(i as i64)).ok_or_else(|| self.err(sp, "value is not in list"))
+                }
+                "sort" => {
+                    let mut v = l.borrow().clone();
+                    self.sort_values(&mut v, sp)?;
+                    *l.borrow_mut() = v;
+                    Ok(Value::None)
+                }
+                "reverse" => {
+                    l.borrow_mut().reverse();
+                    Ok(Value::None)
+                }
+                "count" => {
+                    nargs(self, 1)?;
+                    Ok(Value::Int(l.borrow().iter().filter(|x| values_eq(x, &pos[0])).count() as i64))
+                }
+                _ => Err(self.err(sp, format!("list has no method '{name}' in the deck language"))),
+            },
+            Value::Dict(d) => match name {
+                "keys" => Ok(Value::list(d.borrow().iter().map(|(k, _)| k.clone()).collect())),
+                "values" => Ok(Value::list(d.borrow().iter().map(|(_, v)| v.clone()).collect())),
+                "items" => Ok(Value::list(d.borrow().iter().map(|(k, v)| Value::Tuple(Rc::new(vec![k.clone(), v.clone()]))).collect())),
+                "get" => Ok(d.borrow().iter().find(|(k, _)| pos.first().is_some_and(|p| values_eq(k, p))).map(|(_, v)| v.clone()).unwrap_or(pos.get(1).cloned().unwrap_or(Value::None))),
+                _ => Err(self.err(sp, format!("dict has no method '{name}' in the deck language"))),
+            },
+            Value::Vec3(a) => match name {
+                "dot" | "cross" => {
+                    nargs(self, 1)?;
+                    let Value::Vec3(b) = &pos[0] else { return Err(self.err(sp, format!("Vec3.{name}() needs a Vec3"))) };
+                    Ok(if name == "dot" { Value::Float(a.dot(b)) } else { Value::Vec3(a.cross(b)) })
+                }
+                "norm" => Ok(Value::Float(a.norm())),
+                "toList" => Ok(Value::list(vec![Value::Float(a.x), Value::Float(a.y), Value::Float(a.z)])),
+                "toTuple" => Ok(Value::Tuple(Rc::new(vec![Value::Float(a.x), Value::Float(a.y), Value::Float(a.z)]))),
+                _ => Err(self.err(sp, format!("Vec3 has no method '{name}' (ESyS's Vec3 is indexed: v[0], v[1], v[2])"))),
+            },
+            Value::BBox(lo, hi) => match name {
+                "getMinPt" => Ok(Value::Vec3(*lo)),
+                "getMaxPt" => Ok(Value::Vec3(*hi)),
+                _ => Err(self.err(sp, format!("BoundingBox has no method '{name}'"))),
+            },
+            Value::Particle(pd, rot) => {
+                let pd = pd.clone();
+                let d = pd.borrow().clone();
+                Ok(match name {
+                    "getId" => Value::Int(d.id),
+                    "getTag" => Value::Int(d.tag),
+                    "setTag" => {
+                        nargs(self, 1)?;
+                        pd.borrow_mut().tag = pos[0].as_i64().ok_or_else(|| self.err(sp, "setTag() needs an int"))?;
+                        Value::None
+                    }
+                    "getPosn" | "getPosition" => Value::Vec3(d.pos),
+                    "getInitialPosn" | "getInitialPosition" => Value::Vec3(d.init_pos),
+                    "getVelocity" | "getLinearVelocity" => Value::Vec3(d.vel),
+                    "getAngularVelocity" if *rot => Value::Vec3(d.angvel),
+                    "getMass" => Value::Float(d.mass),
+                    "getRad" | "getRadius" => Value::Float(d.radius),
+                    "getForce" if !*rot => Value::Vec3(d.force),
+                    _ => return Err(self.err(sp, format!("{} has no method '{name}' in ESyS-Particle 2.3.5", recv.type_name()))),
+                })
+            }
+            Value::File(f) => match name {
+                "write" => {
+                    nargs(self, 1)?;
+                    let s = self.to_str(&pos[0]);
+                    let mut f = f.borrow_mut();
+                    let path = f.path.clone();
+                    let w = f.out.as_mut().ok_or_else(|| self.err(sp, "file is not open for writing"))?;
+                    w.write_all(s.as_bytes()).map_err(|e| Ctl::Err(Error::io(&path, &e)))?;
+                    Ok(Value::None)
+                }
+                "read" => Ok(Value::str(f.borrow().content.as_deref().unwrap_or(""))),
+                "readlines" => Ok(Value::list(
+                    f.borrow().content.as_deref().unwrap_or("").split_inclusive('\n').map(Value::str).collect(),
+                )),
+                "close" | "flush" => {
+                    if let Some(w) = f.borrow_mut().out.as_mut() {
+                        let _ = w.flush();
+                    }
+                    if name == "close" {
+                        f.borrow_mut().out = None;
+                    }
+                    Ok(Value::None)
+                }
+                _ => Err(self.err(sp, format!("file has no method '{name}' in the deck language"))),
+            },
+            Value::Prms(p) => {
+                // getters such as getFileNamePrefix / getName
+                let key = name.strip_prefix("get").map(|k| {
+                    let mut c = k.chars();
+                    c.next().map(|f| f.to_lowercase().collect::<String>() + c.as_str()).unwrap_or_default()
+                });
+                if let Some(k) = key {
+                    if p.args.has(&k) {
+                        return Ok(p.args.get(&k).clone());
+                    }
+                }
+                Err(self.err(sp, format!("{} has no method '{name}'", p.class)))
+            }
+            _ => Err(self.err(sp, format!("a {} has no method '{name}'", recv.type_name()))),
+        }
+    }
+
+    fn sort_values(&self, v: &mut [Value], sp: Sp) -> R<()> {
+        let mut bad = false;
+        v.sort_by(|a, b| match (a, b) {
+            (Value::Str(x), Value::Str(y)) => x.cmp(y),
+            _ => match (a.as_f64(), b.as_f64()) {
+                (Some(x), Some(y)) => x.partial_cmp(&y).unwrap_or(std::cmp::Ordering::Equal),
+                _ => {
+                    bad = true;
+                    std::cmp::Ordering::Equal
+                }
+            },
+        });
+        if bad {
+            return Err(self.err(sp, "cannot sort values of different types"));
+        }
+        Ok(())
+    }
+
+    // ---------------------------------------------------------------- builtins
+
+    fn builtin(&mut self, name: &'static str, pos: Vec<Value>, kw: Vec<(String, Value)>, sp: Sp) -> R<Value> {
+        let num = |s: &Self, v: &Value| v.as_f64().ok_or_else(|| s.err(sp, format!("{name}(): a number is required, found {}", v.type_name())));
+        let one = |s: &Self| -> R<Value> { pos.first().cloned().ok_or_else(|| s.err(sp, format!("{name}() needs an argument"))) };
+        if let Some(m) = name.strip_prefix("math.") {
+            let x = num(self, &one(self)?)?;
+            let y = pos.get(1).map(|v| num(self, v)).transpose()?;
+            let r = match m {
+                "sqrt" => {
+                    if x < 0.0 {
+                        return Err(self.err(sp, "math domain error: sqrt of a negative number"));
+                    }
+                    x.sqrt()
+                }
+                "sin" => x.sin(),
+                "cos" => x.cos(),
+                "tan" => x.tan(),
+                "asin" => x.asin(),
+                "acos" => x.acos(),
+                "atan" => x.atan(),
+                "atan2" => x.atan2(y.unwrap_or(1.0)),
+                "exp" => x.exp(),
+                "log" => match y {
+                    Some(b) => x.ln() / b.ln(),
+                    None => x.ln(),
+                },
+                "log10" => x.log10(),
+                "fabs" => x.abs(),
+                "pow" => x.powf(y.unwrap_or(1.0)),
+                "hypot" => x.hypot(y.unwrap_or(0.0)),
+                "radians" => x.to_radians(),
+                "degrees" => x.to_degrees(),
+                "floor" => return Ok(Value::Int(x.floor() as i64)),
+                "ceil" => return Ok(Value::Int(x.ceil() as i64)),
+                _ => unreachable!("listed in MATH_FUNCS"),
+            };
+            return Ok(Value::Float(r));
+        }
+        match name {
+            "print" => {
+                let sep = kw.iter().find(|(k, _)| k == "sep").map(|(_, v)| self.to_str(v)).unwrap_or(" ".into());
+                let end = kw.iter().find(|(k, _)| k == "end").map(|(_, v)| self.to_str(v)).unwrap_or("\n".into());
+                let s: Vec<String> = pos.iter().map(|v| self.to_str(v)).collect();
+                print!("{}{}", s.join(&sep), end);
+                Ok(Value::None)
+            }
+            "sys.exit" => {
+                let code = match pos.first() {
+                    Some(Value::Int(i)) => *i as i32,
+                    Some(Value::None) | None => 0,
+                    Some(other) => {
+                        eprintln!("{}", self.to_str(other));
+                        1
+                    }
+                };
+                Err(Ctl::Exit(code))
+            }
+            "range" => {
+                let ints: Vec<i64> = pos.iter().map(|v| v.as_i64().ok_or_else(|| self.err(sp, "range() needs integers"))).collect::<R<_>>()?;
+                let (a, b, s) = match ints.as_slice() {
+                    [b] => (0, *b, 1),
+                    [a, b] => (*a, *b, 1),
+                    [a, b, s] => (*a, *b, *s),
+                    _ => return Err(self.err(sp, "range() takes 1 to 3 arguments")),
+                };
+                if s == 0 {
+                    return Err(self.err(sp, "range() step must not be zero"));
+                }
+                let mut v = Vec::new();
+                let mut k = a;
+                while (s > 0 && k < b) || (s < 0 && k > b) {
+                    v.push(Value::Int(k));
+                    k += s;
+                }
+                Ok(Value::list(v))
+            }
+            "len" => {
+                let v = one(self)?;
+                Ok(Value::Int(match &v {
+                    Value::Str(s) => s.chars().count(),
+                    Value::Dict(d) => d.borrow().len(),
+                    Value::Vec3(_) => 3,
+                    other => other.seq().map(|s| s.len()).ok_or_else(|| self.err(sp, format!("a {} has no len()", other.type_name())))?,
+                } as i64))
+            }
+            "int" => {
+                let v = one(self)?;
+                Ok(Value::Int(match &v {
+                    Value::Str(s) => s.trim().parse::<i64>().map_err(|_| self.err(sp, format!("invalid literal for int(): '{s}'")))?,
+                    other => num(self, other)?.trunc() as i64,
+                }))
+            }
+            "float" => {
+                let v = one(self)?;
+                Ok(Value::Float(match &v {
+                    Value::Str(s) => s.trim().parse::<f64>().map_err(|_| self.err(sp, format!("could not convert string to float: '{s}'")))?,
+                    other => num(self, other)?,
+                }))
+            }
+            "str" => Ok(Value::str(&pos.first().map(|v| self.to_str(v)).unwrap_or_default())),
+            "repr" => Ok(Value::str(&self.repr(&one(self)?))),
+            "bool" => Ok(Value::Bool(pos.first().is_some_and(|v| v.truthy()))),
+            "abs" => Ok(match one(self)? {
+                Value::Int(i) => Value::Int(i.abs()),
+                v => Value::Float(num(self, &v)?.abs()),
+            }),
+            "round" => {
+                let x = num(self, &one(self)?)?;
+                match pos.get(1).and_then(|v| v.as_i64()) {
+                    Some(nd) => {
+                        let f = 10f64.powi(nd as i32);
+                        Ok(Value::Float((x * f).round_ties_even() / f))
+                    }
+                    None => Ok(Value::Int(x.round_ties_even() as i64)),
+                }
+            }
+            "min" | "max" | "sum" | "sorted" | "list" | "tuple" | "reversed" | "enumerate" => {
+                let items = if pos.len() == 1 { self.iterate(&pos[0], sp)? } else { pos.clone() };
+                match name {
+                    "list" => Ok(Value::list(items)),
+                    "tuple" => Ok(Value::Tuple(Rc::new(items))),
+                    "reversed" => Ok(Value::list(items.into_iter().rev().collect())),
+                    "enumerate" => Ok(Value::list(items.into_iter().enumerate().map(|(i, v)| Value::Tuple(Rc::new(vec![Value::Int(i as i64), v]))).collect())),
+                    "sorted" => {
+                        let mut v = items;
+                        self.sort_values(&mut v, sp)?;
+                        Ok(Value::list(v))
+                    }
+                    "sum" => {
+                        let mut acc = Value::Int(0);
+                        for v in items {
+                            acc = self.binop("+", acc, v, sp)?;
+                        }
+                        Ok(acc)
+                    }
+                    _ => {
+                        let mut best: Option<Value> = None;
+                        for v in items {
+                            best = Some(match best {
+                                None => v,
+                                Some(b) => {
+                                    let less = self.compare("<", &v, &b, sp)?;
+                                    if (name == "min") == less {
+                                        v
+                                    } else {
+                                        b
+                                    }
+                                }
+                            });
+                        }
+                        best.ok_or_else(|| self.err(sp, format!("{name}() of an empty sequence")))
+                    }
+                }
+            }
+            "zip" => {
+                let seqs: Vec<Vec<Value>> = pos.iter().map(|v| self.iterate(v, sp)).collect::<R<_>>()?;
+                let n = seqs.iter().map(|s| s.len()).min().unwrap_or(0);
+                Ok(Value::list((0..n).map(|k| Value::Tuple(Rc::new(seqs.iter().map(|s| s[k].clone()).collect()))).collect()))
+            }
+            "dict" => Ok(Value::Dict(Rc::new(RefCell::new(kw.into_iter().map(|(k, v)| (Value::str(&k), v)).collect())))),
+            "isinstance" => Ok(Value::Bool(match (pos.first(), pos.get(1)) {
+                (Some(Value::Instance(i)), Some(Value::Class(c))) => Rc::ptr_eq(&i.class, c) || i.class.lookup("__never__").is_some(),
+                (Some(v), Some(Value::Builtin(t))) => v.type_name() == *t,
+                _ => false,
+            })),
+            "pow" => {
+                let x = num(self, &one(self)?)?;
+                let y = num(self, pos.get(1).unwrap_or(&Value::Int(1)))?;
+                Ok(Value::Float(x.powf(y)))
+            }
+            "divmod" => {
+                let a = one(self)?;
+                let b = pos.get(1).cloned().unwrap_or(Value::Int(1));
+                let q = self.binop("//", a.clone(), b.clone(), sp)?;
+                let r = self.binop("%", a, b, sp)?;
+                Ok(Value::Tuple(Rc::new(vec![q, r])))
+            }
+            "open" => {
+                let path = self.to_str(&one(self)?);
+                let mode = pos.get(1).map(|v| self.to_str(v)).or_else(|| kw.iter().find(|(k, _)| k == "mode").map(|(_, v)| self.to_str(v))).unwrap_or("r".into());
+                let full = PathBuf::from(&path);
+                if mode.starts_with('w') || mode.starts_with('a') {
+                    let f = std::fs::OpenOptions::new().create(true).write(true).append(mode.starts_with('a')).truncate(mode.starts_with('w')).open(&full).map_err(|e| Ctl::Err(Error::io(&full, &e)))?;
+                    if let Some(sim) = self.sims.last() {
+                        sim.borrow_mut().created.push(full.clone());
+                    }
+                    Ok(Value::File(Rc::new(RefCell::new(FileObj { path: full, out: Some(std::io::BufWriter::new(f)), content: None }))))
+                } else {
+                    let text = std::fs::read_to_string(&full).map_err(|e| Ctl::Err(Error::io(&full, &e)))?;
+                    Ok(Value::File(Rc::new(RefCell::new(FileObj { path: full, out: None, content: Some(text) }))))
+                }
+            }
+            _ => Err(self.err(sp, format!("builtin '{name}' is not available in the deck language"))),
+        }
+    }
+
+    // ---------------------------------------------------------------- LsmMpi
+
+    fn sim_err(&self, sp: Sp, name: &str, msg: String) -> Ctl {
+        self.err(sp, format!("{name}(): {msg}"))
+    }
+
+    fn sim_method(&mut self, sim: Rc<RefCell<Simulation>>, name: &str, a: Args, sp: Sp, arg_sp: &dyn Fn(Option<usize>) -> Sp) -> R<Value> {
+        let started_msg = "must be called before the simulation starts";
+        let _ = started_msg;
+        match name {
+            "initNeighbourSearch" | "initNeighborSearch" | "initVerletModel" => {
+                let pt = a.string("particleType");
+                if pt != "RotSphere" && pt != "NRotSphere" {
+                    return Err(self.err(arg_sp(Some(0)), format!("{name}(): particleType must be \"RotSphere\" or \"NRotSphere\", found \"{pt}\" (esys-rs has no thermal or RotSphereVi particles)")));
+                }
+                let gs = a.f64("gridSpacing");
+                let skin = a.f64("verletDist");
+                if !(gs > 0.0) || !(skin >= 0.0) {
+                    return Err(self.sim_err(sp, name, format!("gridSpacing must be > 0 and verletDist >= 0, found {gs} and {skin}")));
+                }
+                let mut s = sim.borrow_mut();
+                s.particle_type = Some(pt);
+                s.grid_spacing = gs;
+                s.skin = skin;
+                Ok(Value::None)
+            }
+            "setTimeStepSize" => {
+                let dt = a.f64("dt");
+                if !(dt > 0.0) || !dt.is_finite() {
+                    return Err(self.sim_err(sp, name, format!("the time step must be a number > 0, found {dt}")));
+                }
+                sim.borrow_mut().dt = dt;
+                Ok(Value::None)
+            }
+            "getTimeStepSize" => Ok(Value::Float(sim.borrow().dt)),
+            "setNumTimeSteps" => {
+                let n = a.i64("numTimeSteps");
+                if n < 0 {
+                    return Err(self.sim_err(sp, name, format!("the number of time steps must be >= 0, found {n}")));
+                }
+                sim.borrow_mut().num_steps = n;
+                Ok(Value::None)
+            }
+            "getNumTimeSteps" => Ok(Value::Int(sim.borrow().num_steps)),
+            "getTimeStep" => Ok(Value::Int(sim.borrow().t)),
+            "setSpatialDomain" => {
+                let (lo, hi, circ) = if a.has("bBox") {
+                    let Value::BBox(lo, hi) = a.get("bBox").clone() else { unreachable!("bound as a BoundingBox") };
+                    (lo, hi, a.get("circDimList").seq())
+                } else {
+                    (a.vec3("minPt"), a.vec3("maxPt"), None)
+                };
+                let mut periodic = [false; 3];
+                if let Some(c) = circ {
+                    if c.len() != 3 {
+                        return Err(self.sim_err(sp, name, format!("circDimList must have 3 entries, found {}", c.len())));
+                    }
+                    for k in 0..3 {
+                        periodic[k] = c[k].truthy();
+                    }
+                }
+                if (0..3).any(|k| hi[k] <= lo[k]) {
+                    return Err(self.sim_err(sp, name, "the box's maximum corner must exceed its minimum corner on every axis".into()));
+                }
+                sim.borrow_mut().domain = Some(crate::model::domain::Domain { min: lo, max: hi, periodic });
+                Ok(Value::None)
+            }
+            "readGeometry" => {
+                let f = a.string("fileName");
+                let path = PathBuf::from(&f);
+                let g = crate::input::geo::read_geo(&path)?;
+                sim.borrow_mut().read_geometry(&g).map_err(|m| self.sim_err(sp, name, format!("{f}: {m}")))?;
+                Ok(Value::None)
+            }
+            "createParticle" => {
+                let Value::Particle(pd, rot) = a.get("particle").clone() else {
+                    return Err(self.sim_err(sp, name, format!("expected a RotSphere or NRotSphere, found {}", a.get("particle").type_name())));
+                };
+                let is_rot = sim.borrow().rotational();
+                if rot != is_rot {
+                    return Err(self.sim_err(sp, name, format!("a {} cannot be added to a simulation of {} particles", if rot { "RotSphere" } else { "NRotSphere" }, if is_rot { "RotSphere" } else { "NRotSphere" })));
+                }
+                let d = pd.borrow().clone();
+                sim.borrow_mut().add_particle(&d).map_err(|m| self.sim_err(sp, name, m))?;
+                Ok(Value::None)
+            }
+            "getNumParticles" => Ok(Value::Int(sim.borrow().p.len() as i64)),
+            "getParticleList" => {
+                let s = sim.borrow();
+                let rot = s.rotational();
+                let ids: Option<Vec<i64>> = a.get("idList").seq().map(|l| l.iter().filter_map(|v| v.as_i64()).collect());
+                let out: Vec<Value> = (0..s.p.len())
+                    .filter(|&i| ids.as_ref().is_none_or(|l| l.contains(&s.p.id[i])))
+                    .map(|i| Value::Particle(Rc::new(RefCell::new(s.p.get(i))), rot))
+                    .collect();
+                Ok(Value::list(out))
+            }
+            "getParticlePosn" => {
+                let s = sim.borrow();
+                let id = a.i64("id");
+                let i = s.p.id.iter().position(|&x| x == id).ok_or_else(|| self.sim_err(sp, name, format!("no particle with id {id}")))?;
+                Ok(Value::Vec3(s.p.pos[i]))
+            }
+            "findClosestParticle" => {
+                let s = sim.borrow();
+                let pt = a.vec3("pt");
+                let best = (0..s.p.len()).min_by(|&i, &j| (s.p.pos[i] - pt).norm().partial_cmp(&(s.p.pos[j] - pt).norm()).unwrap());
+                Ok(best.map(|i| Value::Int(s.p.id[i])).unwrap_or(Value::Int(-1)))
+            }
+            "setParticleDensity" => {
+                let rho = a.f64("Density");
+                if !(rho > 0.0) {
+                    return Err(self.sim_err(sp, name, format!("Density must be > 0, found {rho}")));
+                }
+                sim.borrow_mut().set_density(a.i64("tag"), a.i64("mask"), rho);
+                Ok(Value::None)
+            }
+            "setParticleNonDynamic" => {
+                sim.borrow_mut().for_tag(a.i64("tag"), |p, i| {
+                    p.dynamic[i] = false;
+                    p.rotational[i] = false;
+                });
+                Ok(Value::None)
+            }
+            "setParticleNonRotational" => {
+                sim.borrow_mut().for_tag(a.i64("tag"), |p, i| p.rotational[i] = false);
+                Ok(Value::None)
+            }
+            "setParticleNonTranslational" => {
+                sim.borrow_mut().for_tag(a.i64("tag"), |p, i| p.translational[i] = false);
+                Ok(Value::None)
+            }
+            "setParticleVelocity" | "setParticleAngularVelocity" | "moveParticleTo" => {
+                let key = match name {
+                    "setParticleVelocity" => "Velocity",
+                    "setParticleAngularVelocity" => "angularVelocity",
+                    _ => "posn",
+                };
+                let v = a.vec3(key);
+                let n = name.to_string();
+                sim.borrow_mut()
+                    .with_particle(a.i64("id"), |p, i| match n.as_str() {
+                        "setParticleVelocity" => p.vel[i] = v,
+                        "setParticleAngularVelocity" => p.angvel[i] = v,
+                        _ => p.pos[i] = v,
+                    })
+                    .map_err(|m| self.sim_err(sp, name, m))?;
+                Ok(Value::None)
+            }
+            "setTaggedParticleVelocity" => {
+                let v = a.vec3("Velocity");
+                sim.borrow_mut().for_tag(a.i64("tag"), |p, i| p.vel[i] = v);
+                Ok(Value::None)
+            }
+            "moveTaggedParticlesBy" => {
+                let d = a.vec3("displacement");
+                sim.borrow_mut().for_tag(a.i64("tag"), |p, i| p.pos[i] += d);
+                Ok(Value::None)
+            }
+            "tagParticleNearestTo" => {
+                let mut s = sim.borrow_mut();
+                let pt = a.vec3("Position");
+                if let Some(i) = (0..s.p.len()).min_by(|&i, &j| (s.p.pos[i] - pt).norm().partial_cmp(&(s.p.pos[j] - pt).norm()).unwrap()) {
+                    let (t, m) = (a.i64("tag"), a.i64("mask"));
+                    s.p.tag[i] = (s.p.tag[i] & !m) | (t & m);
+                }
+                Ok(Value::None)
+            }
+            "createWall" => {
+                let mut s = sim.borrow_mut();
+                let nm = a.string("name");
+                if s.wall_index(&nm).is_some() {
+                    return Err(self.sim_err(sp, name, format!("a wall named '{nm}' exists already")));
+                }
+                let n = a.vec3("normal");
+                if (n.norm() - 1.0).abs() > 1e-6 {
+                    drop(s);
+                    sim.borrow_mut().warn(format!("wall '{nm}': normal ({}, {}, {}) is not a unit vector; ESyS uses it as given, so its stiffness is scaled by |n| = {}", n.x, n.y, n.z, n.norm()));
+                    s = sim.borrow_mut();
+                }
+                let pos = a.vec3("posn");
+                s.walls.push(crate::model::walls::Wall { name: nm, pos, normal: n, vel: Vec3::zeros(), init_pos: pos, force: Vec3::zeros() });
+                Ok(Value::None)
+            }
+            "moveWallBy" | "setWallNormal" | "setVelocityOfWall" => {
+                let (wname, vkey) = match name {
+                    "moveWallBy" => (a.string("wallName"), "d"),
+                    "setWallNormal" => (a.string("wallName"), "norm"),
+                    _ => (a.string("name"), "velocity"),
+                };
+                let v = a.vec3(vkey);
+                let mut s = sim.borrow_mut();
+                let wi = s.wall_index(&wname).ok_or_else(|| self.sim_err(sp, name, format!("no wall named '{wname}'")))?;
+                let w = &mut s.walls[wi];
+                match name {
+                    "moveWallBy" => w.pos += v,
+                    "setWallNormal" => w.normal = v,
+                    _ => w.vel = v,
+                }
+                Ok(Value::None)
+            }
+            "getWallPosition" | "getWallForce" => {
+                let s = sim.borrow();
+                // ESyS returns (0,0,0) for an unknown wall
+                let v = s.walls.iter().find(|w| w.name == a.string("name")).map(|w| if name == "getWallForce" { w.force } else { w.pos }).unwrap_or_else(Vec3::zeros);
+                Ok(Value::Vec3(v))
+            }
+            "createInteractionGroup" | "createGravity" | "createDamping" | "createInteractionGroupTagged" => {
+                let pv = a.get("prms").clone();
+                let Value::Prms(p) = pv else {
+                    return Err(self.err(arg_sp(Some(0)), format!("{name}(): expected an interaction *Prms object, found {}", pv.type_name())));
+                };
+                let Some(row) = registry::row(p.class) else {
+                    return Err(self.err(arg_sp(Some(0)), format!("{name}(): a {} is not an interaction parameter object", p.class)));
+                };
+                let spec = (row.build)(&p.args).map_err(|m| self.err(arg_sp(Some(0)), format!("{}: {m}", p.class)))?;
+                let filter = if name == "createInteractionGroupTagged" {
+                    if a.has("tag1") {
+                        Some((a.i64("tag1"), a.i64("mask1"), Some((a.i64("tag2"), a.i64("mask2")))))
+                    } else {
+                        Some((a.i64("tag"), a.i64("mask"), None))
+                    }
+                } else {
+                    None
+                };
+                sim.borrow_mut().add_group(spec, filter).map_err(|m| self.sim_err(sp, name, m))?;
+                Ok(Value::None)
+            }
+            "removeInteractionGroup" => {
+                sim.borrow_mut().remove_group(&a.string("name"));
+                Ok(Value::None)
+            }
+            "createExclusion" => {
+                let (g1, g2) = (a.string("interactionName1"), a.string("interactionName2"));
+                sim.borrow_mut().exclusions.push((g1, g2));
+                Ok(Value::None)
+            }
+            "createFieldSaver" => {
+                let pv = a.get("prms").clone();
+                let Value::Prms(p) = pv else { return Err(self.sim_err(sp, name, format!("expected a *FieldSaverPrms, found {}", pv.type_name()))) };
+                let saver = self.make_saver(&sim, &p).map_err(|m| self.err(arg_sp(Some(0)), format!("{}: {m}", p.class)))?;
+                sim.borrow_mut().savers.push(saver);
+                Ok(Value::None)
+            }
+            "createCheckPointer" | "createRestartCheckPointer" | "createCheckPointerWriteThroughMaster" => {
+                let pv = a.get("prms").clone();
+                let Value::Prms(p) = pv else { return Err(self.sim_err(sp, name, format!("expected CheckPointPrms, found {}", pv.type_name()))) };
+                if name != "createCheckPointer" || p.class != "CheckPointPrms" {
+                    return Err(self.sim_err(sp, name, "restart checkpoints (loadCheckPoint format) are not implemented in esys-rs yet; use createCheckPointer(CheckPointPrms(...)) for snapshots".into()));
+                }
+                let c = crate::output::checkpoint::Checkpointer {
+                    prefix: p.args.string("fileNamePrefix"),
+                    begin: p.args.i64("beginTimeStep"),
+                    end: p.args.i64("endTimeStep"),
+                    incr: p.args.i64("timeStepIncr"),
+                };
+                if c.incr <= 0 {
+                    return Err(self.sim_err(sp, name, format!("timeStepIncr must be > 0, found {}", c.incr)));
+                }
+                sim.borrow_mut().checkpoints.push(c);
+                Ok(Value::None)
+            }
+            "addPreTimeStepRunnable" | "addPostTimeStepRunnable" => {
+                let r = a.get("runnable").clone();
+                let ok = matches!(&r, Value::Instance(i) if i.class.derives_from("Runnable") && i.class.lookup("run").is_some());
+                if !ok {
+                    return Err(self.sim_err(sp, name, format!("expected an instance of a Runnable subclass with a run(self) method, found {}", r.type_name())));
+                }
+                self.runnables.push((sim.clone(), r, name == "addPreTimeStepRunnable"));
+                Ok(Value::None)
+            }
+            "run" => {
+                let n = sim.borrow().num_steps;
+                self.run_steps(&sim, n, sp)?;
+                Ok(Value::None)
+            }
+            "runTimeStep" => {
+                let n = sim.borrow().t + 1;
+                self.run_steps(&sim, n, sp)?;
+                Ok(Value::None)
+            }
+            "exit" => {
+                sim.borrow_mut().finish()?;
+                Ok(Value::None)
+            }
+            "force2dComputations" => Err(self.sim_err(sp, name, "2D mode is not supported by esys-rs yet".into())),
+            "setVerbosity" | "setVerbosityLevel" | "setTimingFileName" | "setSlaveTimingFileName" | "setConsoleFilename" | "setConsoleBuffered" => Ok(Value::None),
+            "getLsmVersion" => Ok(Value::str("2.3.4")),
+            "getNumWorkerProcesses" => Ok(Value::Int(sim.borrow().workers)),
+            "getParticleType" => Ok(Value::str(sim.borrow().particle_type.as_deref().unwrap_or(""))),
+            other => Err(self.sim_err(sp, other, "is part of the ESyS surface but not implemented in esys-rs yet".into())),
+        }
+    }
+
+    fn make_saver(&self, sim: &Rc<RefCell<Simulation>>, p: &Prms) -> std::result::Result<Saver, String> {
+        let a = &p.args;
+        let fmt_s = a.string("fileFormat");
+        let format = Format::parse(&fmt_s).ok_or_else(|| format!("unknown fileFormat '{fmt_s}'; esys-rs writes SUM, MAX, RAW_SERIES, RAW, RAW2, RAW_WITH_ID, RAW_WITH_POS_ID, DX"))?;
+        let field = a.string("fieldName");
+        let tagged = if a.has("tag") { Some((a.i64("tag"), a.i64("mask"))) } else { None };
+        let check_field = |list: &[&str]| -> std::result::Result<(), String> {
+            if list.contains(&field.as_str()) {
+                Ok(())
+            } else {
+                Err(format!("unknown fieldName '{field}'; valid: {}", list.join(", ")))
+            }
+        };
+        let source = match p.class {
+            "ParticleScalarFieldSaverPrms" | "TaggedParticleScalarFieldSaverPrms" => {
+                check_field(savers::PARTICLE_SCALARS)?;
+                savers::Source::ParticleScalar { field: field.clone(), tag: tagged }
+            }
+            "ParticleVectorFieldSaverPrms" | "TaggedParticleVectorFieldSaverPrms" => {
+                check_field(savers::PARTICLE_VECTORS)?;
+                savers::Source::ParticleVector { field: field.clone(), tag: tagged }
+            }
+            "InteractionScalarFieldSaverPrms" | "CheckedInteractionScalarFieldSaverPrms" | "TaggedInteractionScalarFieldSaverPrms" => {
+                check_field(savers::INTERACTION_SCALARS)?;
+                self.check_group(sim, &a.string("interactionName"))?;
+                savers::Source::InteractionScalar { group: a.string("interactionName"), field: field.clone() }
+            }
+            "InteractionVectorFieldSaverPrms" | "CheckedInteractionVectorFieldSaverPrms" => {
+                check_field(savers::INTERACTION_VECTORS)?;
+                self.check_group(sim, &a.string("interactionName"))?;
+                savers::Source::InteractionVector { group: a.string("interactionName"), field: field.clone() }
+            }
+            "WallVectorFieldSaverPrms" | "WallFieldSaverPrms" => {
+                check_field(savers::WALL_FIELDS)?;
+                let walls: Vec<String> = match a.get("wallName") {
+                    Value::Str(s) => vec![s.to_string()],
+                    other => other.seq().unwrap_or_default().iter().map(|v| self.to_str(v)).collect(),
+                };
+                for w in &walls {
+                    if sim.borrow().wall_index(w).is_none() {
+                        return Err(format!("no wall named '{w}' (create it with createWall first)"));
+                    }
+                }
+                savers::Source::Wall { walls, field: field.clone() }
+            }
+            other => return Err(format!("{other} is not a field saver parameter object")),
+        };
+        savers::check_format(&source, format).map_err(|m| format!("fileFormat '{fmt_s}' for field '{field}': {m}"))?;
+        let (b, e, i) = (a.i64("beginTimeStep"), a.i64("endTimeStep"), a.i64("timeStepIncr"));
+        if i <= 0 {
+            return Err(format!("timeStepIncr must be > 0, found {i}"));
+        }
+        Ok(Saver::new(source, a.string("fileName"), format, b, e, i))
+    }
+
+    fn check_group(&self, sim: &Rc<RefCell<Simulation>>, g: &str) -> std::result::Result<(), String> {
+        let s = sim.borrow();
+        if s.pairs.iter().any(|x| x.name == g) {
+            Ok(())
+        } else {
+            let names: Vec<&str> = s.pairs.iter().map(|x| x.name.as_str()).collect();
+            Err(format!("no pair interaction group named '{g}' (groups: {})", if names.is_empty() { "none".to_string() } else { names.join(", ") }))
+        }
+    }
+
+    /// The time loop, up to step `until`, with the deck's runnables between the engine's phases.
+    fn run_steps(&mut self, sim: &Rc<RefCell<Simulation>>, until: i64, sp: Sp) -> R<()> {
+        self.ran = true;
+        if self.check_only {
+            sim.borrow_mut().start().map_err(|e| self.err(sp, e.to_string()))?;
+            return Ok(());
+        }
+        sim.borrow_mut().start()?;
+        let start_t = sim.borrow().t;
+        let total = (until - start_t).max(0) as u64;
+        let bar = if self.progress && total > 0 {
+            let b = indicatif::ProgressBar::new(total);
+            b.set_style(indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} steps  {per_sec}  ETA {eta}").unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()));
+            Some(b)
+        } else {
+            None
+        };
+        let pre: Vec<Value> = self.runnables.iter().filter(|(s, _, p)| Rc::ptr_eq(s, sim) && *p).map(|(_, r, _)| r.clone()).collect();
+        let post: Vec<Value> = self.runnables.iter().filter(|(s, _, p)| Rc::ptr_eq(s, sim) && !*p).map(|(_, r, _)| r.clone()).collect();
+        while sim.borrow().t < until {
+            sim.borrow_mut().begin_step()?;
+            for r in &pre {
+                self.call_run(r, sp)?;
+            }
+            sim.borrow_mut().advance()?;
+            for r in &post {
+                self.call_run(r, sp)?;
+            }
+            if let Some(b) = &bar {
+                b.inc(1);
+            }
+        }
+        if let Some(b) = bar {
+            b.finish_and_clear();
+        }
+        sim.borrow_mut().finish()?;
+        Ok(())
+    }
+
+    fn call_run(&mut self, r: &Value, sp: Sp) -> R<()> {
+        let m = self.getattr(r.clone(), "run", sp)?;
+        self.call(m, vec![], vec![], sp)?;
+        Ok(())
+    }
+}
+
+const BUILTINS: &[&str] = &[
+    "print", "range", "len", "int", "float", "str", "repr", "bool", "abs", "round", "min", "max", "sum", "sorted", "list", "tuple",
+    "reversed", "enumerate", "zip", "dict", "isinstance", "pow", "divmod", "open",
+];
+
+const MATH_FUNCS: &[&str] = &[
+    "math.sqrt", "math.sin", "math.cos", "math.tan", "math.asin", "math.acos", "math.atan", "math.atan2", "math.exp", "math.log",
+    "math.log10", "math.fabs", "math.pow", "math.hypot", "math.radians", "math.degrees", "math.floor", "math.ceil",
+];
+
+pub fn values_eq(a: &Value, b: &Value) -> bool {
+    match (a, b) {
+        (Value::None, Value::None) => true,
+        (Value::Str(x), Value::Str(y)) => x == y,
+        (Value::Vec3(x), Value::Vec3(y)) => x == y,
+        (Value::List(_) | Value::Tuple(_), Value::List(_) | Value::Tuple(_)) => {
+            let (x, y) = (a.seq().unwrap(), b.seq().unwrap());
+            matches!((a, b), (Value::List(_), Value::List(_)) | (Value::Tuple(_), Value::Tuple(_))) && x.len() == y.len() && x.iter().zip(&y).all(|(p, q)| values_eq(p, q))
+        }
+        _ => match (a.as_f64(), b.as_f64()) {
+            (Some(x), Some(y)) => x == y,
+            _ => false,
+        },
+    }
+}
+
+/// Python's `repr(float)`: shortest round-trip digits; scientific below 1e-4 or from 1e16.
+pub fn py_float(f: f64) -> String {
+    if f.is_nan() {
+        return "nan".into();
+    }
+    if f.is_infinite() {
+        return if f > 0.0 { "inf".into() } else { "-inf".into() };
+    }
+    if f == 0.0 {
+        return if f.is_sign_negative() { "-0.0".into() } else { "0.0".into() };
+    }
+    let sci = format!("{:e}", f);
+    let (mant, exp) = sci.split_once('e').unwrap();
+    let exp: i32 = exp.parse().unwrap();
+    if !(-4..16).contains(&exp) {
+        let mant = if mant.contains('.') { mant.to_string() } else { mant.to_string() };
+        format!("{}e{}{:02}", mant, if exp < 0 { '-' } else { '+' }, exp.abs())
+    } else {
+        let s = format!("{}", f);
+        if s.contains('.') {
+            s
+        } else {
+            format!("{s}.0")
+        }
+    }
+}

@@ -1,0 +1,354 @@
+//! Run-time values of the deck evaluator, and argument binding against the [`crate::api`] table.
+
+use super::ast::{FuncDef, Stmt};
+use crate::api::{Def, Sig, Ty, P};
+use crate::error::Source;
+use crate::math::Vec3;
+use std::cell::RefCell;
+use std::collections::HashMap;
+use std::rc::Rc;
+use std::sync::Arc;
+
+pub type Dict = Rc<RefCell<HashMap<String, Value>>>;
+
+#[derive(Clone)]
+pub enum Value {
+    None,
+    Bool(bool),
+    Int(i64),
+    Float(f64),
+    Str(Rc<str>),
+    List(Rc<RefCell<Vec<Value>>>),
+    Tuple(Rc<Vec<Value>>),
+    /// Insertion-ordered, like Python 3.7+ dicts.
+    Dict(Rc<RefCell<Vec<(Value, Value)>>>),
+    Func(Rc<Function>),
+    /// A builtin function by qualified name (`len`, `math.sqrt`).
+    Builtin(&'static str),
+    /// A method bound to a native receiver (`sim.run`, `"x".format`, `lst.append`).
+    NativeMethod(Box<Value>, Rc<str>),
+    /// A method of a user class bound to an instance.
+    Method(Box<Value>, Rc<Function>),
+    Class(Rc<Class>),
+    Instance(Rc<Instance>),
+    Module(Rc<Module>),
+    /// An `esys.lsm` class (constructor), e.g. `RotFrictionPrms`, `Vec3`, `Runnable`.
+    ApiClass(&'static str),
+    Vec3(Vec3),
+    BBox(Vec3, Vec3),
+    /// A constructed `*Prms` (or particle template): its class and bound arguments.
+    Prms(Rc<Prms>),
+    Sim(Rc<RefCell<crate::sim::Simulation>>),
+    /// A copy of one particle (`getParticleList`, `RotSphere(...)`).
+    Particle(Rc<RefCell<crate::model::particles::ParticleData>>, bool),
+    File(Rc<RefCell<FileObj>>),
+}
+
+pub struct Function {
+    pub def: Rc<FuncDef>,
+    pub defaults: Vec<Option<Value>>,
+    pub globals: Dict,
+    pub src: Arc<Source>,
+}
+
+/// `lambda` bodies are stored as a one-statement function.
+pub fn lambda_def(name: &str, params: Vec<super::ast::Param>, body: super::ast::Expr) -> Rc<FuncDef> {
+    let sp = body.sp();
+    Rc::new(FuncDef { name: name.into(), params, body: vec![Stmt::Return(Some(body), sp)], sp })
+}
+
+pub struct Class {
+    pub name: String,
+    pub bases: Vec<Value>,
+    pub attrs: RefCell<HashMap<String, Value>>,
+}
+
+pub struct Instance {
+    pub class: Rc<Class>,
+    pub attrs: RefCell<HashMap<String, Value>>,
+}
+
+pub struct Module {
+    pub name: String,
+    pub dict: Dict,
+}
+
+pub struct FileObj {
+    pub path: std::path::PathBuf,
+    pub out: Option<std::io::BufWriter<std::fs::File>>,
+    pub content: Option<String>,
+}
+
+/// A `*Prms` object: the class it was built from and its arguments in signature order.
+pub struct Prms {
+    pub class: &'static str,
+    pub args: Args,
+}
+
+impl Class {
+    pub fn lookup(&self, name: &str) -> Option<Value> {
+        if let Some(v) = self.attrs.borrow().get(name) {
+            return Some(v.clone());
+        }
+        for b in &self.bases {
+            if let Value::Class(c) = b {
+                if let Some(v) = c.lookup(name) {
+                    return Some(v);
+                }
+            }
+        }
+        None
+    }
+    /// Whether the class derives from the `esys.lsm` class `api`.
+    pub fn derives_from(&self, api: &str) -> bool {
+        self.bases.iter().any(|b| match b {
+            Value::ApiClass(n) => *n == api,
+            Value::Class(c) => c.derives_from(api),
+            _ => false,
+        })
+    }
+}
+
+impl Value {
+    pub fn str(s: &str) -> Value {
+        Value::Str(Rc::from(s))
+    }
+    pub fn list(v: Vec<Value>) -> Value {
+        Value::List(Rc::new(RefCell::new(v)))
+    }
+    pub fn type_name(&self) -> &'static str {
+        match self {
+            Value::None => "NoneType",
+            Value::Bool(_) => "bool",
+            Value::Int(_) => "int",
+            Value::Float(_) => "float",
+            Value::Str(_) => "str",
+            Value::List(_) => "list",
+            Value::Tuple(_) => "tuple",
+            Value::Dict(_) => "dict",
+            Value::Func(_) | Value::Builtin(_) => "function",
+            Value::NativeMethod(..) | Value::Method(..) => "method",
+            Value::Class(_) | Value::ApiClass(_) => "class",
+            Value::Instance(_) => "instance",
+            Value::Module(_) => "module",
+            Value::Vec3(_) => "Vec3",
+            Value::BBox(..) => "BoundingBox",
+            Value::Prms(p) => p.class,
+            Value::Sim(_) => "LsmMpi",
+            Value::Particle(_, rot) => {
+                if *rot {
+                    "RotSphere"
+                } else {
+                    "NRotSphere"
+                }
+            }
+            Value::File(_) => "file",
+        }
+    }
+    pub fn truthy(&self) -> bool {
+        match self {
+            Value::None => false,
+            Value::Bool(b) => *b,
+            Value::Int(i) => *i != 0,
+            Value::Float(f) => *f != 0.0,
+            Value::Str(s) => !s.is_empty(),
+            Value::List(l) => !l.borrow().is_empty(),
+            Value::Tuple(t) => !t.is_empty(),
+            Value::Dict(d) => !d.borrow().is_empty(),
+            _ => true,
+        }
+    }
+    pub fn as_f64(&self) -> Option<f64> {
+        match self {
+            Value::Int(i) => Some(*i as f64),
+            Value::Float(f) => Some(*f),
+            Value::Bool(b) => Some(*b as i64 as f64),
+            _ => None,
+        }
+    }
+    pub fn as_i64(&self) -> Option<i64> {
+        match self {
+            Value::Int(i) => Some(*i),
+            Value::Bool(b) => Some(*b as i64),
+            _ => None,
+        }
+    }
+    /// Elements of a list or tuple.
+    pub fn seq(&self) -> Option<Vec<Value>> {
+        match self {
+            Value::List(l) => Some(l.borrow().clone()),
+            Value::Tuple(t) => Some(t.as_ref().clone()),
+            _ => None,
+        }
+    }
+}
+
+/// Arguments bound to one overload of a [`Sig`], in its parameter order.
+pub struct Args {
+    pub params: &'static [P],
+    pub vals: Vec<Value>,
+    /// Parameters the caller left to their defaults.
+    pub omitted: Vec<bool>,
+}
+
+/// A binding failure: message, and which argument (index into the call's arguments) to point at.
+pub struct BindError {
+    pub msg: String,
+    pub arg: Option<usize>,
+}
+
+impl Args {
+    fn idx(&self, name: &str) -> usize {
+        self.params.iter().position(|p| p.name == name).unwrap_or_else(|| panic!("api table has no parameter {name}"))
+    }
+    pub fn has(&self, name: &str) -> bool {
+        self.params.iter().any(|p| p.name == name)
+    }
+    pub fn get(&self, name: &str) -> &Value {
+        &self.vals[self.idx(name)]
+    }
+    pub fn f64(&self, name: &str) -> f64 {
+        self.get(name).as_f64().expect("bound as a number")
+    }
+    pub fn i64(&self, name: &str) -> i64 {
+        self.get(name).as_i64().expect("bound as an int")
+    }
+    pub fn bool(&self, name: &str) -> bool {
+        self.get(name).truthy()
+    }
+    pub fn string(&self, name: &str) -> String {
+        match self.get(name) {
+            Value::Str(s) => s.to_string(),
+            _ => String::new(),
+        }
+    }
+    pub fn vec3(&self, name: &str) -> Vec3 {
+        match self.get(name) {
+            Value::Vec3(v) => *v,
+            _ => Vec3::zeros(),
+        }
+    }
+    pub fn omitted(&self, name: &str) -> bool {
+        self.omitted[self.idx(name)]
+    }
+}
+
+fn type_ok(ty: Ty, v: &Value) -> bool {
+    match ty {
+        Ty::Str => matches!(v, Value::Str(_)),
+        Ty::Float => matches!(v, Value::Int(_) | Value::Float(_)),
+        Ty::Int => matches!(v, Value::Int(_)),
+        Ty::Bool => matches!(v, Value::Bool(_) | Value::Int(_)),
+        Ty::Vec3 => matches!(v, Value::Vec3(_)),
+        Ty::BBox => matches!(v, Value::BBox(..)),
+        Ty::Seq => matches!(v, Value::List(_) | Value::Tuple(_)),
+        Ty::Names => matches!(v, Value::Str(_) | Value::List(_) | Value::Tuple(_)),
+        Ty::Any => true,
+    }
+}
+
+fn ty_name(ty: Ty) -> &'static str {
+    match ty {
+        Ty::Str => "a string",
+        Ty::Float => "a number",
+        Ty::Int => "an int",
+        Ty::Bool => "a bool",
+        Ty::Vec3 => "a Vec3",
+        Ty::BBox => "a BoundingBox",
+        Ty::Seq => "a list",
+        Ty::Names => "a name or a list of names",
+        Ty::Any => "a value",
+    }
+}
+
+/// Bind positional and keyword arguments to the first overload of `sig` that accepts them.
+pub fn bind(sig: &'static Sig, pos: &[Value], kw: &[(String, Value)]) -> Result<Args, BindError> {
+    let mut first_err: Option<BindError> = None;
+    for params in sig.overloads {
+        match bind_one(sig, params, pos, kw) {
+            Ok(a) => return Ok(a),
+            Err(e) => {
+                if first_err.is_none() {
+                    first_err = Some(e);
+                }
+            }
+        }
+    }
+    let mut e = first_err.expect("a signature has at least one overload");
+    if sig.overloads.len() > 1 {
+        e.msg.push_str(&format!("; accepted forms: {}", crate::api::describe(sig)));
+    }
+    Err(e)
+}
+
+fn bind_one(sig: &Sig, params: &'static [P], pos: &[Value], kw: &[(String, Value)]) -> Result<Args, BindError> {
+    let n = params.len();
+    let mut vals: Vec<Option<Value>> = vec![None; n];
+    if pos.len() > n {
+        return Err(BindError {
+            msg: format!("{}() takes at most {} arguments, {} given ({})", sig.name, n, pos.len(), crate::api::describe(sig)),
+            arg: Some(n),
+        });
+    }
+    for (k, v) in pos.iter().enumerate() {
+        vals[k] = Some(v.clone());
+    }
+    for (ki, (name, v)) in kw.iter().enumerate() {
+        let Some(k) = params.iter().position(|p| p.name == name) else {
+            let valid: Vec<&str> = params.iter().map(|p| p.name).collect();
+            return Err(BindError {
+                msg: format!(
+                    "{}() got an unexpected keyword argument '{}'; valid keywords: {}",
+                    sig.name,
+                    name,
+                    valid.join(", ")
+                ),
+                arg: Some(pos.len() + ki),
+            });
+        };
+        if vals[k].is_some() {
+            return Err(BindError { msg: format!("{}() got multiple values for argument '{}'", sig.name, name), arg: Some(pos.len() + ki) });
+        }
+        vals[k] = Some(v.clone());
+    }
+    let mut out = Vec::with_capacity(n);
+    let mut omitted = Vec::with_capacity(n);
+    for (k, p) in params.iter().enumerate() {
+        match vals[k].take() {
+            Some(v) => {
+                if !type_ok(p.ty, &v) {
+                    let argi = if k < pos.len() { k } else { pos.len() + kw.iter().position(|(nm, _)| nm == p.name).unwrap_or(0) };
+                    return Err(BindError {
+                        msg: format!("{}() argument '{}': expected {}, found {}", sig.name, p.name, ty_name(p.ty), v.type_name()),
+                        arg: Some(argi),
+                    });
+                }
+                let v = match (p.ty, &v) {
+                    (Ty::Float, Value::Int(i)) => Value::Float(*i as f64),
+                    (Ty::Bool, Value::Int(i)) => Value::Bool(*i != 0),
+                    _ => v,
+                };
+                out.push(v);
+                omitted.push(false);
+            }
+            None => {
+                let d = match p.def {
+                    Def::Required => {
+                        return Err(BindError {
+                            msg: format!("{}() missing required argument '{}' ({})", sig.name, p.name, crate::api::describe(sig)),
+                            arg: None,
+                        })
+                    }
+                    Def::Bool(b) | Def::Warn(b) => Value::Bool(b),
+                    Def::Int(i) => Value::Int(i),
+                    Def::Float(f) => Value::Float(f),
+                    Def::Str(s) => Value::str(s),
+                    Def::Absent => Value::None,
+                };
+                out.push(d);
+                omitted.push(true);
+            }
+        }
+    }
+    Ok(Args { params, vals: out, omitted })
+}

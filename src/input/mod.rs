@@ -1,0 +1,4 @@
+//! Inputs: `.geo` geometry files and Python decks.
+
+pub mod deck;
+pub mod geo;

@@ -1,0 +1,101 @@
+//! Damping: ESyS `LinDampingPrms`, `RotDampingPrms` (Model/Damping.hpp, RotDamping.hpp) and
+//! `LocalDampingPrms`, `RotLocalDampingPrms` (LocalDamping.hpp), dossier §4.6. Always applied last
+//! in a step, to the force accumulated so far.
+//!
+//! Viscous damping solves `v_rel = v - v_ref + (dt/m)(F - nu m v_rel)` by fixed-point iteration
+//! from `v_rel = 0`, stopping when `|dv_rel|^4 > 1e-12` fails (an *absolute* 1e-3 in velocity units)
+//! or after `maxIterations`; ESyS then applies `F_d = -nu m v_rel`, except that reaching
+//! `maxIterations` gives *no* damping at all (so `maxIterations=1` disables it). Measured with
+//! `nu dt = 0.1`: v = 1 -> 0.90909, v = 0.01 -> 0.0091, v = 1e-4 -> 9e-5. The rotational variant
+//! is the same on `w` with the inertia and moment.
+//! Local (Cundall) damping: per component `F_d,i = -alpha |F_i| sign(v_i)`, sign(0) = 0.
+
+use crate::math::Vec3;
+use crate::model::particles::Particles;
+
+#[derive(Debug, Clone)]
+pub enum DampingKind {
+    Linear { viscosity: f64, max_iter: i64 },
+    Rotational { viscosity: f64, max_iter: i64 },
+    Local { alpha: f64 },
+    RotLocal { alpha: f64 },
+}
+
+#[derive(Debug, Clone)]
+pub struct Damping {
+    pub name: String,
+    pub prms: &'static str,
+    pub kind: DampingKind,
+}
+
+/// ESyS's fixed-point viscous damping force for one body (see the module header).
+fn viscous(v: Vec3, f: Vec3, m: f64, nu: f64, dt: f64, max_iter: i64) -> Vec3 {
+    let mut vr = Vec3::zeros();
+    let mut count = 0i64;
+    loop {
+        let next = v + (f - vr * (nu * m)) * (dt / m);
+        let d2 = (next - vr).norm_squared();
+        vr = next;
+        count += 1;
+        if d2 * d2 <= 1e-12 || count >= max_iter {
+            break;
+        }
+    }
+    if count >= max_iter {
+        Vec3::zeros()
+    } else {
+        -vr * (nu * m)
+    }
+}
+
+fn local(v: Vec3, f: Vec3, alpha: f64) -> Vec3 {
+    let s = |x: f64| if x > 0.0 { 1.0 } else if x < 0.0 { -1.0 } else { 0.0 };
+    Vec3::new(-alpha * f.x.abs() * s(v.x), -alpha * f.y.abs() * s(v.y), -alpha * f.z.abs() * s(v.z))
+}
+
+impl Damping {
+    pub fn apply(&self, p: &mut Particles, dt: f64) {
+        let n = p.len();
+        match self.kind {
+            DampingKind::Linear { viscosity, max_iter } => {
+                for i in 0..n {
+                    let fd = viscous(p.vel[i], p.force[i], p.mass[i], viscosity, dt, max_iter);
+                    p.force[i] += fd;
+                }
+            }
+            DampingKind::Rotational { viscosity, max_iter } => {
+                for i in 0..n {
+                    let md = viscous(p.angvel[i], p.moment[i], p.inertia[i], viscosity, dt, max_iter);
+                    p.moment[i] += md;
+                }
+            }
+            DampingKind::Local { alpha } => {
+                for i in 0..n {
+                    let fd = local(p.vel[i], p.force[i], alpha);
+                    p.force[i] += fd;
+                }
+            }
+            DampingKind::RotLocal { alpha } => {
+                for i in 0..n {
+                    let md = local(p.angvel[i], p.moment[i], alpha);
+                    p.moment[i] += md;
+                }
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The three measured cases of the module header (free particle, nu dt = 0.1, m = 1).
+    #[test]
+    fn esys_iteration_rule() {
+        let step = |v: f64, max: i64| v + viscous(Vec3::new(v, 0.0, 0.0), Vec3::zeros(), 1.0, 0.1, 1.0, max).x;
+        assert!((step(1.0, 100) - 0.90909).abs() < 1e-5);
+        assert!((step(0.01, 100) - 0.0091).abs() < 1e-12);
+        assert!((step(1e-4, 100) - 9e-5).abs() < 1e-15);
+        assert_eq!(step(1.0, 1), 1.0);
+    }
+}

@@ -1,0 +1,39 @@
+//! Pair dashpot: ESyS `LinearDashpotPrms(name, damp, cutoff)` (Model/LinearDashpotInteraction.cpp,
+//! dossier §4.6). Active while `|D| < cutoff (R1+R2)`: `F = damp A (v1 - v2)/|D|` with
+//! `A = pi rbar^2` (rbar the mean radius), added to p2 and subtracted from p1, at the centres; it acts
+//! on the full relative velocity, normal and tangential.
+
+use super::{Contact, PairKin, PairLaw};
+
+#[derive(Debug, Clone)]
+pub struct LinearDashpot {
+    pub damp: f64,
+    pub cutoff: f64,
+}
+
+impl PairLaw for LinearDashpot {
+    fn stiffness(&self, _r1: f64, _r2: f64) -> (f64, f64) {
+        (0.0, 0.0)
+    }
+    fn eval(&self, c: &mut Contact, k: &PairKin, _dt: f64) {
+        let d = k.x1 - k.x2;
+        let dist = d.norm();
+        let r0 = k.r1 + k.r2;
+        if dist < self.cutoff * r0 && dist > 0.0 {
+            let rbar = 0.5 * r0;
+            let area = std::f64::consts::PI * rbar * rbar;
+            let f_on_2 = (k.v1 - k.v2) * (self.damp * area / dist);
+            c.fn1 = -f_on_2;
+            c.pos = k.x2 + d * (k.r2 / r0);
+            c.touching = true;
+        } else {
+            c.clear();
+        }
+    }
+    fn potential_energy(&self, _c: &Contact) -> f64 {
+        0.0
+    }
+    fn rotational(&self) -> bool {
+        false
+    }
+}

@@ -1,0 +1,57 @@
+//! Frictional contact between non-rotational particles: ESyS `NRotFrictionPrms`
+//! (Model/FrictionInteraction.cpp, dossier §4.2).
+//!
+//! Linear normal spring as [`super::linear_normal`]; tangential spring driven by the centres'
+//! relative velocity only: `ds = (v2 - v1) dt` with its normal part removed, `Ft += ks ds` (never
+//! rotated into the new tangent plane), capped by Coulomb `|Ft| <= mu |Fn|`. Stiffness: with
+//! scaling (3D) `k = K (R1+R2)/2`, `ks = KS (R1+R2)/2` — twice NRotElastic's scaled value; ESyS's
+//! short constructor leaves scaling off even though its warning says otherwise (measured).
+
+use super::{linear_normal, Contact, PairKin, PairLaw};
+
+#[derive(Debug, Clone)]
+pub struct NRotFriction {
+    pub normal_k: f64,
+    pub mu: f64,
+    pub shear_k: f64,
+    pub scaling: bool,
+}
+
+impl PairLaw for NRotFriction {
+    fn stiffness(&self, r1: f64, r2: f64) -> (f64, f64) {
+        let f = if self.scaling { 0.5 * (r1 + r2) } else { 1.0 };
+        (f * self.normal_k, f * self.shear_k)
+    }
+    fn eval(&self, c: &mut Contact, k: &PairKin, dt: f64) {
+        let Some((f_on_2, pos, d, dist2)) = linear_normal(k, c.k) else {
+            c.clear();
+            return;
+        };
+        c.fn1 = -f_on_2;
+        c.pos = pos;
+        c.touching = true;
+        let mut ds = (k.v2 - k.v1) * dt;
+        ds -= d * (ds.dot(&d) / dist2);
+        c.ft += ds * c.ks;
+        let fn_abs = f_on_2.norm();
+        let ft_abs = c.ft.norm();
+        if ft_abs > self.mu * fn_abs {
+            c.ft *= self.mu * fn_abs / ft_abs;
+            c.slipping = true;
+            c.e_diss = c.ft.dot(&ds).abs();
+        } else {
+            c.slipping = false;
+            c.e_diss = 0.0;
+        }
+    }
+    fn potential_energy(&self, c: &Contact) -> f64 {
+        if !c.touching {
+            return 0.0;
+        }
+        let es = if c.ks > 0.0 { 0.5 * c.ft.norm_squared() / c.ks } else { 0.0 };
+        0.5 * c.fn1.norm_squared() / c.k + es
+    }
+    fn rotational(&self) -> bool {
+        false
+    }
+}

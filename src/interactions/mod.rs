@@ -1,0 +1,320 @@
+//! Interactions: pair contact laws, wall laws, body forces and damping, and the group machinery
+//! that applies them.
+//!
+//! A pair law is one file implementing [`PairLaw`] plus one row in [`registry`], where the ESyS
+//! `*Prms` name and keywords meet the Rust type. Pair forces are computed in two passes so that
+//! any thread count gives the same bits: pass 1 evaluates every contact in parallel into that
+//! contact's own slot (also updating its history), pass 2 gathers, per particle, the slots of its
+//! contacts in a fixed order (a CSR list built with the neighbour list). No atomics, no locks.
+
+pub mod body;
+pub mod damping;
+pub mod dashpot;
+pub mod elastic;
+pub mod friction;
+pub mod registry;
+pub mod rot_friction;
+pub mod wall;
+
+use crate::math::Vec3;
+use crate::model::particles::{tag_matches, Particles};
+use crate::neighbour::Candidate;
+use rayon::prelude::*;
+
+/// Kinematics of one pair at the start of a step (x2, v2 are of the periodic image nearest p1).
+pub struct PairKin {
+    pub x1: Vec3,
+    pub x2: Vec3,
+    pub v1: Vec3,
+    pub v2: Vec3,
+    pub w1: Vec3,
+    pub w2: Vec3,
+    pub r1: f64,
+    pub r2: f64,
+}
+
+/// One pair interaction object: ESyS keeps one per candidate pair in the group, touching or not.
+#[derive(Debug, Clone)]
+pub struct Contact {
+    pub i: u32,
+    pub j: u32,
+    pub shift: [i8; 3],
+    /// Normal and shear stiffness of this pair after the law's radius scaling.
+    pub k: f64,
+    pub ks: f64,
+    /// Normal force on p1 in the last evaluation.
+    pub fn1: Vec3,
+    /// Tangential (shear-spring) force on p1: the history that persists between steps.
+    pub ft: Vec3,
+    /// Moments on p1 and p2.
+    pub m1: Vec3,
+    pub m2: Vec3,
+    /// Contact point (ESyS: on the centre line, at R2 from p2).
+    pub pos: Vec3,
+    pub touching: bool,
+    pub slipping: bool,
+    /// Energy dissipated by sliding in the last step.
+    pub e_diss: f64,
+}
+
+impl Contact {
+    pub fn new(i: u32, j: u32, shift: [i8; 3], k: f64, ks: f64, pos: Vec3) -> Contact {
+        Contact {
+            i,
+            j,
+            shift,
+            k,
+            ks,
+            fn1: Vec3::zeros(),
+            ft: Vec3::zeros(),
+            m1: Vec3::zeros(),
+            m2: Vec3::zeros(),
+            pos,
+            touching: false,
+            slipping: false,
+            e_diss: 0.0,
+        }
+    }
+
+    /// Total force on p1 (ESyS's interaction `force` field); p2 receives the opposite.
+    pub fn force_on_1(&self) -> Vec3 {
+        self.fn1 + self.ft
+    }
+
+    pub fn clear(&mut self) {
+        self.fn1 = Vec3::zeros();
+        self.ft = Vec3::zeros();
+        self.m1 = Vec3::zeros();
+        self.m2 = Vec3::zeros();
+        self.touching = false;
+        self.slipping = false;
+        self.e_diss = 0.0;
+    }
+}
+
+/// A pair contact law.
+pub trait PairLaw: Send + Sync {
+    /// (normal, shear) stiffness of a pair of radii r1, r2.
+    fn stiffness(&self, r1: f64, r2: f64) -> (f64, f64);
+    /// Update `c` (forces, moments, history) for one step of length dt.
+    fn eval(&self, c: &mut Contact, k: &PairKin, dt: f64);
+    /// Elastic energy stored in the contact.
+    fn potential_energy(&self, c: &Contact) -> f64;
+    /// Whether the law needs rotational particles (`RotSphere`).
+    fn rotational(&self) -> bool;
+}
+
+/// Normal repulsion of the linear laws: ESyS's `F = D k (dist - r0)/dist` on p2, contact point
+/// `x2 + (R2/r0) D` (Model/ElasticInteraction.cpp, dossier §4.1). Returns `None` when apart
+/// (touching iff `dist^2 < r0^2`, strictly).
+#[inline]
+pub fn linear_normal(k: &PairKin, stiff: f64) -> Option<(Vec3, Vec3, Vec3, f64)> {
+    let d = k.x1 - k.x2;
+    let dist2 = d.norm_squared();
+    let r0 = k.r1 + k.r2;
+    if dist2 >= r0 * r0 {
+        return None;
+    }
+    let dist = dist2.sqrt();
+    let f_on_2 = d * (stiff * (dist - r0) / dist);
+    let pos = k.x2 + d * (k.r2 / r0);
+    Some((f_on_2, pos, d, dist2))
+}
+
+/// Which pairs a group acts on: all, or ESyS's tagged rule (tags sorted ascending on both sides,
+/// `(t1&m1)==(tag1&m1) && (t2&m2)==(tag2&m2)`, pis/pi_storage_ne_t.hpp, dossier §3.1).
+#[derive(Debug, Clone)]
+pub struct TagFilter {
+    pub tag1: i64,
+    pub mask1: i64,
+    pub tag2: i64,
+    pub mask2: i64,
+}
+
+impl TagFilter {
+    pub fn new(tag1: i64, mask1: i64, tag2: i64, mask2: i64) -> TagFilter {
+        if tag1 <= tag2 {
+            TagFilter { tag1, mask1, tag2, mask2 }
+        } else {
+            TagFilter { tag1: tag2, mask1: mask2, tag2: tag1, mask2: mask1 }
+        }
+    }
+    pub fn accepts(&self, a: i64, b: i64) -> bool {
+        let (t1, t2) = if a <= b { (a, b) } else { (b, a) };
+        tag_matches(t1, self.tag1, self.mask1) && tag_matches(t2, self.tag2, self.mask2)
+    }
+}
+
+/// The laws a pair group can hold (static dispatch: one monomorphic loop per law).
+#[derive(Debug, Clone)]
+pub enum Law {
+    NRotElastic(elastic::NRotElastic),
+    RotElastic(elastic::RotElastic),
+    NRotFriction(friction::NRotFriction),
+    RotFriction(rot_friction::RotFriction),
+    LinearDashpot(dashpot::LinearDashpot),
+}
+
+macro_rules! with_law {
+    ($law:expr, $l:ident => $body:expr) => {
+        match $law {
+            Law::NRotElastic($l) => $body,
+            Law::RotElastic($l) => $body,
+            Law::NRotFriction($l) => $body,
+            Law::RotFriction($l) => $body,
+            Law::LinearDashpot($l) => $body,
+        }
+    };
+}
+
+impl Law {
+    pub fn rotational(&self) -> bool {
+        with_law!(self, l => l.rotational())
+    }
+    pub fn potential_energy(&self, c: &Contact) -> f64 {
+        with_law!(self, l => l.potential_energy(c))
+    }
+    pub fn stiffness(&self, r1: f64, r2: f64) -> (f64, f64) {
+        with_law!(self, l => l.stiffness(r1, r2))
+    }
+}
+
+/// A named group of pair interactions of one law.
+#[derive(Debug, Clone)]
+pub struct PairGroup {
+    pub name: String,
+    /// The ESyS Prms class it came from (for messages and checkpoints).
+    pub prms: &'static str,
+    pub law: Law,
+    pub filter: Option<TagFilter>,
+    pub contacts: Vec<Contact>,
+    /// CSR: contacts of particle p are `adj[adj_start[p]..adj_start[p+1]]`, each `contact<<1 | side`.
+    adj_start: Vec<u32>,
+    adj: Vec<u32>,
+}
+
+/// Contacts smaller than this are evaluated serially: rayon's split cost beats the work.
+const PAR_MIN: usize = 512;
+
+impl PairGroup {
+    pub fn new(name: String, prms: &'static str, law: Law, filter: Option<TagFilter>) -> PairGroup {
+        PairGroup { name, prms, law, filter, contacts: Vec::new(), adj_start: Vec::new(), adj: Vec::new() }
+    }
+
+    /// Rebuild the contact list from new candidates, keeping the history of pairs present before
+    /// (ESyS drops non-touching interactions at a rebuild and creates new ones with zero history;
+    /// a non-touching pair already has zero history, so keeping it by key is the same thing).
+    pub fn rebuild(
+        &mut self,
+        cands: &[Candidate],
+        p: &Particles,
+        old_ids: Option<&[i64]>,
+        excluded: &dyn Fn(i64, i64) -> bool,
+    ) {
+        use std::collections::HashMap;
+        let mut old: HashMap<(i64, i64), Contact> = HashMap::with_capacity(self.contacts.len());
+        if let Some(ids) = old_ids {
+            for c in self.contacts.drain(..) {
+                if c.touching {
+                    old.insert((ids[c.i as usize], ids[c.j as usize]), c);
+                }
+            }
+        }
+        self.contacts.clear();
+        for cd in cands {
+            let (i, j) = (cd.i as usize, cd.j as usize);
+            if let Some(f) = &self.filter {
+                if !f.accepts(p.tag[i], p.tag[j]) {
+                    continue;
+                }
+            }
+            if excluded(p.id[i], p.id[j]) {
+                continue;
+            }
+            let (k, ks) = self.law.stiffness(p.radius[i], p.radius[j]);
+            let mut c = Contact::new(cd.i, cd.j, cd.shift, k, ks, p.pos[j]);
+            if let Some(prev) = old.remove(&(p.id[i], p.id[j])) {
+                c.ft = prev.ft;
+                c.fn1 = prev.fn1;
+                c.pos = prev.pos;
+                c.touching = prev.touching;
+                c.slipping = prev.slipping;
+            }
+            self.contacts.push(c);
+        }
+        self.build_csr(p.len());
+    }
+
+    fn build_csr(&mut self, n: usize) {
+        let mut start = vec![0u32; n + 1];
+        for c in &self.contacts {
+            start[c.i as usize + 1] += 1;
+            start[c.j as usize + 1] += 1;
+        }
+        for k in 0..n {
+            start[k + 1] += start[k];
+        }
+        let mut fill = start.clone();
+        let mut adj = vec![0u32; 2 * self.contacts.len()];
+        for (ci, c) in self.contacts.iter().enumerate() {
+            adj[fill[c.i as usize] as usize] = (ci as u32) << 1;
+            fill[c.i as usize] += 1;
+            adj[fill[c.j as usize] as usize] = ((ci as u32) << 1) | 1;
+            fill[c.j as usize] += 1;
+        }
+        self.adj_start = start;
+        self.adj = adj;
+    }
+
+    /// Pass 1 and pass 2: evaluate all contacts, then add their forces and moments to particles.
+    pub fn apply(&mut self, p: &mut Particles, shifts: &dyn Fn([i8; 3]) -> Vec3, dt: f64) {
+        let shift_vals: Vec<Vec3> = self.contacts.iter().map(|c| shifts(c.shift)).collect();
+        {
+            let pp: &Particles = p;
+            let run = |(c, s): (&mut Contact, &Vec3)| {
+                let (i, j) = (c.i as usize, c.j as usize);
+                let kin = PairKin {
+                    x1: pp.pos[i],
+                    x2: pp.pos[j] + s,
+                    v1: pp.vel[i],
+                    v2: pp.vel[j],
+                    w1: pp.angvel[i],
+                    w2: pp.angvel[j],
+                    r1: pp.radius[i],
+                    r2: pp.radius[j],
+                };
+                with_law!(&self.law, l => l.eval(c, &kin, dt));
+            };
+            if self.contacts.len() >= PAR_MIN {
+                self.contacts.par_iter_mut().zip(shift_vals.par_iter()).with_min_len(256).for_each(run);
+            } else {
+                self.contacts.iter_mut().zip(shift_vals.iter()).for_each(run);
+            }
+        }
+        let contacts = &self.contacts;
+        let adj_start = &self.adj_start;
+        let adj = &self.adj;
+        let gather = |(idx, (f, m)): (usize, (&mut Vec3, &mut Vec3))| {
+            for &e in &adj[adj_start[idx] as usize..adj_start[idx + 1] as usize] {
+                let c = &contacts[(e >> 1) as usize];
+                if e & 1 == 0 {
+                    *f += c.force_on_1();
+                    *m += c.m1;
+                } else {
+                    *f -= c.force_on_1();
+                    *m += c.m2;
+                }
+            }
+        };
+        if p.len() >= PAR_MIN {
+            p.force.par_iter_mut().zip(p.moment.par_iter_mut()).enumerate().with_min_len(256).for_each(gather);
+        } else {
+            p.force.iter_mut().zip(p.moment.iter_mut()).enumerate().for_each(gather);
+        }
+    }
+
+    /// Number of touching pairs (ESyS's `count` summed).
+    pub fn touching(&self) -> usize {
+        self.contacts.iter().filter(|c| c.touching).count()
+    }
+}

@@ -1,0 +1,207 @@
+//! The registry: one row per ESyS interaction `*Prms` class — its exact ESyS signature (keywords,
+//! positional order, defaults) and the builder that turns bound arguments into a Rust group.
+//! This is the only place where ESyS names (`RotFrictionPrms`, `normalK`) meet Rust names
+//! (`RotFriction`, `normal_k`). Adding a law: its file, plus one row here.
+
+use super::body::Gravity;
+use super::damping::{Damping, DampingKind};
+use super::dashpot::LinearDashpot;
+use super::elastic::{NRotElastic, RotElastic};
+use super::friction::NRotFriction;
+use super::rot_friction::RotFriction;
+use super::wall::WallLaw;
+use super::{Law, PairGroup};
+use crate::api::{opt, req, Def, Sig, Ty::*};
+use crate::input::deck::value::Args;
+
+/// What a Prms object becomes when a deck calls `createInteractionGroup`.
+pub enum GroupSpec {
+    Pair(PairGroup),
+    Wall { name: String, prms: &'static str, wall: String, normal_k: f64, law: WallLaw },
+    Gravity(Gravity),
+    Damping(Damping),
+}
+
+pub struct Row {
+    pub sig: Sig,
+    pub build: fn(&Args) -> Result<GroupSpec, String>,
+}
+
+fn nonneg(a: &Args, k: &str) -> Result<f64, String> {
+    let v = a.f64(k);
+    if v < 0.0 || !v.is_finite() {
+        return Err(format!("{k} must be a finite number >= 0, found {v}"));
+    }
+    Ok(v)
+}
+
+fn pair(a: &Args, prms: &'static str, law: Law) -> Result<GroupSpec, String> {
+    Ok(GroupSpec::Pair(PairGroup::new(a.string("name"), prms, law, None)))
+}
+
+fn damping(a: &Args, prms: &'static str, kind: DampingKind) -> Result<GroupSpec, String> {
+    Ok(GroupSpec::Damping(Damping { name: a.string("name"), prms, kind }))
+}
+
+pub const ROWS: &[Row] = &[
+    Row {
+        sig: Sig { name: "NRotElasticPrms", overloads: &[&[req("name", Str), req("normalK", Float), opt("scaling", Bool, Def::Warn(true))]] },
+        build: |a| pair(a, "NRotElasticPrms", Law::NRotElastic(NRotElastic { normal_k: nonneg(a, "normalK")?, scaling: a.bool("scaling") })),
+    },
+    Row {
+        sig: Sig { name: "RotElasticPrms", overloads: &[&[req("name", Str), req("normalK", Float), opt("scaling", Bool, Def::Warn(true))]] },
+        build: |a| pair(a, "RotElasticPrms", Law::RotElastic(RotElastic { normal_k: nonneg(a, "normalK")? })),
+    },
+    Row {
+        sig: Sig {
+            name: "NRotFrictionPrms",
+            overloads: &[&[req("name", Str), req("normalK", Float), req("dynamicMu", Float), req("shearK", Float), opt("scaling", Bool, Def::Warn(false))]],
+        },
+        build: |a| {
+            pair(
+                a,
+                "NRotFrictionPrms",
+                Law::NRotFriction(NRotFriction {
+                    normal_k: nonneg(a, "normalK")?,
+                    mu: nonneg(a, "dynamicMu")?,
+                    shear_k: nonneg(a, "shearK")?,
+                    scaling: a.bool("scaling"),
+                }),
+            )
+        },
+    },
+    Row {
+        sig: Sig {
+            name: "RotFrictionPrms",
+            overloads: &[&[
+                req("name", Str),
+                req("normalK", Float),
+                req("dynamicMu", Float),
+                req("staticMu", Float),
+                req("shearK", Float),
+                opt("scaling", Bool, Def::Warn(true)),
+                opt("rigid", Bool, Def::Bool(false)),
+                opt("meanR_scaling", Bool, Def::Bool(true)),
+            ]],
+        },
+        build: |a| {
+            if a.bool("rigid") {
+                return Err("rigid=True (Wang's rigid-body friction update) is not implemented in esys-rs yet; use rigid=False".into());
+            }
+            pair(
+                a,
+                "RotFrictionPrms",
+                Law::RotFriction(RotFriction {
+                    normal_k: nonneg(a, "normalK")?,
+                    dynamic_mu: nonneg(a, "dynamicMu")?,
+                    static_mu: nonneg(a, "staticMu")?,
+                    shear_k: nonneg(a, "shearK")?,
+                    scaling: a.bool("scaling"),
+                    mean_r_scaling: a.bool("meanR_scaling"),
+                }),
+            )
+        },
+    },
+    Row {
+        sig: Sig {
+            name: "FrictionPrms",
+            overloads: &[&[
+                req("name", Str),
+                req("youngsModulus", Float),
+                req("poissonsRatio", Float),
+                req("dynamicMu", Float),
+                req("staticMu", Float),
+                opt("rigid", Bool, Def::Bool(false)),
+                opt("meanR_scaling", Bool, Def::Bool(true)),
+            ]],
+        },
+        build: |a| {
+            if a.bool("rigid") {
+                return Err("rigid=True (Wang's rigid-body friction update) is not implemented in esys-rs yet; use rigid=False".into());
+            }
+            // ESyS: K = pi E, KS = pi E / (2 (1 + nu)), always scaled (RotFricInteraction.cpp:55-75).
+            let e = nonneg(a, "youngsModulus")?;
+            let nu = a.f64("poissonsRatio");
+            let pi = std::f64::consts::PI;
+            pair(
+                a,
+                "FrictionPrms",
+                Law::RotFriction(RotFriction {
+                    normal_k: pi * e,
+                    shear_k: pi * e / (2.0 * (1.0 + nu)),
+                    dynamic_mu: nonneg(a, "dynamicMu")?,
+                    static_mu: nonneg(a, "staticMu")?,
+                    scaling: true,
+                    mean_r_scaling: a.bool("meanR_scaling"),
+                }),
+            )
+        },
+    },
+    Row {
+        sig: Sig { name: "LinearDashpotPrms", overloads: &[&[req("name", Str), req("damp", Float), req("cutoff", Float)]] },
+        build: |a| pair(a, "LinearDashpotPrms", Law::LinearDashpot(LinearDashpot { damp: nonneg(a, "damp")?, cutoff: nonneg(a, "cutoff")? })),
+    },
+    Row {
+        sig: Sig { name: "GravityPrms", overloads: &[&[req("name", Str), req("acceleration", Vec3)]] },
+        build: |a| Ok(GroupSpec::Gravity(Gravity { name: a.string("name"), g: a.vec3("acceleration") })),
+    },
+    Row {
+        sig: Sig { name: "LinDampingPrms", overloads: &[&[req("name", Str), req("viscosity", Float), opt("maxIterations", Int, Def::Int(100))]] },
+        build: |a| damping(a, "LinDampingPrms", DampingKind::Linear { viscosity: nonneg(a, "viscosity")?, max_iter: a.i64("maxIterations") }),
+    },
+    Row {
+        sig: Sig { name: "RotDampingPrms", overloads: &[&[req("name", Str), req("viscosity", Float), opt("maxIterations", Int, Def::Int(100))]] },
+        build: |a| damping(a, "RotDampingPrms", DampingKind::Rotational { viscosity: nonneg(a, "viscosity")?, max_iter: a.i64("maxIterations") }),
+    },
+    Row {
+        sig: Sig { name: "DampingPrms", overloads: &[&[req("type", Str), req("name", Str), req("viscosity", Float), opt("maxIterations", Int, Def::Int(100))]] },
+        build: |a| {
+            let v = nonneg(a, "viscosity")?;
+            let m = a.i64("maxIterations");
+            match a.string("type").as_str() {
+                "Damping" => damping(a, "DampingPrms", DampingKind::Linear { viscosity: v, max_iter: m }),
+                "RotDamping" => damping(a, "DampingPrms", DampingKind::Rotational { viscosity: v, max_iter: m }),
+                t => Err(format!("DampingPrms type must be 'Damping' or 'RotDamping', found '{t}'")),
+            }
+        },
+    },
+    Row {
+        sig: Sig { name: "LocalDampingPrms", overloads: &[&[req("name", Str), req("viscosity", Float)]] },
+        build: |a| damping(a, "LocalDampingPrms", DampingKind::Local { alpha: nonneg(a, "viscosity")? }),
+    },
+    Row {
+        sig: Sig { name: "RotLocalDampingPrms", overloads: &[&[req("name", Str), req("viscosity", Float)]] },
+        build: |a| damping(a, "RotLocalDampingPrms", DampingKind::RotLocal { alpha: nonneg(a, "viscosity")? }),
+    },
+    Row {
+        sig: Sig { name: "NRotElasticWallPrms", overloads: &[&[req("name", Str), req("wallName", Str), req("normalK", Float)]] },
+        build: |a| {
+            Ok(GroupSpec::Wall {
+                name: a.string("name"),
+                prms: "NRotElasticWallPrms",
+                wall: a.string("wallName"),
+                normal_k: nonneg(a, "normalK")?,
+                law: WallLaw::Elastic,
+            })
+        },
+    },
+    Row {
+        sig: Sig {
+            name: "NRotBondedWallPrms",
+            overloads: &[&[req("name", Str), req("wallName", Str), req("normalK", Float), req("particleTag", Int), opt("tagMask", Int, Def::Int(-1))]],
+        },
+        build: |a| {
+            Ok(GroupSpec::Wall {
+                name: a.string("name"),
+                prms: "NRotBondedWallPrms",
+                wall: a.string("wallName"),
+                normal_k: nonneg(a, "normalK")?,
+                law: WallLaw::Bonded { tag: a.i64("particleTag"), mask: a.i64("tagMask") },
+            })
+        },
+    },
+];
+
+pub fn row(name: &str) -> Option<&'static Row> {
+    ROWS.iter().find(|r| r.sig.name == name)
+}

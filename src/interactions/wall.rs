@@ -1,0 +1,73 @@
+//! Particle-wall interactions: ESyS `NRotElasticWallPrms` and `NRotBondedWallPrms`
+//! (Model/EWallInteraction.hpp, BWallInteraction.hpp; dossier §4.7).
+//!
+//! Elastic wall, 3D: stiffness is always radius-scaled, `k = pi R normalK`; with
+//! `dist = (x - o).n` and `dist < R` the particle gets `F = k (R - dist) n` (one-sided, no moment,
+//! frictionless, and it keeps pushing a centre that is behind the plane). Bonded wall: particles
+//! whose tag matches are tied by an isotropic spring `F = -pi R normalK (dx_p - dx_wall)` on their
+//! total displacements since the start; the others feel the elastic law. Candidate particles are
+//! those with `|(x - o).n| < gridSpacing` at the last neighbour rebuild (ntable.hpp,
+//! `getParticlesAtPlane`), exactly as ESyS, so a wall moved far away (a removed gate) keeps a stale
+//! list that feels no force. The wall's `Force` is the sum of forces it exerted on particles.
+
+use crate::math::Vec3;
+use crate::model::particles::{tag_matches, Particles};
+use crate::model::walls::Wall;
+use std::f64::consts::PI;
+
+#[derive(Debug, Clone)]
+pub enum WallLaw {
+    Elastic,
+    Bonded { tag: i64, mask: i64 },
+}
+
+#[derive(Debug, Clone)]
+pub struct WallGroup {
+    pub name: String,
+    pub prms: &'static str,
+    pub wall: usize,
+    pub normal_k: f64,
+    pub law: WallLaw,
+    /// `createInteractionGroupTagged(NRotElasticWallPrms, tag, mask)`: only matching particles.
+    pub filter: Option<(i64, i64)>,
+    candidates: Vec<u32>,
+}
+
+impl WallGroup {
+    pub fn new(name: String, prms: &'static str, wall: usize, normal_k: f64, law: WallLaw) -> WallGroup {
+        WallGroup { name, prms, wall, normal_k, law, filter: None, candidates: Vec::new() }
+    }
+
+    pub fn rebuild(&mut self, p: &Particles, walls: &[Wall], grid_spacing: f64) {
+        let w = &walls[self.wall];
+        self.candidates = (0..p.len())
+            .filter(|&i| (p.pos[i] - w.pos).dot(&w.normal).abs() < grid_spacing)
+            .filter(|&i| self.filter.is_none_or(|(t, m)| tag_matches(p.tag[i], t, m)))
+            .map(|i| i as u32)
+            .collect();
+    }
+
+    pub fn apply(&self, p: &mut Particles, walls: &mut [Wall]) {
+        let w = &mut walls[self.wall];
+        let dw = w.pos - w.init_pos;
+        let mut total = Vec3::zeros();
+        for &i in &self.candidates {
+            let i = i as usize;
+            let r = p.radius[i];
+            let k = PI * r * self.normal_k;
+            let f = match self.law {
+                WallLaw::Bonded { tag, mask } if tag_matches(p.tag[i], tag, mask) => -((p.pos[i] - p.init_pos[i]) - dw) * k,
+                _ => {
+                    let dist = (p.pos[i] - w.pos).dot(&w.normal);
+                    if dist >= r {
+                        continue;
+                    }
+                    w.normal * (k * (r - dist))
+                }
+            };
+            p.force[i] += f;
+            total += f;
+        }
+        w.force += total;
+    }
+}

@@ -1,0 +1,37 @@
+//! esys-rs: ESyS-Particle decks and `.geo` files on a Rust DEM engine.
+//!
+//! Data flow: deck/.geo (`input`) -> `LsmMpi` calls bound through the `api` table -> `sim`
+//! (the world: `model`, `neighbour`, `interactions`, `integrate`) -> time loop -> `output`
+//! (ESyS savers and checkpoints) -> comparison (`esys-compare` crate).
+
+pub mod api;
+pub mod error;
+pub mod input;
+pub mod integrate;
+pub mod interactions;
+pub mod math;
+pub mod model;
+pub mod neighbour;
+pub mod output;
+pub mod sim;
+
+use std::path::Path;
+
+/// Run (or, with `check_only`, parse and bind) a deck, as `esysparticle deck.py args` would.
+/// On failure every output file the run wrote is removed again.
+pub fn run_deck(deck: &Path, args: Vec<String>, check_only: bool, progress: bool) -> error::Result<i32> {
+    let src = error::Source::read(deck)?;
+    let dir = deck.parent().map(|p| p.to_path_buf()).filter(|p| !p.as_os_str().is_empty()).unwrap_or_else(|| ".".into());
+    let mut argv = vec![deck.display().to_string()];
+    argv.extend(args);
+    let mut it = input::deck::interp::Interp::new(dir, argv);
+    it.check_only = check_only;
+    it.progress = progress && std::io::IsTerminal::is_terminal(&std::io::stderr());
+    let r = it.run_main(src);
+    if r.is_err() || check_only {
+        for s in &it.sims {
+            s.borrow_mut().discard_outputs();
+        }
+    }
+    r
+}

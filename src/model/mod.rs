@@ -1,0 +1,5 @@
+//! The world: one subdomain of particles (plus, later, ghosts), walls, and the spatial domain.
+
+pub mod domain;
+pub mod particles;
+pub mod walls;

@@ -1,0 +1,134 @@
+//! Particles as structure-of-arrays: one `Vec` per field, indexed by a dense particle index that is
+//! sorted by ESyS id (savers write in id order, dossier §8.2). Ids are the user's, never indices.
+
+use crate::math::{Quat, Vec3};
+
+#[derive(Debug, Default, Clone)]
+pub struct Particles {
+    pub id: Vec<i64>,
+    pub tag: Vec<i64>,
+    pub pos: Vec<Vec3>,
+    pub vel: Vec<Vec3>,
+    pub angvel: Vec<Vec3>,
+    pub quat: Vec<Quat>,
+    pub force: Vec<Vec3>,
+    pub moment: Vec<Vec3>,
+    pub radius: Vec<f64>,
+    pub mass: Vec<f64>,
+    /// Scalar moment of inertia, 0.4 m r^2 for spheres (Model/RotParticle.cpp, dossier §5.2).
+    pub inertia: Vec<f64>,
+    pub init_pos: Vec<Vec3>,
+    /// Position at the last neighbour rebuild, for the Verlet skin test.
+    pub rebuild_pos: Vec<Vec3>,
+    /// Integrated at all (ESyS `setParticleNonDynamic` clears it).
+    pub dynamic: Vec<bool>,
+    pub rotational: Vec<bool>,
+    pub translational: Vec<bool>,
+}
+
+/// One particle's values, used to add particles and to hand copies to the deck.
+#[derive(Debug, Clone)]
+pub struct ParticleData {
+    pub id: i64,
+    pub tag: i64,
+    pub pos: Vec3,
+    pub vel: Vec3,
+    pub angvel: Vec3,
+    pub quat: Quat,
+    pub force: Vec3,
+    pub moment: Vec3,
+    pub radius: f64,
+    pub mass: f64,
+    pub init_pos: Vec3,
+}
+
+impl ParticleData {
+    pub fn new(id: i64, pos: Vec3, radius: f64, mass: f64) -> Self {
+        ParticleData {
+            id,
+            tag: 0,
+            pos,
+            vel: Vec3::zeros(),
+            angvel: Vec3::zeros(),
+            quat: Quat::new(1.0, 0.0, 0.0, 0.0),
+            force: Vec3::zeros(),
+            moment: Vec3::zeros(),
+            radius,
+            mass,
+            init_pos: pos,
+        }
+    }
+}
+
+impl Particles {
+    pub fn len(&self) -> usize {
+        self.id.len()
+    }
+    pub fn is_empty(&self) -> bool {
+        self.id.is_empty()
+    }
+
+    pub fn push(&mut self, p: &ParticleData) {
+        self.id.push(p.id);
+        self.tag.push(p.tag);
+        self.pos.push(p.pos);
+        self.vel.push(p.vel);
+        self.angvel.push(p.angvel);
+        self.quat.push(p.quat);
+        self.force.push(p.force);
+        self.moment.push(p.moment);
+        self.radius.push(p.radius);
+        self.mass.push(p.mass);
+        self.inertia.push(0.4 * p.mass * p.radius * p.radius);
+        self.init_pos.push(p.init_pos);
+        self.rebuild_pos.push(p.pos);
+        self.dynamic.push(true);
+        self.rotational.push(true);
+        self.translational.push(true);
+    }
+
+    pub fn get(&self, i: usize) -> ParticleData {
+        ParticleData {
+            id: self.id[i],
+            tag: self.tag[i],
+            pos: self.pos[i],
+            vel: self.vel[i],
+            angvel: self.angvel[i],
+            quat: self.quat[i],
+            force: self.force[i],
+            moment: self.moment[i],
+            radius: self.radius[i],
+            mass: self.mass[i],
+            init_pos: self.init_pos[i],
+        }
+    }
+
+    /// Reorder every field by `order` (new index k holds old index order[k]).
+    pub fn permute(&mut self, order: &[usize]) {
+        fn p<T: Clone>(v: &mut Vec<T>, o: &[usize]) {
+            *v = o.iter().map(|&i| v[i].clone()).collect();
+        }
+        p(&mut self.id, order);
+        p(&mut self.tag, order);
+        p(&mut self.pos, order);
+        p(&mut self.vel, order);
+        p(&mut self.angvel, order);
+        p(&mut self.quat, order);
+        p(&mut self.force, order);
+        p(&mut self.moment, order);
+        p(&mut self.radius, order);
+        p(&mut self.mass, order);
+        p(&mut self.inertia, order);
+        p(&mut self.init_pos, order);
+        p(&mut self.rebuild_pos, order);
+        p(&mut self.dynamic, order);
+        p(&mut self.rotational, order);
+        p(&mut self.translational, order);
+    }
+}
+
+/// ESyS tag selection for densities, tagged savers and walls: `(ptag & mask) == (tag & mask)`.
+#[inline]
+pub fn tag_matches(ptag: i64, tag: i64, mask: i64) -> bool {
+    (ptag & mask) == (tag & mask)
+}

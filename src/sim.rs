@@ -1,0 +1,446 @@
+//! The simulation an `LsmMpi` object drives: world state, interaction groups, outputs, and the
+//! time step in ESyS's order (Parallel/LatticeMaster.cpp `runOneStep`; dossier §5.1):
+//! `t += 1` -> pre-step runnables -> neighbour check and rebuild -> zero forces -> walls ->
+//! body forces -> pair groups -> damping (each kind in group-name order) -> integrate -> savers ->
+//! checkpoints -> post-step runnables. Runnables belong to the deck, so the front end calls
+//! [`Simulation::begin_step`], runs pre-step runnables, calls [`Simulation::advance`], then
+//! post-step runnables.
+
+use crate::error::{Error, Result};
+use crate::input::geo::Geometry;
+use crate::integrate::integrate;
+use crate::interactions::body::Gravity;
+use crate::interactions::damping::Damping;
+use crate::interactions::registry::GroupSpec;
+use crate::interactions::wall::WallGroup;
+use crate::interactions::{PairGroup, TagFilter};
+use crate::math::{Vec3, ESYS_DENSITY_PI};
+use crate::model::domain::Domain;
+use crate::model::particles::{tag_matches, ParticleData, Particles};
+use crate::model::walls::Wall;
+use crate::neighbour::Grid;
+use crate::output::checkpoint::Checkpointer;
+use crate::output::savers::{Saver, View};
+use std::collections::HashSet;
+use std::path::PathBuf;
+
+pub struct Simulation {
+    /// `RotSphere` (true) or `NRotSphere` (false), from `initNeighbourSearch`.
+    pub particle_type: Option<String>,
+    pub grid_spacing: f64,
+    pub skin: f64,
+    pub dt: f64,
+    pub num_steps: i64,
+    pub t: i64,
+    pub domain: Option<Domain>,
+    pub p: Particles,
+    pub walls: Vec<Wall>,
+    pub pairs: Vec<PairGroup>,
+    pub wall_groups: Vec<WallGroup>,
+    pub gravity: Vec<Gravity>,
+    pub damping: Vec<Damping>,
+    pub exclusions: Vec<(String, String)>,
+    pub bonds: Vec<(i64, i64, i64)>,
+    pub savers: Vec<Saver>,
+    pub checkpoints: Vec<Checkpointer>,
+    pub workers: i64,
+    pub mpi_dims: [i64; 3],
+    /// Folder outputs are written to (the deck's working directory).
+    pub out_dir: PathBuf,
+    /// Every file this run created, removed again if the run fails.
+    pub created: Vec<PathBuf>,
+    pub warnings: Vec<String>,
+    started: bool,
+    grid: Option<Grid>,
+    ids_at_rebuild: Vec<i64>,
+    pub rebuilds: u64,
+    pub deleted: u64,
+}
+
+impl Simulation {
+    pub fn new(workers: i64, mpi_dims: [i64; 3]) -> Simulation {
+        Simulation {
+            particle_type: None,
+            grid_spacing: 0.0,
+            skin: 0.0,
+            dt: 0.0,
+            num_steps: 0,
+            t: 0,
+            domain: None,
+            p: Particles::default(),
+            walls: Vec::new(),
+            pairs: Vec::new(),
+            wall_groups: Vec::new(),
+            gravity: Vec::new(),
+            damping: Vec::new(),
+            exclusions: Vec::new(),
+            bonds: Vec::new(),
+            savers: Vec::new(),
+            checkpoints: Vec::new(),
+            workers,
+            mpi_dims,
+            out_dir: PathBuf::from("."),
+            created: Vec::new(),
+            warnings: Vec::new(),
+            started: false,
+            grid: None,
+            ids_at_rebuild: Vec::new(),
+            rebuilds: 0,
+            deleted: 0,
+        }
+    }
+
+    pub fn rotational(&self) -> bool {
+        self.particle_type.as_deref() != Some("NRotSphere")
+    }
+
+    pub fn warn(&mut self, msg: String) {
+        eprintln!("esys-rs: warning: {msg}");
+        self.warnings.push(msg);
+    }
+
+    fn index_of(&self, id: i64) -> Option<usize> {
+        if self.started {
+            self.p.id.binary_search(&id).ok()
+        } else {
+            self.p.id.iter().position(|&x| x == id)
+        }
+    }
+
+    pub fn add_particle(&mut self, d: &ParticleData) -> std::result::Result<(), String> {
+        if let Some(dom) = &self.domain {
+            if !dom.contains(&d.pos) {
+                return Err(format!(
+                    "particle {} at ({}, {}, {}) lies outside the spatial domain ({}, {}, {})-({}, {}, {})",
+                    d.id, d.pos.x, d.pos.y, d.pos.z, dom.min.x, dom.min.y, dom.min.z, dom.max.x, dom.max.y, dom.max.z
+                ));
+            }
+        }
+        if !(d.radius > 0.0) {
+            return Err(format!("particle {} has radius {}; radii must be > 0", d.id, d.radius));
+        }
+        if self.index_of(d.id).is_some() {
+            return Err(format!("a particle with id {} exists already", d.id));
+        }
+        self.p.push(d);
+        self.started_guard();
+        Ok(())
+    }
+
+    fn started_guard(&mut self) {
+        if self.started {
+            self.sort_and_rebuild();
+        }
+    }
+
+    /// `readGeometry`: particles and bonds from a .geo, unit-density masses; the file's box and
+    /// periodicity become the domain unless `setSpatialDomain` came first.
+    pub fn read_geometry(&mut self, g: &Geometry) -> std::result::Result<(), String> {
+        if g.is_2d {
+            return Err("2D geometry (Dimension 2D) is not supported by esys-rs yet".into());
+        }
+        if self.domain.is_none() {
+            self.domain = Some(Domain { min: g.bbox_min, max: g.bbox_max, periodic: g.periodic });
+        }
+        for gp in &g.particles {
+            let mut d = ParticleData::new(gp.id, gp.pos, gp.radius, g.unit_mass(gp.radius));
+            d.tag = gp.tag;
+            self.add_particle(&d)?;
+        }
+        self.bonds.extend(g.bonds.iter().map(|b| (b.id1, b.id2, b.tag)));
+        Ok(())
+    }
+
+    /// `setParticleDensity(tag, mask, rho)`: `m = 4/3 rho pi r^3` with ESyS's pi = 3.141592654,
+    /// `I = 0.4 m r^2` (Model/RotParticle.cpp `setDensity`).
+    pub fn set_density(&mut self, tag: i64, mask: i64, rho: f64) {
+        for i in 0..self.p.len() {
+            if tag_matches(self.p.tag[i], tag, mask) {
+                let r = self.p.radius[i];
+                self.p.mass[i] = 4.0 / 3.0 * rho * ESYS_DENSITY_PI * r * r * r;
+                self.p.inertia[i] = 0.4 * self.p.mass[i] * r * r;
+            }
+        }
+    }
+
+    pub fn for_tag(&mut self, tag: i64, f: impl Fn(&mut Particles, usize)) {
+        for i in 0..self.p.len() {
+            if self.p.tag[i] == tag {
+                f(&mut self.p, i);
+            }
+        }
+    }
+
+    pub fn with_particle(&mut self, id: i64, f: impl FnOnce(&mut Particles, usize)) -> std::result::Result<(), String> {
+        let i = self.index_of(id).ok_or_else(|| format!("no particle with id {id}"))?;
+        f(&mut self.p, i);
+        Ok(())
+    }
+
+    pub fn wall_index(&self, name: &str) -> Option<usize> {
+        self.walls.iter().position(|w| w.name == name)
+    }
+
+    pub fn add_group(&mut self, spec: GroupSpec, filter: Option<(i64, i64, Option<(i64, i64)>)>) -> std::result::Result<(), String> {
+        let name = match &spec {
+            GroupSpec::Pair(g) => g.name.clone(),
+            GroupSpec::Wall { name, .. } => name.clone(),
+            GroupSpec::Gravity(g) => g.name.clone(),
+            GroupSpec::Damping(d) => d.name.clone(),
+        };
+        if self.group_names().iter().any(|n| *n == name) {
+            return Err(format!("an interaction group named '{name}' exists already; group names must be unique"));
+        }
+        match spec {
+            GroupSpec::Pair(mut g) => {
+                if g.law.rotational() && !self.rotational() {
+                    return Err(format!("{} needs rotational particles; initNeighbourSearch was called with particleType \"NRotSphere\"", g.prms));
+                }
+                match filter {
+                    Some((t1, m1, Some((t2, m2)))) => g.filter = Some(TagFilter::new(t1, m1, t2, m2)),
+                    Some((_, _, None)) => return Err(format!("{} needs two tag/mask pairs in createInteractionGroupTagged", g.prms)),
+                    None => {}
+                }
+                self.pairs.push(g);
+                self.pairs.sort_by(|a, b| a.name.cmp(&b.name));
+            }
+            GroupSpec::Wall { name, prms, wall, normal_k, law } => {
+                let wi = self.wall_index(&wall).ok_or_else(|| {
+                    let names: Vec<&str> = self.walls.iter().map(|w| w.name.as_str()).collect();
+                    format!("{prms} '{name}' refers to wall '{wall}', which does not exist (walls: {})", if names.is_empty() { "none created yet".to_string() } else { names.join(", ") })
+                })?;
+                let mut g = WallGroup::new(name, prms, wi, normal_k, law);
+                if let Some((t, m, None)) = filter {
+                    g.filter = Some((t, m));
+                } else if filter.is_some() {
+                    return Err(format!("{prms} takes one tag and mask in createInteractionGroupTagged"));
+                }
+                self.wall_groups.push(g);
+                self.wall_groups.sort_by(|a, b| a.name.cmp(&b.name));
+            }
+            GroupSpec::Gravity(g) => {
+                self.gravity.push(g);
+                self.gravity.sort_by(|a, b| a.name.cmp(&b.name));
+            }
+            GroupSpec::Damping(d) => {
+                self.damping.push(d);
+                self.damping.sort_by(|a, b| a.name.cmp(&b.name));
+            }
+        }
+        if self.started {
+            self.sort_and_rebuild();
+        }
+        Ok(())
+    }
+
+    pub fn group_names(&self) -> Vec<&str> {
+        let mut v: Vec<&str> = self.pairs.iter().map(|g| g.name.as_str()).collect();
+        v.extend(self.wall_groups.iter().map(|g| g.name.as_str()));
+        v.extend(self.gravity.iter().map(|g| g.name.as_str()));
+        v.extend(self.damping.iter().map(|g| g.name.as_str()));
+        v
+    }
+
+    pub fn remove_group(&mut self, name: &str) -> bool {
+        let n = self.group_names().len();
+        self.pairs.retain(|g| g.name != name);
+        self.wall_groups.retain(|g| g.name != name);
+        self.gravity.retain(|g| g.name != name);
+        self.damping.retain(|g| g.name != name);
+        n != self.group_names().len()
+    }
+
+    /// Checks before the first step; then the t = 0 outputs (ESyS saves fields at t = 0 before any
+    /// force is computed, and forces a neighbour search).
+    pub fn start(&mut self) -> Result<()> {
+        if self.started {
+            return Ok(());
+        }
+        if self.particle_type.is_none() {
+            return Err(Error::msg("initNeighbourSearch(particleType, gridSpacing, verletDist) must be called before the simulation runs"));
+        }
+        if self.domain.is_none() {
+            return Err(Error::msg("no spatial domain: call setSpatialDomain(...) or readGeometry(...) before running"));
+        }
+        if !(self.dt > 0.0) {
+            return Err(Error::msg("the time step size is not set: call setTimeStepSize(dt) with dt > 0"));
+        }
+        self.stability_check();
+        self.started = true;
+        self.sort_and_rebuild();
+        self.write_outputs()?;
+        Ok(())
+    }
+
+    /// Warn when dt is above the explicit stability limit `2 sqrt(m_min / k_max)` of a linear
+    /// spring-mass pair (the critical step of central differences; ESyS does not check).
+    fn stability_check(&mut self) {
+        let Some(mmin) = self.p.mass.iter().cloned().filter(|m| *m > 0.0).reduce(f64::min) else { return };
+        let rmax = self.p.radius.iter().cloned().fold(0.0, f64::max);
+        let mut kmax: f64 = 0.0;
+        for g in &self.pairs {
+            let (k, ks) = g.law.stiffness(rmax, rmax);
+            kmax = kmax.max(k).max(ks);
+        }
+        for g in &self.wall_groups {
+            kmax = kmax.max(std::f64::consts::PI * rmax * g.normal_k);
+        }
+        if kmax > 0.0 {
+            let limit = 2.0 * (mmin / kmax).sqrt();
+            if self.dt > limit {
+                self.warn(format!(
+                    "time step {} is above the stability limit 2*sqrt(m_min/k_max) = {:.3e} (m_min = {:.3e}, k_max = {:.3e}); the run may blow up",
+                    self.dt, limit, mmin, kmax
+                ));
+            }
+        }
+    }
+
+    fn sort_and_rebuild(&mut self) {
+        let mut order: Vec<usize> = (0..self.p.len()).collect();
+        order.sort_by_key(|&i| self.p.id[i]);
+        if order.iter().enumerate().any(|(k, &i)| k != i) {
+            self.p.permute(&order);
+        }
+        self.ids_at_rebuild.clear();
+        self.rebuild_neighbours();
+    }
+
+    /// ESyS's rebuild rule: some particle moved more than skin/2 since the last rebuild.
+    fn needs_rebuild(&self) -> bool {
+        let lim = 0.25 * self.skin * self.skin;
+        self.p.pos.iter().zip(&self.p.rebuild_pos).any(|(a, b)| (a - b).norm_squared() > lim)
+    }
+
+    fn rebuild_neighbours(&mut self) {
+        let dom = self.domain.clone().expect("checked in start");
+        // wrap periodic axes; drop particles that left the domain (ESyS deletes them silently)
+        for x in self.p.pos.iter_mut() {
+            dom.wrap(x);
+        }
+        let outside: Vec<usize> = (0..self.p.len()).filter(|&i| !dom.contains(&self.p.pos[i])).collect();
+        if !outside.is_empty() {
+            let ids: Vec<String> = outside.iter().take(5).map(|&i| self.p.id[i].to_string()).collect();
+            self.warn(format!(
+                "at time step {}: {} particle(s) left the spatial domain and were removed, as ESyS does (ids {}{})",
+                self.t,
+                outside.len(),
+                ids.join(", "),
+                if outside.len() > 5 { ", ..." } else { "" }
+            ));
+            self.deleted += outside.len() as u64;
+            let keep: Vec<usize> = (0..self.p.len()).filter(|i| !outside.contains(i)).collect();
+            self.p.permute(&keep);
+        }
+        self.p.rebuild_pos.clone_from(&self.p.pos);
+        let rmax = self.p.radius.iter().cloned().fold(0.0, f64::max);
+        let grid = Grid::new(&dom, self.grid_spacing, 2.0 * rmax + self.skin);
+        let cands = grid.pairs(&self.p.pos, &self.p.radius, self.skin);
+        let old_ids = if self.ids_at_rebuild.is_empty() { None } else { Some(std::mem::take(&mut self.ids_at_rebuild)) };
+        // exclusions: pairs of group A never enter group B
+        let mut excluded_pairs: Vec<(String, HashSet<(i64, i64)>)> = Vec::new();
+        for (a, b) in &self.exclusions {
+            if let Some(ga) = self.pairs.iter().find(|g| &g.name == a) {
+                let set: HashSet<(i64, i64)> = ga.contacts.iter().map(|c| (self.p.id[c.i as usize], self.p.id[c.j as usize])).collect();
+                excluded_pairs.push((b.clone(), set));
+            }
+        }
+        let bonds: HashSet<(i64, i64)> = self.bonds.iter().map(|&(a, b, _)| (a.min(b), a.max(b))).collect();
+        let _ = bonds;
+        for g in self.pairs.iter_mut() {
+            let sets: Vec<&HashSet<(i64, i64)>> = excluded_pairs.iter().filter(|(b, _)| *b == g.name).map(|(_, s)| s).collect();
+            let ex = |a: i64, b: i64| sets.iter().any(|s| s.contains(&(a, b)));
+            g.rebuild(&cands, &self.p, old_ids.as_deref(), &ex);
+        }
+        for g in self.wall_groups.iter_mut() {
+            g.rebuild(&self.p, &self.walls, self.grid_spacing);
+        }
+        self.ids_at_rebuild = self.p.id.clone();
+        self.grid = Some(grid);
+        self.rebuilds += 1;
+    }
+
+    /// Step part 1: `t += 1` (pre-step runnables run after this).
+    pub fn begin_step(&mut self) -> Result<()> {
+        self.start()?;
+        self.t += 1;
+        Ok(())
+    }
+
+    /// Step part 2: neighbours, forces, integration, outputs.
+    pub fn advance(&mut self) -> Result<()> {
+        if self.needs_rebuild() {
+            self.rebuild_neighbours();
+        }
+        let p = &mut self.p;
+        p.force.iter_mut().for_each(|f| *f = Vec3::zeros());
+        p.moment.iter_mut().for_each(|f| *f = Vec3::zeros());
+        for w in self.walls.iter_mut() {
+            w.force = Vec3::zeros();
+        }
+        for g in &self.wall_groups {
+            g.apply(p, &mut self.walls);
+        }
+        for g in &self.gravity {
+            g.apply(p);
+        }
+        let grid = self.grid.as_ref().expect("built in start");
+        let shift = |s: [i8; 3]| grid.shift_vec(s);
+        for g in self.pairs.iter_mut() {
+            g.apply(p, &shift, self.dt);
+        }
+        for d in &self.damping {
+            d.apply(p, self.dt);
+        }
+        let rot = self.particle_type.as_deref() != Some("NRotSphere");
+        integrate(p, self.dt, rot);
+        for w in self.walls.iter_mut() {
+            w.pos += w.vel * self.dt;
+        }
+        if let Some(i) = (0..p.len()).find(|&i| !(p.pos[i].iter().all(|x| x.is_finite()) && p.vel[i].iter().all(|x| x.is_finite()))) {
+            return Err(Error::Run {
+                step: self.t as u64,
+                msg: format!(
+                    "particle {} has a non-finite position or velocity (NaN/inf): the run blew up; the time step {} is probably too large for the stiffness",
+                    p.id[i], self.dt
+                ),
+            });
+        }
+        self.write_outputs()
+    }
+
+    fn write_outputs(&mut self) -> Result<()> {
+        let t = self.t;
+        let view = View { p: &self.p, pairs: &self.pairs, walls: &self.walls, rotational: self.rotational() };
+        for s in self.savers.iter_mut() {
+            if s.due(t) {
+                s.save(&view, &self.out_dir, &mut self.created)?;
+            }
+        }
+        let dom = self.domain.clone().expect("checked in start");
+        for c in &self.checkpoints {
+            if c.due(t) {
+                c.write(&self.out_dir, t, self.num_steps, self.dt, &dom, &self.p, self.rotational(), &mut self.created)?;
+            }
+        }
+        Ok(())
+    }
+
+    pub fn finish(&mut self) -> Result<()> {
+        for s in self.savers.iter_mut() {
+            s.flush()?;
+        }
+        Ok(())
+    }
+
+    /// Remove every file this run wrote (after a failure).
+    pub fn discard_outputs(&mut self) {
+        for s in self.savers.iter_mut() {
+            let _ = s.flush();
+        }
+        self.savers.clear();
+        for f in self.created.drain(..) {
+            let _ = std::fs::remove_file(f);
+        }
+    }
+}
