@@ -267,9 +267,11 @@ impl Simulation {
         }
         self.stability_check();
         self.started = true;
+        // ESyS order at t = 0: field savers (no interactions exist yet), neighbour search, checkpoints.
+        self.sort_by_id();
+        self.write_savers()?;
         self.sort_and_rebuild();
-        self.write_outputs()?;
-        Ok(())
+        self.write_checkpoints()
     }
 
     /// Warn when dt is above the explicit stability limit `2 sqrt(m_min / k_max)` of a linear
@@ -296,13 +298,19 @@ impl Simulation {
         }
     }
 
-    fn sort_and_rebuild(&mut self) {
+    fn sort_by_id(&mut self) {
         let mut order: Vec<usize> = (0..self.p.len()).collect();
         order.sort_by_key(|&i| self.p.id[i]);
         if order.iter().enumerate().any(|(k, &i)| k != i) {
             self.p.permute(&order);
         }
-        self.ids_at_rebuild.clear();
+    }
+
+    fn sort_and_rebuild(&mut self) {
+        if self.p.id.windows(2).any(|w| w[0] > w[1]) {
+            // indices move: carry contact history by id through the rebuild
+            self.sort_by_id();
+        }
         self.rebuild_neighbours();
     }
 
@@ -345,12 +353,10 @@ impl Simulation {
                 excluded_pairs.push((b.clone(), set));
             }
         }
-        let bonds: HashSet<(i64, i64)> = self.bonds.iter().map(|&(a, b, _)| (a.min(b), a.max(b))).collect();
-        let _ = bonds;
         for g in self.pairs.iter_mut() {
             let sets: Vec<&HashSet<(i64, i64)>> = excluded_pairs.iter().filter(|(b, _)| *b == g.name).map(|(_, s)| s).collect();
             let ex = |a: i64, b: i64| sets.iter().any(|s| s.contains(&(a, b)));
-            g.rebuild(&cands, &self.p, old_ids.as_deref(), &ex);
+            g.rebuild(&cands, &self.p, &|s| grid.shift_vec(s), old_ids.as_deref(), &ex);
         }
         for g in self.wall_groups.iter_mut() {
             g.rebuild(&self.p, &self.walls, self.grid_spacing);
@@ -406,10 +412,11 @@ impl Simulation {
                 ),
             });
         }
-        self.write_outputs()
+        self.write_savers()?;
+        self.write_checkpoints()
     }
 
-    fn write_outputs(&mut self) -> Result<()> {
+    fn write_savers(&mut self) -> Result<()> {
         let t = self.t;
         let view = View { p: &self.p, pairs: &self.pairs, walls: &self.walls, rotational: self.rotational() };
         for s in self.savers.iter_mut() {
@@ -417,6 +424,11 @@ impl Simulation {
                 s.save(&view, &self.out_dir, &mut self.created)?;
             }
         }
+        Ok(())
+    }
+
+    fn write_checkpoints(&mut self) -> Result<()> {
+        let t = self.t;
         let dom = self.domain.clone().expect("checked in start");
         for c in &self.checkpoints {
             if c.due(t) {

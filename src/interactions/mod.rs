@@ -208,6 +208,7 @@ impl PairGroup {
         &mut self,
         cands: &[Candidate],
         p: &Particles,
+        shifts: &dyn Fn([i8; 3]) -> Vec3,
         old_ids: Option<&[i64]>,
         excluded: &dyn Fn(i64, i64) -> bool,
     ) {
@@ -232,7 +233,12 @@ impl PairGroup {
                 continue;
             }
             let (k, ks) = self.law.stiffness(p.radius[i], p.radius[j]);
-            let mut c = Contact::new(cd.i, cd.j, cd.shift, k, ks, p.pos[j]);
+            // A new interaction's contact point is ESyS's formula at creation, x2 + (R2/r0)(x1 - x2);
+            // savers print it for pairs that have not touched yet.
+            let x2 = p.pos[j] + shifts(cd.shift);
+            let r0 = p.radius[i] + p.radius[j];
+            let pos = x2 + (p.pos[i] - x2) * (p.radius[j] / r0);
+            let mut c = Contact::new(cd.i, cd.j, cd.shift, k, ks, pos);
             if let Some(prev) = old.remove(&(p.id[i], p.id[j])) {
                 c.ft = prev.ft;
                 c.fn1 = prev.fn1;

@@ -147,8 +147,8 @@ impl Saver {
                 let sel = selected(v.p, *tag);
                 let vals: Vec<f64> = sel.iter().map(|&i| particle_scalar(v, field, i)).collect();
                 match self.format {
-                    Format::Sum => writeln!(s, "{}", g6(vals.iter().sum())),
-                    Format::Max => writeln!(s, "{}", g6(vals.iter().cloned().fold(f64::NEG_INFINITY, f64::max).max(if vals.is_empty() { 0.0 } else { f64::NEG_INFINITY }))),
+                    Format::Sum => writeln!(s, "{}", g6(vals.iter().fold(0.0, |a, b| a + b))),
+                    Format::Max => writeln!(s, "{}", g6(if vals.is_empty() { 0.0 } else { vals.iter().cloned().fold(f64::NEG_INFINITY, f64::max) })),
                     Format::RawSeries => {
                         for x in &vals {
                             let _ = write!(s, "{}  ", g6(*x));
@@ -220,7 +220,7 @@ impl Saver {
                 let vals: Vec<f64> = g.contacts.iter().map(|c| interaction_scalar(g, c, field)).collect();
                 match self.format {
                     Format::Sum => {
-                        let _ = writeln!(s, "{}", fmt_e(vals.iter().sum(), 10));
+                        let _ = writeln!(s, "{}", fmt_e(vals.iter().fold(0.0, |a, b| a + b), 10));
                     }
                     Format::Max => {
                         let m = vals.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
