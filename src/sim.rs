@@ -323,8 +323,12 @@ impl Simulation {
     fn rebuild_neighbours(&mut self) {
         let dom = self.domain.clone().expect("checked in start");
         // wrap periodic axes; drop particles that left the domain (ESyS deletes them silently)
-        for x in self.p.pos.iter_mut() {
+        // ESyS shifts a wrapped particle's initial position with it ("initpos - circshift" in its
+        // snapshots), so `displacement` stays the unwrapped total (measured in periodic runs).
+        for (x, x0) in self.p.pos.iter_mut().zip(self.p.init_pos.iter_mut()) {
+            let before = *x;
             dom.wrap(x);
+            *x0 += *x - before;
         }
         let outside: Vec<usize> = (0..self.p.len()).filter(|&i| !dom.contains(&self.p.pos[i])).collect();
         if !outside.is_empty() {

@@ -33,6 +33,12 @@ impl PairLaw for LinearDashpot {
     fn potential_energy(&self, _c: &Contact) -> f64 {
         0.0
     }
+    fn initial_contact_point(&self) -> bool {
+        false
+    }
+    fn force_field(&self, c: &Contact) -> crate::math::Vec3 {
+        -c.force_on_1()
+    }
     fn rotational(&self) -> bool {
         false
     }

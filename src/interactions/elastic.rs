@@ -35,6 +35,12 @@ impl PairLaw for NRotElastic {
             0.0
         }
     }
+    fn initial_contact_point(&self) -> bool {
+        false
+    }
+    fn force_field(&self, c: &Contact) -> crate::math::Vec3 {
+        -c.force_on_1()
+    }
     fn rotational(&self) -> bool {
         false
     }
@@ -58,6 +64,12 @@ impl PairLaw for RotElastic {
         } else {
             0.0
         }
+    }
+    fn initial_contact_point(&self) -> bool {
+        false
+    }
+    fn force_field(&self, c: &Contact) -> crate::math::Vec3 {
+        -c.force_on_1()
     }
     fn rotational(&self) -> bool {
         true

@@ -102,6 +102,16 @@ pub trait PairLaw: Send + Sync {
     fn potential_energy(&self, c: &Contact) -> f64;
     /// Whether the law needs rotational particles (`RotSphere`).
     fn rotational(&self) -> bool;
+    /// Whether a new interaction starts with ESyS's contact-point formula (friction laws) rather
+    /// than at the origin (ESyS's elastic and dashpot interactions; measured in their RAW files).
+    fn initial_contact_point(&self) -> bool {
+        true
+    }
+    /// The interaction `force` field: ESyS's friction laws save the force on p1, its elastic and
+    /// dashpot laws the force on p2 (measured: opposite signs in RAW_WITH_ID files).
+    fn force_field(&self, c: &Contact) -> Vec3 {
+        c.force_on_1()
+    }
 }
 
 /// Normal repulsion of the linear laws: ESyS's `F = D k (dist - r0)/dist` on p2, contact point
@@ -177,6 +187,12 @@ impl Law {
     pub fn stiffness(&self, r1: f64, r2: f64) -> (f64, f64) {
         with_law!(self, l => l.stiffness(r1, r2))
     }
+    pub fn initial_contact_point(&self) -> bool {
+        with_law!(self, l => l.initial_contact_point())
+    }
+    pub fn force_field(&self, c: &Contact) -> Vec3 {
+        with_law!(self, l => l.force_field(c))
+    }
 }
 
 /// A named group of pair interactions of one law.
@@ -201,9 +217,11 @@ impl PairGroup {
         PairGroup { name, prms, law, filter, contacts: Vec::new(), adj_start: Vec::new(), adj: Vec::new() }
     }
 
-    /// Rebuild the contact list from new candidates, keeping the history of pairs present before
-    /// (ESyS drops non-touching interactions at a rebuild and creates new ones with zero history;
-    /// a non-touching pair already has zero history, so keeping it by key is the same thing).
+    /// Rebuild the contact list from new candidates. As in ESyS, an existing interaction survives
+    /// a rebuild only while it is "persistent", `|D|^2 <= r0^2`; every other candidate pair gets a
+    /// new interaction object (zero history, contact point from the creation formula). Measured: a
+    /// pair resting at exactly `|D| = r0` keeps its creation-time contact point for the whole run,
+    /// while a pair that has separated shows the point of its re-creation.
     pub fn rebuild(
         &mut self,
         cands: &[Candidate],
@@ -216,9 +234,7 @@ impl PairGroup {
         let mut old: HashMap<(i64, i64), Contact> = HashMap::with_capacity(self.contacts.len());
         if let Some(ids) = old_ids {
             for c in self.contacts.drain(..) {
-                if c.touching {
-                    old.insert((ids[c.i as usize], ids[c.j as usize]), c);
-                }
+                old.insert((ids[c.i as usize], ids[c.j as usize]), c);
             }
         }
         self.contacts.clear();
@@ -236,16 +252,15 @@ impl PairGroup {
             // A new interaction's contact point is ESyS's formula at creation, x2 + (R2/r0)(x1 - x2);
             // savers print it for pairs that have not touched yet.
             let x2 = p.pos[j] + shifts(cd.shift);
+            let d2 = (p.pos[i] - x2).norm_squared();
             let r0 = p.radius[i] + p.radius[j];
-            let pos = x2 + (p.pos[i] - x2) * (p.radius[j] / r0);
-            let mut c = Contact::new(cd.i, cd.j, cd.shift, k, ks, pos);
-            if let Some(prev) = old.remove(&(p.id[i], p.id[j])) {
-                c.ft = prev.ft;
-                c.fn1 = prev.fn1;
-                c.pos = prev.pos;
-                c.touching = prev.touching;
-                c.slipping = prev.slipping;
-            }
+            let c = match old.remove(&(p.id[i], p.id[j])) {
+                Some(prev) if d2 <= r0 * r0 => Contact { i: cd.i, j: cd.j, shift: cd.shift, ..prev },
+                _ => {
+                    let pos = if self.law.initial_contact_point() { x2 + (p.pos[i] - x2) * (p.radius[j] / r0) } else { Vec3::zeros() };
+                    Contact::new(cd.i, cd.j, cd.shift, k, ks, pos)
+                }
+            };
             self.contacts.push(c);
         }
         self.build_csr(p.len());

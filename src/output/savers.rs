@@ -236,7 +236,7 @@ impl Saver {
             }
             Source::InteractionVector { group, field } => {
                 let g = find_group(v, group)?;
-                let vals: Vec<Vec3> = g.contacts.iter().map(|c| interaction_vector(c, field)).collect();
+                let vals: Vec<Vec3> = g.contacts.iter().map(|c| interaction_vector(g, c, field)).collect();
                 match self.format {
                     Format::Sum => {
                         let t = vals.iter().fold(Vec3::zeros(), |a, b| a + b);
@@ -328,9 +328,9 @@ pub fn interaction_scalar(g: &PairGroup, c: &Contact, field: &str) -> f64 {
     }
 }
 
-pub fn interaction_vector(c: &Contact, field: &str) -> Vec3 {
+pub fn interaction_vector(g: &PairGroup, c: &Contact, field: &str) -> Vec3 {
     match field {
-        "force" => c.force_on_1(),
+        "force" => g.law.force_field(c),
         "normal_force" => c.fn1,
         "tangential_force" | "frictional_force" => c.ft,
         _ => Vec3::zeros(),

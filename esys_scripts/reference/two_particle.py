@@ -1,0 +1,75 @@
+# Two-particle collision for one contact law, for comparing esys-rs with ESyS-Particle.
+# usage: esysparticle two_particle.py LAW [NWORKERS]
+#   LAW: NRotElastic | NRotElasticScaled | RotElastic | NRotFriction | NRotFrictionScaled |
+#        RotFriction | RotFrictionSawtooth | FrictionE | LinearDashpot
+# Two spheres (R = 1 mm and 0.6 mm) meet off-centre with spin, so the normal spring, the shear
+# spring, the Coulomb cap and the moments all act; no gravity.
+import sys
+from esys.lsm import *
+from esys.lsm.util import *
+
+law = sys.argv[1] if len(sys.argv) > 1 else "RotFriction"
+nw = int(sys.argv[2]) if len(sys.argv) > 2 else 1
+nrot = law.startswith("NRot") or law == "LinearDashpot"
+ptype = "NRotSphere" if nrot else "RotSphere"
+
+sim = LsmMpi(numWorkerProcesses=nw, mpiDimList=[nw, 1, 1])
+sim.initNeighbourSearch(particleType=ptype, gridSpacing=2.5e-3, verletDist=2.0e-4)
+sim.setSpatialDomain(BoundingBox(Vec3(-0.01, -0.01, -0.01), Vec3(0.01, 0.01, 0.01)))
+dt = 2.0e-6
+sim.setTimeStepSize(dt)
+nsteps = 3000
+sim.setNumTimeSteps(nsteps)
+
+P = NRotSphere if nrot else RotSphere
+a = P(id=0, posn=Vec3(-1.2e-3, 0.0, 0.0), radius=1.0e-3, mass=1.0)
+b = P(id=1, posn=Vec3(0.5e-3, 0.5e-3, 0.1e-3), radius=0.6e-3, mass=1.0)
+a.setTag(1)
+b.setTag(2)
+sim.createParticle(a)
+sim.createParticle(b)
+sim.setParticleDensity(tag=1, mask=-1, Density=2650.0)
+sim.setParticleDensity(tag=2, mask=-1, Density=2650.0)
+sim.setParticleVelocity(0, Vec3(0.2, 0.0, 0.0))
+sim.setParticleVelocity(1, Vec3(-0.1, -0.05, 0.0))
+if not nrot:
+    sim.setParticleAngularVelocity(0, Vec3(0.0, 0.0, 30.0))
+    sim.setParticleAngularVelocity(1, Vec3(5.0, 0.0, -20.0))
+
+# stiffnesses chosen so that every law gives k = 50 N/m: a contact of ~300 steps
+K, KS = 50.0, 40.0
+if law == "NRotElastic":
+    sim.createInteractionGroup(NRotElasticPrms(name="pp", normalK=K, scaling=False))
+elif law == "NRotElasticScaled":
+    sim.createInteractionGroup(NRotElasticPrms(name="pp", normalK=1.25e5, scaling=True))
+elif law == "RotElastic":
+    sim.createInteractionGroup(RotElasticPrms(name="pp", normalK=6.25e4, scaling=True))
+elif law == "NRotFriction":
+    sim.createInteractionGroup(NRotFrictionPrms(name="pp", normalK=K, dynamicMu=0.3, shearK=KS, scaling=False))
+elif law == "NRotFrictionScaled":
+    sim.createInteractionGroup(NRotFrictionPrms("pp", 6.25e4, 0.3, 5.0e4, True))
+elif law == "RotFriction":
+    sim.createInteractionGroup(RotFrictionPrms(name="pp", normalK=K, dynamicMu=0.3, staticMu=0.3, shearK=KS, scaling=False))
+elif law == "RotFrictionSawtooth":
+    sim.createInteractionGroup(RotFrictionPrms("pp", 2.2222e5, 0.2, 0.4, 1.7778e5, True, False, False))
+elif law == "FrictionE":
+    sim.createInteractionGroup(FrictionPrms(name="pp", youngsModulus=4.0e4, poissonsRatio=0.25, dynamicMu=0.3, staticMu=0.3))
+elif law == "LinearDashpot":
+    sim.createInteractionGroup(NRotElasticPrms(name="pp", normalK=K, scaling=False))
+    sim.createInteractionGroup(LinearDashpotPrms(name="dashpot", damp=3.0, cutoff=1.0))
+else:
+    raise SystemExit("unknown law " + law)
+
+every = 10
+sim.createFieldSaver(ParticleVectorFieldSaverPrms(fieldName="position", fileName="pos", fileFormat="RAW_WITH_ID", beginTimeStep=0, endTimeStep=nsteps, timeStepIncr=every * 25))
+sim.createFieldSaver(ParticleVectorFieldSaverPrms(fieldName="velocity", fileName="vel_series.dat", fileFormat="RAW_SERIES", beginTimeStep=0, endTimeStep=nsteps, timeStepIncr=every))
+sim.createFieldSaver(ParticleScalarFieldSaverPrms(fieldName="e_kin", fileName="ekin.dat", fileFormat="SUM", beginTimeStep=0, endTimeStep=nsteps, timeStepIncr=every))
+sim.createFieldSaver(ParticleVectorFieldSaverPrms(fieldName="force", fileName="force_series.dat", fileFormat="RAW_SERIES", beginTimeStep=1, endTimeStep=nsteps, timeStepIncr=every))
+sim.createFieldSaver(InteractionScalarFieldSaverPrms(interactionName="pp", fieldName="potential_energy", fileName="epot.dat", fileFormat="SUM", beginTimeStep=0, endTimeStep=nsteps, timeStepIncr=every))
+sim.createFieldSaver(InteractionVectorFieldSaverPrms(interactionName="pp", fieldName="force", fileName="iforce", fileFormat="RAW_WITH_ID", beginTimeStep=0, endTimeStep=nsteps, timeStepIncr=every * 25))
+if not nrot:
+    sim.createFieldSaver(ParticleVectorFieldSaverPrms(fieldName="ang_velocity", fileName="angvel_series.dat", fileFormat="RAW_SERIES", beginTimeStep=0, endTimeStep=nsteps, timeStepIncr=every))
+    sim.createFieldSaver(ParticleScalarFieldSaverPrms(fieldName="e_kin_rot", fileName="ekin_rot.dat", fileFormat="SUM", beginTimeStep=0, endTimeStep=nsteps, timeStepIncr=every))
+if "Friction" in law:
+    sim.createFieldSaver(InteractionScalarFieldSaverPrms(interactionName="pp", fieldName="slipping", fileName="slipping.dat", fileFormat="SUM", beginTimeStep=0, endTimeStep=nsteps, timeStepIncr=every))
+sim.run()
