@@ -18,16 +18,16 @@ pub fn integrate(p: &mut Particles, dt: f64, rotational_type: bool) {
                 w: &mut crate::math::Vec3,
                 q: &mut Quat| {
         if dynamic[i] && translational[i] {
-            *vel += force[i] * (dt / mass[i]);
+            // ESyS keeps 1/m and computes `v += (F * (1/m)) * dt`: this order of operations matched
+            // its Precision=17 restart dumps bit for bit (a different order drifts by 1 ulp).
+            *vel += force[i] * (1.0 / mass[i]) * dt;
             *pos += *vel * dt;
         }
         if rotational_type {
             if dynamic[i] && rotational[i] {
-                *w += moment[i] * (dt / inertia[i]);
-                let wq = Quat::new(0.0, w.x, w.y, w.z);
-                *q += (wq * *q) * (0.5 * dt);
-                let norm = q.norm();
-                *q /= norm;
+                // ESyS: `w += M * ((1/I) dt)` (bitwise-checked on its restart dumps)
+                *w += moment[i] * ((1.0 / inertia[i]) * dt);
+                *q = rotate(*q, w, dt);
             } else {
                 *w = crate::math::Vec3::zeros();
             }
@@ -46,4 +46,24 @@ pub fn integrate(p: &mut Particles, dt: f64, rotational_type: bool) {
             step(i, &mut p.pos[i], &mut p.vel[i], &mut p.angvel[i], &mut p.quat[i]);
         }
     }
+}
+
+/// `q + dt/2 (0, w) q`, then `q / |q|`, with ESyS's arithmetic: the product in scalar-vector form
+/// `(s1 s2 - v1.v2, s1 v2 + s2 v1 + v1 x v2)` and the normalisation as a multiplication by
+/// `1/|q|` (these, among the algebraically equal forms, reproduce ESyS's Precision=17 restart dumps
+/// bit for bit over 2000 quaternion updates of a spinning pair).
+#[inline]
+fn rotate(q: Quat, w: &crate::math::Vec3, dt: f64) -> Quat {
+    let (s2, x2, y2, z2) = (q.w, q.i, q.j, q.k);
+    let dot = w.x * x2 + w.y * y2 + w.z * z2;
+    let cx = w.y * z2 - w.z * y2;
+    let cy = w.z * x2 - w.x * z2;
+    let cz = w.x * y2 - w.y * x2;
+    let h = 0.5 * dt;
+    let nw = s2 + h * (0.0 * s2 - dot);
+    let nx = x2 + h * (s2 * w.x + cx);
+    let ny = y2 + h * (s2 * w.y + cy);
+    let nz = z2 + h * (s2 * w.z + cz);
+    let inv = 1.0 / (nw * nw + nx * nx + ny * ny + nz * nz).sqrt();
+    Quat::new(nw * inv, nx * inv, ny * inv, nz * inv)
 }

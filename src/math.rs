@@ -9,6 +9,7 @@ pub fn v3(x: f64, y: f64, z: f64) -> Vec3 {
     Vec3::new(x, y, z)
 }
 
-/// Value of pi that ESyS hard-codes in `setDensity` (Model/Particle.cpp, dossier §3.1): mass set by
-/// `setParticleDensity` uses 3.141592654, not `M_PI`, so we must too to reproduce its masses.
-pub const ESYS_DENSITY_PI: f64 = 3.141592654;
+/// The value of pi ESyS hard-codes (3.141592654, not `M_PI`) in `setDensity` (Model/Particle.cpp,
+/// dossier §3.1) and in the elastic wall stiffness `pi R K` (found bitwise: a sphere on a wall
+/// matches ESyS's Precision=17 restart dumps only with this value).
+pub const ESYS_PI: f64 = 3.141592654;

@@ -14,12 +14,12 @@ use crate::interactions::damping::Damping;
 use crate::interactions::registry::GroupSpec;
 use crate::interactions::wall::WallGroup;
 use crate::interactions::{PairGroup, TagFilter};
-use crate::math::{Vec3, ESYS_DENSITY_PI};
+use crate::math::{Vec3, ESYS_PI};
 use crate::model::domain::Domain;
 use crate::model::particles::{tag_matches, ParticleData, Particles};
 use crate::model::walls::Wall;
 use crate::neighbour::Grid;
-use crate::output::checkpoint::Checkpointer;
+use crate::output::checkpoint::{Checkpointer, RestartCheckpointer, RestartView};
 use crate::output::savers::{Saver, View};
 use std::collections::HashSet;
 use std::path::PathBuf;
@@ -43,6 +43,7 @@ pub struct Simulation {
     pub bonds: Vec<(i64, i64, i64)>,
     pub savers: Vec<Saver>,
     pub checkpoints: Vec<Checkpointer>,
+    pub restarts: Vec<RestartCheckpointer>,
     pub workers: i64,
     pub mpi_dims: [i64; 3],
     /// Folder outputs are written to (the deck's working directory).
@@ -54,6 +55,7 @@ pub struct Simulation {
     grid: Option<Grid>,
     ids_at_rebuild: Vec<i64>,
     pub rebuilds: u64,
+    rebuild_pending: bool,
     pub deleted: u64,
 }
 
@@ -77,6 +79,7 @@ impl Simulation {
             bonds: Vec::new(),
             savers: Vec::new(),
             checkpoints: Vec::new(),
+            restarts: Vec::new(),
             workers,
             mpi_dims,
             out_dir: PathBuf::from("."),
@@ -86,6 +89,7 @@ impl Simulation {
             grid: None,
             ids_at_rebuild: Vec::new(),
             rebuilds: 0,
+            rebuild_pending: false,
             deleted: 0,
         }
     }
@@ -157,7 +161,7 @@ impl Simulation {
         for i in 0..self.p.len() {
             if tag_matches(self.p.tag[i], tag, mask) {
                 let r = self.p.radius[i];
-                self.p.mass[i] = 4.0 / 3.0 * rho * ESYS_DENSITY_PI * r * r * r;
+                self.p.mass[i] = 4.0 / 3.0 * rho * ESYS_PI * r * r * r;
                 self.p.inertia[i] = 0.4 * self.p.mass[i] * r * r;
             }
         }
@@ -379,7 +383,8 @@ impl Simulation {
 
     /// Step part 2: neighbours, forces, integration, outputs.
     pub fn advance(&mut self) -> Result<()> {
-        if self.needs_rebuild() {
+        if self.rebuild_pending || self.needs_rebuild() {
+            self.rebuild_pending = false;
             self.rebuild_neighbours();
         }
         let p = &mut self.p;
@@ -437,6 +442,29 @@ impl Simulation {
         for c in &self.checkpoints {
             if c.due(t) {
                 c.write(&self.out_dir, t, self.num_steps, self.dt, &dom, &self.p, self.rotational(), &mut self.created)?;
+            }
+        }
+        if self.restarts.iter().any(|c| c.due(t)) {
+            // ESyS forces a neighbour search before a restart checkpoint (dossier §5.1, step 7):
+            // the particles are re-binned now (the dump shows old position = position), but the
+            // interaction objects are only updated at the next step (measured: a pair that just
+            // separated is still dumped as touching), so the rebuild itself happens then.
+            self.p.rebuild_pos.clone_from(&self.p.pos);
+            self.rebuild_pending = true;
+            let view = RestartView {
+                num_steps: self.num_steps,
+                dt: self.dt,
+                t,
+                domain: &dom,
+                grid_spacing: self.grid_spacing,
+                p: &self.p,
+                pairs: &self.pairs,
+                walls: &self.walls,
+            };
+            for c in &self.restarts {
+                if c.due(t) {
+                    c.write(&self.out_dir, &view, &mut self.created)?;
+                }
             }
         }
         Ok(())

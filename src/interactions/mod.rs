@@ -318,11 +318,15 @@ impl PairGroup {
         let gather = |(idx, (f, m)): (usize, (&mut Vec3, &mut Vec3))| {
             for &e in &adj[adj_start[idx] as usize..adj_start[idx + 1] as usize] {
                 let c = &contacts[(e >> 1) as usize];
+                // ESyS applies the normal and the tangential force as two separate additions
+                // (Fn first), which rounds differently from adding their sum.
                 if e & 1 == 0 {
-                    *f += c.force_on_1();
+                    *f += c.fn1;
+                    *f += c.ft;
                     *m += c.m1;
                 } else {
-                    *f -= c.force_on_1();
+                    *f -= c.fn1;
+                    *f -= c.ft;
                     *m += c.m2;
                 }
             }

@@ -1,7 +1,8 @@
 //! Particle-wall interactions: ESyS `NRotElasticWallPrms` and `NRotBondedWallPrms`
 //! (Model/EWallInteraction.hpp, BWallInteraction.hpp; dossier §4.7).
 //!
-//! Elastic wall, 3D: stiffness is always radius-scaled, `k = pi R normalK`; with
+//! Elastic wall, 3D: stiffness is always radius-scaled, `k = pi R normalK` with ESyS's
+//! `pi = 3.141592654` ([`ESYS_PI`]); with
 //! `dist = (x - o).n` and `dist < R` the particle gets `F = k (R - dist) n` (one-sided, no moment,
 //! frictionless, and it keeps pushing a centre that is behind the plane). Bonded wall: particles
 //! whose tag matches are tied by an isotropic spring `F = -pi R normalK (dx_p - dx_wall)` on their
@@ -13,7 +14,7 @@
 use crate::math::Vec3;
 use crate::model::particles::{tag_matches, Particles};
 use crate::model::walls::Wall;
-use std::f64::consts::PI;
+use crate::math::ESYS_PI;
 
 #[derive(Debug, Clone)]
 pub enum WallLaw {
@@ -54,7 +55,7 @@ impl WallGroup {
         for &i in &self.candidates {
             let i = i as usize;
             let r = p.radius[i];
-            let k = PI * r * self.normal_k;
+            let k = ESYS_PI * r * self.normal_k;
             let f = match self.law {
                 WallLaw::Bonded { tag, mask } if tag_matches(p.tag[i], tag, mask) => -((p.pos[i] - p.init_pos[i]) - dw) * k,
                 _ => {

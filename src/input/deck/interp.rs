@@ -1861,18 +1861,21 @@ impl Interp {
             "createCheckPointer" | "createRestartCheckPointer" | "createCheckPointerWriteThroughMaster" => {
                 let pv = a.get("prms").clone();
                 let Value::Prms(p) = pv else { return Err(self.sim_err(sp, name, format!("expected CheckPointPrms, found {}", pv.type_name()))) };
-                if name != "createCheckPointer" || p.class != "CheckPointPrms" {
-                    return Err(self.sim_err(sp, name, "restart checkpoints (loadCheckPoint format) are not implemented in esys-rs yet; use createCheckPointer(CheckPointPrms(...)) for snapshots".into()));
+                let (prefix, begin, end, incr) =
+                    (p.args.string("fileNamePrefix"), p.args.i64("beginTimeStep"), p.args.i64("endTimeStep"), p.args.i64("timeStepIncr"));
+                if incr <= 0 {
+                    return Err(self.sim_err(sp, name, format!("timeStepIncr must be > 0, found {incr}")));
                 }
-                let c = crate::output::checkpoint::Checkpointer {
-                    prefix: p.args.string("fileNamePrefix"),
-                    begin: p.args.i64("beginTimeStep"),
-                    end: p.args.i64("endTimeStep"),
-                    incr: p.args.i64("timeStepIncr"),
-                };
-                if c.incr <= 0 {
-                    return Err(self.sim_err(sp, name, format!("timeStepIncr must be > 0, found {}", c.incr)));
+                if name == "createRestartCheckPointer" {
+                    let precision = if p.args.has("Precision") { p.args.i64("Precision") } else { 12 };
+                    if !(1..=17).contains(&precision) {
+                        return Err(self.sim_err(sp, name, format!("Precision must be 1 to 17 digits, found {precision}")));
+                    }
+                    let c = crate::output::checkpoint::RestartCheckpointer { prefix, begin, end, incr, precision: precision as usize };
+                    sim.borrow_mut().restarts.push(c);
+                    return Ok(Value::None);
                 }
+                let c = crate::output::checkpoint::Checkpointer { prefix, begin, end, incr };
                 sim.borrow_mut().checkpoints.push(c);
                 Ok(Value::None)
             }
