@@ -20,6 +20,7 @@ use crate::model::particles::{tag_matches, ParticleData, Particles};
 use crate::model::walls::Wall;
 use crate::neighbour::Grid;
 use crate::output::checkpoint::{Checkpointer, RestartCheckpointer, RestartView};
+use crate::output::fmt::fmt_e;
 use crate::output::savers::{Saver, View};
 use std::collections::HashSet;
 use std::path::PathBuf;
@@ -295,8 +296,11 @@ impl Simulation {
             let limit = 2.0 * (mmin / kmax).sqrt();
             if self.dt > limit {
                 self.warn(format!(
-                    "time step {} is above the stability limit 2*sqrt(m_min/k_max) = {:.3e} (m_min = {:.3e}, k_max = {:.3e}); the run may blow up",
-                    self.dt, limit, mmin, kmax
+                    "time step {} is above the stability limit 2*sqrt(m_min/k_max) = {} (m_min = {}, k_max = {}); the run may blow up",
+                    self.dt,
+                    fmt_e(limit, 3),
+                    fmt_e(mmin, 3),
+                    fmt_e(kmax, 3)
                 ));
             }
         }
@@ -412,14 +416,21 @@ impl Simulation {
         for w in self.walls.iter_mut() {
             w.pos += w.vel * self.dt;
         }
-        if let Some(i) = (0..p.len()).find(|&i| !(p.pos[i].iter().all(|x| x.is_finite()) && p.vel[i].iter().all(|x| x.is_finite()))) {
-            return Err(Error::Run {
-                step: self.t as u64,
-                msg: format!(
-                    "particle {} has a non-finite position or velocity (NaN/inf): the run blew up; the time step {} is probably too large for the stiffness",
-                    p.id[i], self.dt
-                ),
-            });
+        // Blow-up guard: a finite DEM step never moves a particle by more than its radius (the
+        // contact would be crossed in one step), nor yields NaN.
+        let dt = self.dt;
+        let bad = (0..p.len()).find(|&i| {
+            let v = p.vel[i];
+            !(v.iter().all(|x| x.is_finite()) && p.pos[i].iter().all(|x| x.is_finite())) || (p.dynamic[i] && v.norm() * dt > p.radius[i])
+        });
+        if let Some(i) = bad {
+            let v = p.vel[i];
+            let why = if v.iter().all(|x| x.is_finite()) && p.pos[i].iter().all(|x| x.is_finite()) {
+                format!("particle {} moved {} in one step, more than its radius {}", p.id[i], fmt_e(v.norm() * dt, 3), fmt_e(p.radius[i], 3))
+            } else {
+                format!("particle {} has a non-finite position or velocity (NaN/inf)", p.id[i])
+            };
+            return Err(Error::Run { step: self.t as u64, msg: format!("{why}: the run blew up; is the time step {dt} too large for the stiffness?") });
         }
         self.write_savers()?;
         self.write_checkpoints()

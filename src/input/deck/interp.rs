@@ -1881,9 +1881,14 @@ impl Interp {
             }
             "addPreTimeStepRunnable" | "addPostTimeStepRunnable" => {
                 let r = a.get("runnable").clone();
-                let ok = matches!(&r, Value::Instance(i) if i.class.derives_from("Runnable") && i.class.lookup("run").is_some());
-                if !ok {
-                    return Err(self.sim_err(sp, name, format!("expected an instance of a Runnable subclass with a run(self) method, found {}", r.type_name())));
+                let what = match &r {
+                    Value::Instance(i) if !i.class.derives_from("Runnable") => Some(format!("an instance of {}, which does not derive from Runnable", i.class.name)),
+                    Value::Instance(i) if i.class.lookup("run").is_none() => Some(format!("an instance of {}, which has no run(self) method", i.class.name)),
+                    Value::Instance(_) => None,
+                    other => Some(format!("a {}", other.type_name())),
+                };
+                if let Some(w) = what {
+                    return Err(self.sim_err(sp, name, format!("expected an instance of a Runnable subclass with a run(self) method, found {w}")));
                 }
                 self.runnables.push((sim.clone(), r, name == "addPreTimeStepRunnable"));
                 Ok(Value::None)
@@ -2017,8 +2022,14 @@ impl Interp {
 
     fn call_run(&mut self, r: &Value, sp: Sp) -> R<()> {
         let m = self.getattr(r.clone(), "run", sp)?;
-        self.call(m, vec![], vec![], sp)?;
-        Ok(())
+        match self.call(m, vec![], vec![], sp) {
+            Err(Ctl::Err(Error::At { span, msg })) => {
+                let class = if let Value::Instance(i) = r { i.class.name.clone() } else { "Runnable".into() };
+                let t = self.sims.iter().map(|s| s.borrow().t).max().unwrap_or(0);
+                Err(Ctl::Err(Error::At { span, msg: format!("{msg} (in {class}.run() at time step {t})") }))
+            }
+            other => other.map(|_| ()),
+        }
     }
 }
 

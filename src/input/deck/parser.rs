@@ -159,6 +159,9 @@ impl<'a> Parser<'a> {
 
     fn statement(&mut self, out: &mut Vec<Stmt>) -> Result<()> {
         let s0 = self.start();
+        if matches!(self.peek(), Tok::Indent) {
+            return Err(self.err_here("unexpected indent: this line is indented more than the block it is in".into()));
+        }
         if let Tok::Name(n) = self.peek().clone() {
             for (kw, what) in UNSUPPORTED {
                 if n == *kw {

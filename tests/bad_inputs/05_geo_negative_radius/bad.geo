@@ -1,0 +1,13 @@
+LSMGeometry 1.2
+BoundingBox -2 -2 -2 2 2 2
+PeriodicBoundaries 0 0 0
+Dimension 3D
+BeginParticles
+Simple
+2
+0.0 0.0 0.0 0.5 0 1
+1.0 0.0 0.0 -0.5 1 1
+EndParticles
+BeginConnect
+0
+EndConnect
