@@ -271,12 +271,36 @@ impl Simulation {
             return Err(Error::msg("the time step size is not set: call setTimeStepSize(dt) with dt > 0"));
         }
         self.stability_check();
+        self.esys_compat_warnings();
         self.started = true;
         // ESyS order at t = 0: field savers (no interactions exist yet), neighbour search, checkpoints.
         self.sort_by_id();
         self.write_savers()?;
         self.sort_and_rebuild();
         self.write_checkpoints()
+    }
+
+    /// Warn where real ESyS-Particle 2.3.5 would run this deck differently (dossier §8): esys-rs
+    /// does the physically intended thing, ESyS silently does not.
+    fn esys_compat_warnings(&mut self) {
+        let dom = self.domain.clone().expect("checked in start");
+        if dom.periodic[1] || dom.periodic[2] {
+            self.warn("periodic y or z: real ESyS implements only periodic x and would run this deck non-periodic on those axes".into());
+        }
+        if dom.periodic[0] && self.mpi_dims[0] < 2 {
+            self.warn(format!(
+                "periodic x with {} worker(s) along x: real ESyS needs at least 2 (mpiDimList=[2,...]); with fewer it silently drops particles crossing x and computes no contacts across it",
+                self.mpi_dims[0]
+            ));
+        }
+        let rmax = self.p.radius.iter().cloned().fold(0.0, f64::max);
+        if self.grid_spacing < 2.0 * rmax + self.skin {
+            self.warn(format!(
+                "gridSpacing {} is below 2*r_max + verletDist = {}: real ESyS would silently miss contacts (esys-rs enlarges its cells)",
+                self.grid_spacing,
+                2.0 * rmax + self.skin
+            ));
+        }
     }
 
     /// Warn when dt is above the explicit stability limit `2 sqrt(m_min / k_max)` of a linear

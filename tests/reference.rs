@@ -2,14 +2,15 @@
 //! with esys-rs and every output file is compared with the one Debian's esys-particle 2.3.5 wrote
 //! (`reference_data/esys/<case>/A`, provenance beside it).
 //!
-//! Where the trajectory is not chaotic the two must agree to the printed precision. Where it is,
-//! ESyS itself does not reproduce its numbers across worker layouts: the same deck run with another
-//! layout (`.../B`) starts to differ at some row, each file's "chaos floor". Rows before the floor
-//! must match ESyS to the printed precision. From the floor on, esys-rs and layout B are two more
-//! round-off realisations of the same trajectory, so esys-rs may differ from A by at most
-//! `DRIFT_FACTOR` times the largest A-vs-B difference seen up to that row (relative to the column's
-//! magnitude), and never by more than `DRIFT_CAP` — which bounds physical disagreement even where
-//! ESyS's two layouts drift far apart.
+//! ESyS's own spread is measured by running the same deck again: in another worker layout
+//! (`.../B`) and, where the layouts agree bit for bit (ESyS's results turned out not to depend on
+//! the layout), on an input with one coordinate changed in its last written digit (`.../P`). The
+//! first row where any of these stops agreeing with A to the printed precision is the file's
+//! "chaos floor". Rows before it must match ESyS to the printed precision. From the floor on,
+//! esys-rs is one more realisation of the same chaotic trajectory (its round-off differs from
+//! ESyS's where contact forces are summed in another order), so it may differ from A by at most
+//! `DRIFT_FACTOR` times the largest difference between A and ESyS's own re-runs up to that row,
+//! relative to the column's magnitude.
 
 mod common;
 
@@ -34,11 +35,13 @@ fn case(name: &str) {
     let (deck, nw_a) = (f[1], f[2]);
     let mut args: Vec<&str> = f[4..].to_vec();
     args.push(nw_a);
-    let dir = common::stage(&root.join("esys_scripts/reference"));
-    let out = common::run(dir.path(), deck, &args, 2);
+    let deck_path = root.join("esys_scripts").join(deck);
+    let dir = common::stage(deck_path.parent().unwrap());
+    let out = common::run(dir.path(), deck_path.file_name().unwrap().to_str().unwrap(), &args, 2);
     common::check_ok(&out, &format!("esys-rs on {name}"));
     let refdir = root.join("reference_data/esys").join(name);
-    let (a, b) = (refdir.join("A"), refdir.join("B"));
+    let a = refdir.join("A");
+    let reruns: Vec<_> = ["B", "P"].iter().map(|d| refdir.join(d)).filter(|d| d.is_dir()).collect();
     let series = series_in(&a, &skip).unwrap();
     assert!(!series.is_empty(), "no reference files for {name}");
     let mut report = Vec::new();
@@ -46,7 +49,22 @@ fn case(name: &str) {
     for s in &series {
         let style = Style::default();
         let ours: FileDiff = diff_series(s, &a, dir.path(), style).unwrap();
-        let theirs: FileDiff = diff_series(s, &a, &b, style).unwrap();
+        let spread: Vec<FileDiff> = reruns.iter().map(|d| diff_series(s, &a, d, style).unwrap()).collect();
+        // ESyS's own spread per row: exact only if every re-run is, drift = the largest of them
+        let rows = ours.rows.len();
+        let theirs = FileDiff {
+            rows: (0..rows)
+                .map(|k| {
+                    let rs: Vec<_> = spread.iter().filter_map(|d| d.rows.get(k)).collect();
+                    esys_compare::RowDiff {
+                        exact: rs.iter().all(|r| r.exact),
+                        rel: rs.iter().map(|r| r.rel).fold(0.0, f64::max),
+                        first: None,
+                    }
+                })
+                .collect(),
+            structure: None,
+        };
         if let Some(m) = &ours.structure {
             failures.push(format!("{}: shape differs from ESyS: {m}", s.name));
             continue;
@@ -73,7 +91,7 @@ fn case(name: &str) {
             }
         }
         report.push(format!(
-            "{:<28} rows {:>4}  chaos floor {:>5}  esys-rs exact through row {:>5}  max rel diff esys-rs {:.2e}, ESyS B {:.2e}",
+            "{:<28} rows {:>4}  chaos floor {:>5}  esys-rs exact through row {:>5}  max rel diff esys-rs {:.2e}, ESyS re-runs {:.2e}",
             s.name,
             ours.rows.len(),
             if floor == theirs.rows.len() { "none".to_string() } else { floor.to_string() },
@@ -103,5 +121,6 @@ cases!(
     block_slide,
     gravity_deposit,
     periodic_x,
-    runnable_wall
+    runnable_wall,
+    column_small
 );

@@ -79,9 +79,13 @@ fn tokens(line: &str) -> Vec<&str> {
 /// which differs between codes and worker layouts; particle files are in id order already).
 fn canonical(text: &str, sort_rows: bool) -> Vec<&str> {
     let mut lines: Vec<&str> = text.lines().filter(|l| !l.trim().is_empty()).collect();
-    if sort_rows {
+    // Files whose every row starts with an integer id or step (after an optional header) are
+    // compared in that order: codes and layouts list particles and pairs in their storage order.
+    let body = if lines.first().is_some_and(|l| tokens(l).first().is_some_and(|t| t.parse::<f64>().is_err())) { 1 } else { 0 };
+    let keyed = lines.len() > body && lines[body..].iter().all(|l| tokens(l).first().is_some_and(|t| t.parse::<i64>().is_ok()));
+    if sort_rows || keyed {
         let key = |l: &&str| -> Vec<i64> { tokens(l).iter().take(2).map_while(|t| t.parse::<i64>().ok()).collect() };
-        lines.sort_by_key(key);
+        lines[body..].sort_by_key(key);
     }
     lines
 }

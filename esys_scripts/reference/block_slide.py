@@ -2,13 +2,15 @@
 # floor wall, under gravity, and comes to rest by Coulomb friction. RotFriction between the block
 # and the layer and inside the block; an elastic back wall stops nothing (it is behind the block);
 # wall forces and positions are saved.
-# usage: esysparticle block_slide.py [NWORKERS]
+# usage: esysparticle block_slide.py [LAYOUT]
 import sys
 from esys.lsm import *
 from esys.lsm.util import *
 
-nw = int(sys.argv[1]) if len(sys.argv) > 1 else 1
-sim = LsmMpi(numWorkerProcesses=nw, mpiDimList=[nw, 1, 1])
+layout = sys.argv[1] if len(sys.argv) > 1 else "1"
+# worker layout: N (N workers along x) or AxBxC; esys-rs runs any layout as one process
+dims = [int(v) for v in layout.split("x")] if "x" in layout else [int(layout), 1, 1]
+sim = LsmMpi(numWorkerProcesses=dims[0] * dims[1] * dims[2], mpiDimList=dims)
 sim.initNeighbourSearch(particleType="RotSphere", gridSpacing=0.0025, verletDist=0.0002)
 sim.setSpatialDomain(BoundingBox(Vec3(-0.005, -0.004, -0.005), Vec3(0.035, 0.012, 0.005)))
 sim.setTimeStepSize(1.0e-6)

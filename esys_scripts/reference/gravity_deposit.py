@@ -1,12 +1,14 @@
 # Gravity deposit of 324 spheres read from deposit.geo into a box of five elastic walls, with
 # RotFriction contacts and light viscous damping.
-# usage: esysparticle gravity_deposit.py [NWORKERS]
+# usage: esysparticle gravity_deposit.py [LAYOUT]
 import sys
 from esys.lsm import *
 from esys.lsm.util import *
 
-nw = int(sys.argv[1]) if len(sys.argv) > 1 else 1
-sim = LsmMpi(numWorkerProcesses=nw, mpiDimList=[nw, 1, 1])
+layout = sys.argv[1] if len(sys.argv) > 1 else "1"
+# worker layout: N (N workers along x) or AxBxC; esys-rs runs any layout as one process
+dims = [int(v) for v in layout.split("x")] if "x" in layout else [int(layout), 1, 1]
+sim = LsmMpi(numWorkerProcesses=dims[0] * dims[1] * dims[2], mpiDimList=dims)
 sim.initNeighbourSearch(particleType="RotSphere", gridSpacing=2.5e-3, verletDist=2.0e-4)
 sim.setTimeStepSize(2.0e-6)
 N = 20000

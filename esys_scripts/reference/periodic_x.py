@@ -1,13 +1,15 @@
 # Periodic-x case: 14 spheres in a box periodic along x move at different speeds, cross x = L
 # (re-entering at x = 0) and collide through the periodic boundary. Real ESyS needs >= 2 workers
 # along x for this to be periodic at all (with one it silently drops the particles).
-# usage: esysparticle periodic_x.py NWORKERS   (NWORKERS >= 2; np = NWORKERS + 1)
+# usage: esysparticle periodic_x.py LAYOUT   (LAYOUT >= 2; np = LAYOUT + 1)
 import sys
 from esys.lsm import *
 from esys.lsm.util import *
 
-nw = int(sys.argv[1]) if len(sys.argv) > 1 else 2
-sim = LsmMpi(numWorkerProcesses=nw, mpiDimList=[nw, 1, 1])
+layout = sys.argv[1] if len(sys.argv) > 1 else "2"
+# worker layout: N (N workers along x) or AxBxC; esys-rs runs any layout as one process
+dims = [int(v) for v in layout.split("x")] if "x" in layout else [int(layout), 1, 1]
+sim = LsmMpi(numWorkerProcesses=dims[0] * dims[1] * dims[2], mpiDimList=dims)
 sim.initNeighbourSearch(particleType="RotSphere", gridSpacing=2.5e-3, verletDist=2.0e-4)
 sim.setSpatialDomain(bBox=BoundingBox(Vec3(0.0, -0.005, -0.005), Vec3(0.02, 0.005, 0.005)), circDimList=[True, False, False])
 sim.setTimeStepSize(2.0e-6)

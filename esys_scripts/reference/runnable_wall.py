@@ -1,14 +1,16 @@
 # A deck with Runnables: a pre-time-step WallMover (from the helper module WallMover.py beside
 # this deck) pushes a top wall down onto 27 spheres resting on a floor; a post-time-step Runnable
 # of the deck itself writes a monitor file with open().write and % formatting.
-# usage: esysparticle runnable_wall.py [NWORKERS]
+# usage: esysparticle runnable_wall.py [LAYOUT]
 import sys
 from esys.lsm import *
 from esys.lsm.util import *
 from WallMover import WallMover
 
-nw = int(sys.argv[1]) if len(sys.argv) > 1 else 1
-sim = LsmMpi(numWorkerProcesses=nw, mpiDimList=[nw, 1, 1])
+layout = sys.argv[1] if len(sys.argv) > 1 else "1"
+# worker layout: N (N workers along x) or AxBxC; esys-rs runs any layout as one process
+dims = [int(v) for v in layout.split("x")] if "x" in layout else [int(layout), 1, 1]
+sim = LsmMpi(numWorkerProcesses=dims[0] * dims[1] * dims[2], mpiDimList=dims)
 sim.initNeighbourSearch(particleType="RotSphere", gridSpacing=3.0e-3, verletDist=2.0e-4)
 sim.setSpatialDomain(BoundingBox(Vec3(-0.002, -0.002, -0.002), Vec3(0.008, 0.010, 0.008)))
 sim.setTimeStepSize(1.0e-6)

@@ -1,5 +1,5 @@
 # Two-particle collision for one contact law, for comparing esys-rs with ESyS-Particle.
-# usage: esysparticle two_particle.py LAW [NWORKERS]
+# usage: esysparticle two_particle.py LAW [LAYOUT]
 #   LAW: NRotElastic | NRotElasticScaled | RotElastic | NRotFriction | NRotFrictionScaled |
 #        RotFriction | RotFrictionSawtooth | FrictionE | LinearDashpot
 # Two spheres (R = 1 mm and 0.6 mm) meet off-centre with spin, so the normal spring, the shear
@@ -9,11 +9,13 @@ from esys.lsm import *
 from esys.lsm.util import *
 
 law = sys.argv[1] if len(sys.argv) > 1 else "RotFriction"
-nw = int(sys.argv[2]) if len(sys.argv) > 2 else 1
+layout = sys.argv[2] if len(sys.argv) > 2 else "1"
+# worker layout: N (N workers along x) or AxBxC; esys-rs runs any layout as one process
+dims = [int(v) for v in layout.split("x")] if "x" in layout else [int(layout), 1, 1]
 nrot = law.startswith("NRot") or law == "LinearDashpot"
 ptype = "NRotSphere" if nrot else "RotSphere"
 
-sim = LsmMpi(numWorkerProcesses=nw, mpiDimList=[nw, 1, 1])
+sim = LsmMpi(numWorkerProcesses=dims[0] * dims[1] * dims[2], mpiDimList=dims)
 sim.initNeighbourSearch(particleType=ptype, gridSpacing=2.5e-3, verletDist=2.0e-4)
 sim.setSpatialDomain(BoundingBox(Vec3(-0.01, -0.01, -0.01), Vec3(0.01, 0.01, 0.01)))
 dt = 2.0e-6

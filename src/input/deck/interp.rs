@@ -752,14 +752,7 @@ impl Interp {
                 Ok(if op == "in" { found } else { !found })
             }
             _ => {
-                let ord = match (a, b) {
-                    (Value::Str(x), Value::Str(y)) => Some(x.cmp(y)),
-                    _ => match (a.as_f64(), b.as_f64()) {
-                        (Some(x), Some(y)) => x.partial_cmp(&y),
-                        _ => None,
-                    },
-                };
-                let Some(o) = ord else {
+                let Some(o) = order(a, b) else {
                     return Err(self.err(sp, format!("'{op}' not supported between {} and {}", a.type_name(), b.type_name())));
                 };
                 Ok(match op {
@@ -1128,7 +1121,7 @@ impl Interp {
                 let a = bind(sig, &pos, &kw).map_err(|e| self.err(arg_sp(e.arg), e.msg))?;
                 self.construct(name, a, sp)
             }
-            Value::NativeMethod(recv, name) => self.native_method(*recv, &name, pos, kw, sp, &arg_sp),
+            Value::NativeMethod(recv, name) => self.native_method(*recv, &name, pos, kw, sp, &arg_sp, args),
             other => Err(self.err(sp, format!("a {} is not callable", other.type_name()))),
         }
     }
@@ -1215,7 +1208,17 @@ impl Interp {
         })
     }
 
-    fn native_method(&mut self, recv: Value, name: &str, pos: Vec<Value>, kw: Vec<(String, Value)>, sp: Sp, arg_sp: &dyn Fn(Option<usize>) -> Sp) -> R<Value> {
+    #[allow(clippy::too_many_arguments)]
+    fn native_method(
+        &mut self,
+        recv: Value,
+        name: &str,
+        pos: Vec<Value>,
+        kw: Vec<(String, Value)>,
+        sp: Sp,
+        arg_sp: &dyn Fn(Option<usize>) -> Sp,
+        call_args: Option<&Vec<Arg>>,
+    ) -> R<Value> {
         let nargs = |s: &Self, n: usize| -> R<()> {
             if pos.len() != n || !kw.is_empty() {
                 Err(s.err(sp, format!("{name}() takes {n} argument(s)")))
@@ -1228,7 +1231,7 @@ impl Interp {
             Value::Sim(sim) => {
                 let sig = api::lsmmpi_method(name).expect("checked in getattr");
                 let a = bind(sig, &pos, &kw).map_err(|e| self.err(arg_sp(e.arg), e.msg))?;
-                self.sim_method(sim.clone(), name, a, sp, arg_sp)
+                self.sim_method(sim.clone(), name, a, sp, arg_sp, call_args)
             }
             Value::Str(s) => match name {
                 "format" => Ok(Value::str(&self.str_format(s, &pos, &kw, sp)?)),
@@ -1401,18 +1404,14 @@ impl Interp {
 
     fn sort_values(&self, v: &mut [Value], sp: Sp) -> R<()> {
         let mut bad = false;
-        v.sort_by(|a, b| match (a, b) {
-            (Value::Str(x), Value::Str(y)) => x.cmp(y),
-            _ => match (a.as_f64(), b.as_f64()) {
-                (Some(x), Some(y)) => x.partial_cmp(&y).unwrap_or(std::cmp::Ordering::Equal),
-                _ => {
-                    bad = true;
-                    std::cmp::Ordering::Equal
-                }
-            },
+        v.sort_by(|a, b| {
+            order(a, b).unwrap_or_else(|| {
+                bad = true;
+                std::cmp::Ordering::Equal
+            })
         });
         if bad {
-            return Err(self.err(sp, "cannot sort values of different types"));
+            return Err(self.err(sp, "cannot sort values that do not compare ('<' is not defined between them)"));
         }
         Ok(())
     }
@@ -1527,9 +1526,12 @@ impl Interp {
             "round" => {
                 let x = num(self, &one(self)?)?;
                 match pos.get(1).and_then(|v| v.as_i64()) {
+                    // Python rounds the exact binary value: round(2.675, 2) is 2.67. Rust's
+                    // fixed-point formatting is exact too, so go through it.
+                    Some(nd) if nd >= 0 => Ok(Value::Float(format!("{:.*}", nd as usize, x).parse().unwrap_or(x))),
                     Some(nd) => {
-                        let f = 10f64.powi(nd as i32);
-                        Ok(Value::Float((x * f).round_ties_even() / f))
+                        let f = 10f64.powi((-nd) as i32);
+                        Ok(Value::Float((x / f).round_ties_even() * f))
                     }
                     None => Ok(Value::Int(x.round_ties_even() as i64)),
                 }
@@ -1620,9 +1622,22 @@ impl Interp {
         self.err(sp, format!("{name}(): {msg}"))
     }
 
-    fn sim_method(&mut self, sim: Rc<RefCell<Simulation>>, name: &str, a: Args, sp: Sp, arg_sp: &dyn Fn(Option<usize>) -> Sp) -> R<Value> {
-        let started_msg = "must be called before the simulation starts";
-        let _ = started_msg;
+    #[allow(clippy::too_many_arguments)]
+    fn sim_method(
+        &mut self,
+        sim: Rc<RefCell<Simulation>>,
+        name: &str,
+        a: Args,
+        sp: Sp,
+        arg_sp: &dyn Fn(Option<usize>) -> Sp,
+        call_args: Option<&Vec<Arg>>,
+    ) -> R<Value> {
+        let arg_expr = |k: usize| -> Option<&Expr> {
+            match call_args?.get(k)? {
+                Arg::Pos(e) | Arg::Kw(_, e, _) => Some(e),
+                _ => None,
+            }
+        };
         match name {
             "initNeighbourSearch" | "initNeighborSearch" | "initVerletModel" => {
                 let pt = a.string("particleType");
@@ -1685,6 +1700,9 @@ impl Interp {
                 let f = a.string("fileName");
                 let path = PathBuf::from(&f);
                 let g = crate::input::geo::read_geo(&path)?;
+                if g.version == "1.3" {
+                    sim.borrow_mut().warn(format!("{f}: LSMGeometry 1.3 files are rejected by the installed ESyS-Particle 2.3.5 (it reads 1.1 and 1.2)"));
+                }
                 sim.borrow_mut().read_geometry(&g).map_err(|m| self.sim_err(sp, name, format!("{f}: {m}")))?;
                 Ok(Value::None)
             }
@@ -1880,6 +1898,9 @@ impl Interp {
                 Ok(Value::None)
             }
             "addPreTimeStepRunnable" | "addPostTimeStepRunnable" => {
+                if matches!(arg_expr(0), Some(Expr::Call(..))) {
+                    sim.borrow_mut().warn(format!("{name}() is given a temporary Runnable: real ESyS crashes (segfault) unless the deck keeps a reference to it in a variable"));
+                }
                 let r = a.get("runnable").clone();
                 let what = match &r {
                     Value::Instance(i) if !i.class.derives_from("Runnable") => Some(format!("an instance of {}, which does not derive from Runnable", i.class.name)),
@@ -2042,6 +2063,24 @@ const MATH_FUNCS: &[&str] = &[
     "math.sqrt", "math.sin", "math.cos", "math.tan", "math.asin", "math.acos", "math.atan", "math.atan2", "math.exp", "math.log",
     "math.log10", "math.fabs", "math.pow", "math.hypot", "math.radians", "math.degrees", "math.floor", "math.ceil",
 ];
+
+/// Python's ordering: numbers by value, strings lexicographically, lists and tuples element-wise.
+pub fn order(a: &Value, b: &Value) -> Option<std::cmp::Ordering> {
+    match (a, b) {
+        (Value::Str(x), Value::Str(y)) => Some(x.cmp(y)),
+        (Value::List(_), Value::List(_)) | (Value::Tuple(_), Value::Tuple(_)) => {
+            let (x, y) = (a.seq()?, b.seq()?);
+            for (p, q) in x.iter().zip(&y) {
+                match order(p, q)? {
+                    std::cmp::Ordering::Equal => continue,
+                    o => return Some(o),
+                }
+            }
+            Some(x.len().cmp(&y.len()))
+        }
+        _ => a.as_f64()?.partial_cmp(&b.as_f64()?),
+    }
+}
 
 pub fn values_eq(a: &Value, b: &Value) -> bool {
     match (a, b) {

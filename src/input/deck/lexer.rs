@@ -102,7 +102,6 @@ pub fn tokenize(src: &Arc<Source>) -> Result<Vec<Token>> {
             }
             let rest = &text[p..];
             if rest.is_empty() {
-                pos = p;
                 break;
             }
             let c = rest.as_bytes()[0];
