@@ -56,6 +56,8 @@ pub struct Simulation {
     grid: Option<Grid>,
     ids_at_rebuild: Vec<i64>,
     pub rebuilds: u64,
+    /// Ids of all particles, to reject duplicates in O(1).
+    ids: HashSet<i64>,
     rebuild_pending: bool,
     pub deleted: u64,
 }
@@ -90,6 +92,7 @@ impl Simulation {
             grid: None,
             ids_at_rebuild: Vec::new(),
             rebuilds: 0,
+            ids: HashSet::new(),
             rebuild_pending: false,
             deleted: 0,
         }
@@ -124,7 +127,7 @@ impl Simulation {
         if !(d.radius > 0.0) {
             return Err(format!("particle {} has radius {}; radii must be > 0", d.id, d.radius));
         }
-        if self.index_of(d.id).is_some() {
+        if !self.ids.insert(d.id) {
             return Err(format!("a particle with id {} exists already", d.id));
         }
         self.p.push(d);
@@ -373,6 +376,9 @@ impl Simulation {
                 if outside.len() > 5 { ", ..." } else { "" }
             ));
             self.deleted += outside.len() as u64;
+            for &i in &outside {
+                self.ids.remove(&self.p.id[i]);
+            }
             let keep: Vec<usize> = (0..self.p.len()).filter(|i| !outside.contains(i)).collect();
             self.p.permute(&keep);
         }
@@ -427,10 +433,8 @@ impl Simulation {
         for g in &self.gravity {
             g.apply(p);
         }
-        let grid = self.grid.as_ref().expect("built in start");
-        let shift = |s: [i8; 3]| grid.shift_vec(s);
         for g in self.pairs.iter_mut() {
-            g.apply(p, &shift, self.dt);
+            g.apply(p, self.dt);
         }
         for d in &self.damping {
             d.apply(p, self.dt);

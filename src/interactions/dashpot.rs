@@ -30,6 +30,9 @@ impl PairLaw for LinearDashpot {
             c.clear();
         }
     }
+    fn reaches_apart(&self) -> bool {
+        self.cutoff > 1.0
+    }
     fn potential_energy(&self, _c: &Contact) -> f64 {
         0.0
     }

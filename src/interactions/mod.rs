@@ -38,7 +38,8 @@ pub struct PairKin {
 pub struct Contact {
     pub i: u32,
     pub j: u32,
-    pub shift: [i8; 3],
+    /// Periodic image offset added to `x_j` (zero unless the pair crosses a periodic boundary).
+    pub shift: Vec3,
     /// Normal and shear stiffness of this pair after the law's radius scaling.
     pub k: f64,
     pub ks: f64,
@@ -58,7 +59,7 @@ pub struct Contact {
 }
 
 impl Contact {
-    pub fn new(i: u32, j: u32, shift: [i8; 3], k: f64, ks: f64, pos: Vec3) -> Contact {
+    pub fn new(i: u32, j: u32, shift: Vec3, k: f64, ks: f64, pos: Vec3) -> Contact {
         Contact {
             i,
             j,
@@ -82,6 +83,10 @@ impl Contact {
     }
 
     pub fn clear(&mut self) {
+        if !self.touching {
+            // already cleared: apart pairs are the common case, keep them write-free
+            return;
+        }
         self.fn1 = Vec3::zeros();
         self.ft = Vec3::zeros();
         self.m1 = Vec3::zeros();
@@ -106,6 +111,10 @@ pub trait PairLaw: Send + Sync {
     /// than at the origin (ESyS's elastic and dashpot interactions; measured in their RAW files).
     fn initial_contact_point(&self) -> bool {
         true
+    }
+    /// Whether the law can act on a pair that is not in contact (a dashpot with cutoff > 1).
+    fn reaches_apart(&self) -> bool {
+        false
     }
     /// The interaction `force` field: ESyS's friction laws save the force on p1, its elastic and
     /// dashpot laws the force on p2 (measured: opposite signs in RAW_WITH_ID files).
@@ -193,6 +202,9 @@ impl Law {
     pub fn force_field(&self, c: &Contact) -> Vec3 {
         with_law!(self, l => l.force_field(c))
     }
+    pub fn reaches_apart(&self) -> bool {
+        with_law!(self, l => l.reaches_apart())
+    }
 }
 
 /// A named group of pair interactions of one law.
@@ -251,14 +263,15 @@ impl PairGroup {
             let (k, ks) = self.law.stiffness(p.radius[i], p.radius[j]);
             // A new interaction's contact point is ESyS's formula at creation, x2 + (R2/r0)(x1 - x2);
             // savers print it for pairs that have not touched yet.
-            let x2 = p.pos[j] + shifts(cd.shift);
+            let shift = shifts(cd.shift);
+            let x2 = p.pos[j] + shift;
             let d2 = (p.pos[i] - x2).norm_squared();
             let r0 = p.radius[i] + p.radius[j];
             let c = match old.remove(&(p.id[i], p.id[j])) {
-                Some(prev) if d2 <= r0 * r0 => Contact { i: cd.i, j: cd.j, shift: cd.shift, ..prev },
+                Some(prev) if d2 <= r0 * r0 => Contact { i: cd.i, j: cd.j, shift, ..prev },
                 _ => {
                     let pos = if self.law.initial_contact_point() { x2 + (p.pos[i] - x2) * (p.radius[j] / r0) } else { Vec3::zeros() };
-                    Contact::new(cd.i, cd.j, cd.shift, k, ks, pos)
+                    Contact::new(cd.i, cd.j, shift, k, ks, pos)
                 }
             };
             self.contacts.push(c);
@@ -288,28 +301,27 @@ impl PairGroup {
     }
 
     /// Pass 1 and pass 2: evaluate all contacts, then add their forces and moments to particles.
-    pub fn apply(&mut self, p: &mut Particles, shifts: &dyn Fn([i8; 3]) -> Vec3, dt: f64) {
-        let shift_vals: Vec<Vec3> = self.contacts.iter().map(|c| shifts(c.shift)).collect();
+    pub fn apply(&mut self, p: &mut Particles, dt: f64) {
         {
             let pp: &Particles = p;
-            let run = |(c, s): (&mut Contact, &Vec3)| {
+            let run = |c: &mut Contact| {
                 let (i, j) = (c.i as usize, c.j as usize);
-                let kin = PairKin {
-                    x1: pp.pos[i],
-                    x2: pp.pos[j] + s,
-                    v1: pp.vel[i],
-                    v2: pp.vel[j],
-                    w1: pp.angvel[i],
-                    w2: pp.angvel[j],
-                    r1: pp.radius[i],
-                    r2: pp.radius[j],
-                };
+                let (x1, x2) = (pp.pos[i], pp.pos[j] + c.shift);
+                let (r1, r2) = (pp.radius[i], pp.radius[j]);
+                // most candidates are apart: decide that before loading velocities (same test as
+                // the laws' own, `dist^2 < r0^2`, so no pair is treated differently)
+                let r0 = r1 + r2;
+                if (x1 - x2).norm_squared() >= r0 * r0 && !self.law.reaches_apart() {
+                    c.clear();
+                    return;
+                }
+                let kin = PairKin { x1, x2, v1: pp.vel[i], v2: pp.vel[j], w1: pp.angvel[i], w2: pp.angvel[j], r1, r2 };
                 with_law!(&self.law, l => l.eval(c, &kin, dt));
             };
             if self.contacts.len() >= PAR_MIN {
-                self.contacts.par_iter_mut().zip(shift_vals.par_iter()).with_min_len(256).for_each(run);
+                self.contacts.par_iter_mut().with_min_len(256).for_each(run);
             } else {
-                self.contacts.iter_mut().zip(shift_vals.iter()).for_each(run);
+                self.contacts.iter_mut().for_each(run);
             }
         }
         let contacts = &self.contacts;
