@@ -27,12 +27,28 @@ fn wall(cmd: &mut Command) -> f64 {
     let t = Instant::now();
     let out = cmd.output().expect("command runs");
     let s = t.elapsed().as_secs_f64();
-    assert!(out.status.success(), "{:?} failed: {}", cmd, String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{:?} failed: {}",
+        cmd,
+        String::from_utf8_lossy(&out.stderr)
+    );
     s
 }
 
 fn esys_rs(dir: &Path, steps: u64, threads: usize) -> f64 {
-    wall(Command::new(env!("CARGO_BIN_EXE_esys-rs")).current_dir(dir).args(["run", "--quiet", &format!("--threads={threads}"), "bench.py", &steps.to_string(), "2"]))
+    wall(
+        Command::new(env!("CARGO_BIN_EXE_esys-rs"))
+            .current_dir(dir)
+            .args([
+                "run",
+                "--quiet",
+                &format!("--threads={threads}"),
+                "bench.py",
+                &steps.to_string(),
+                "2",
+            ]),
+    )
 }
 
 fn esys(dir: &Path, steps: u64) -> f64 {
@@ -41,12 +57,23 @@ fn esys(dir: &Path, steps: u64) -> f64 {
             .current_dir(dir)
             .env("OMPI_ALLOW_RUN_AS_ROOT", "1")
             .env("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1")
-            .args(["--oversubscribe", "-np", "3", "/usr/bin/esysparticle", "bench.py", &steps.to_string(), "2"]),
+            .args([
+                "--oversubscribe",
+                "-np",
+                "3",
+                "/usr/bin/esysparticle",
+                "bench.py",
+                &steps.to_string(),
+                "2",
+            ]),
     )
 }
 
 fn steps(var: &str, default: u64) -> u64 {
-    std::env::var(var).ok().and_then(|v| v.parse().ok()).unwrap_or(default)
+    std::env::var(var)
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(default)
 }
 
 fn main() {
@@ -70,7 +97,13 @@ fn main() {
     let t = esys(dir.path(), es_steps);
     let es = PARTICLES * es_steps as f64 / (t - t0);
     println!("ESyS 2.3.5 2 workers [2,1,1] (np=3): {es_steps} steps in {:.2} s (+{:.2} s start-up): {:.3e} PTS/s", t - t0, t0, es);
-    println!("ratio esys-rs/ESyS on 2 cores: {:.1}x (esys-rs 2 threads vs ESyS 2 workers)", rs[1] / es);
-    println!("ratio per core: {:.1}x (esys-rs 1 thread vs ESyS per worker)", rs[0] / (es / 2.0));
+    println!(
+        "ratio esys-rs/ESyS on 2 cores: {:.1}x (esys-rs 2 threads vs ESyS 2 workers)",
+        rs[1] / es
+    );
+    println!(
+        "ratio per core: {:.1}x (esys-rs 1 thread vs ESyS per worker)",
+        rs[0] / (es / 2.0)
+    );
     println!("esys-rs 2-thread speed-up: {:.2}", rs[1] / rs[0]);
 }

@@ -54,7 +54,11 @@ pub struct Sig {
 }
 
 pub const fn req(name: &'static str, ty: Ty) -> P {
-    P { name, ty, def: Def::Required }
+    P {
+        name,
+        ty,
+        def: Def::Required,
+    }
 }
 pub const fn opt(name: &'static str, ty: Ty, def: Def) -> P {
     P { name, ty, def }
@@ -115,29 +119,130 @@ const WFS: &[P] = &[
     req("endTimeStep", Int),
     req("timeStepIncr", Int),
 ];
-const PARTICLE: &[P] = &[req("id", Int), req("posn", Vec3), req("radius", Float), req("mass", Float)];
+const PARTICLE: &[P] = &[
+    req("id", Int),
+    req("posn", Vec3),
+    req("radius", Float),
+    req("mass", Float),
+];
 
 /// Non-interaction classes: (module, signature).
 pub const CLASSES: &[(&str, Sig)] = &[
-    ("esys.lsm", sig!("LsmMpi" [req("numWorkerProcesses", Int), req("mpiDimList", Seq)])),
-    ("esys.lsm", Sig { name: "RotSphere", overloads: &[PARTICLE] }),
-    ("esys.lsm", Sig { name: "NRotSphere", overloads: &[PARTICLE] }),
-    ("esys.lsm", Sig { name: "ParticleScalarFieldSaverPrms", overloads: &[FS] }),
-    ("esys.lsm", Sig { name: "ParticleVectorFieldSaverPrms", overloads: &[FS] }),
-    ("esys.lsm", Sig { name: "TaggedParticleScalarFieldSaverPrms", overloads: &[TFS] }),
-    ("esys.lsm", Sig { name: "TaggedParticleVectorFieldSaverPrms", overloads: &[TFS] }),
-    ("esys.lsm", Sig { name: "InteractionScalarFieldSaverPrms", overloads: &[IFS] }),
-    ("esys.lsm", Sig { name: "InteractionVectorFieldSaverPrms", overloads: &[IFS] }),
-    ("esys.lsm", Sig { name: "CheckedInteractionScalarFieldSaverPrms", overloads: &[IFS] }),
-    ("esys.lsm", Sig { name: "CheckedInteractionVectorFieldSaverPrms", overloads: &[IFS] }),
-    ("esys.lsm", Sig { name: "TaggedInteractionScalarFieldSaverPrms", overloads: &[TIFS] }),
-    ("esys.lsm", Sig { name: "WallVectorFieldSaverPrms", overloads: &[WFS] }),
-    ("esys.lsm", Sig { name: "WallFieldSaverPrms", overloads: &[WFS] }),
-    ("esys.lsm", sig!("CheckPointPrms" [req("fileNamePrefix", Str), req("beginTimeStep", Int), req("endTimeStep", Int), req("timeStepIncr", Int)])),
-    ("esys.lsm", sig!("RestartCheckPointPrms" [req("fileNamePrefix", Str), req("beginTimeStep", Int), req("endTimeStep", Int), req("timeStepIncr", Int), opt("Precision", Int, Def::Int(12))])),
-    ("esys.lsm.util", sig!("Vec3" [opt("x", Float, Def::Float(0.0)), opt("y", Float, Def::Float(0.0)), opt("z", Float, Def::Float(0.0))])),
-    ("esys.lsm.util", sig!("BoundingBox" [req("minPt", Vec3), req("maxPt", Vec3)])),
-    ("esys.lsm.geometry", sig!("CubicBoxPacker" [req("radius", Float), req("bBox", BBox), opt("circDimList", Seq, Def::Absent), opt("tolerance", Float, Def::Float(0.001))])),
+    (
+        "esys.lsm",
+        sig!("LsmMpi" [req("numWorkerProcesses", Int), req("mpiDimList", Seq)]),
+    ),
+    (
+        "esys.lsm",
+        Sig {
+            name: "RotSphere",
+            overloads: &[PARTICLE],
+        },
+    ),
+    (
+        "esys.lsm",
+        Sig {
+            name: "NRotSphere",
+            overloads: &[PARTICLE],
+        },
+    ),
+    (
+        "esys.lsm",
+        Sig {
+            name: "ParticleScalarFieldSaverPrms",
+            overloads: &[FS],
+        },
+    ),
+    (
+        "esys.lsm",
+        Sig {
+            name: "ParticleVectorFieldSaverPrms",
+            overloads: &[FS],
+        },
+    ),
+    (
+        "esys.lsm",
+        Sig {
+            name: "TaggedParticleScalarFieldSaverPrms",
+            overloads: &[TFS],
+        },
+    ),
+    (
+        "esys.lsm",
+        Sig {
+            name: "TaggedParticleVectorFieldSaverPrms",
+            overloads: &[TFS],
+        },
+    ),
+    (
+        "esys.lsm",
+        Sig {
+            name: "InteractionScalarFieldSaverPrms",
+            overloads: &[IFS],
+        },
+    ),
+    (
+        "esys.lsm",
+        Sig {
+            name: "InteractionVectorFieldSaverPrms",
+            overloads: &[IFS],
+        },
+    ),
+    (
+        "esys.lsm",
+        Sig {
+            name: "CheckedInteractionScalarFieldSaverPrms",
+            overloads: &[IFS],
+        },
+    ),
+    (
+        "esys.lsm",
+        Sig {
+            name: "CheckedInteractionVectorFieldSaverPrms",
+            overloads: &[IFS],
+        },
+    ),
+    (
+        "esys.lsm",
+        Sig {
+            name: "TaggedInteractionScalarFieldSaverPrms",
+            overloads: &[TIFS],
+        },
+    ),
+    (
+        "esys.lsm",
+        Sig {
+            name: "WallVectorFieldSaverPrms",
+            overloads: &[WFS],
+        },
+    ),
+    (
+        "esys.lsm",
+        Sig {
+            name: "WallFieldSaverPrms",
+            overloads: &[WFS],
+        },
+    ),
+    (
+        "esys.lsm",
+        sig!("CheckPointPrms" [req("fileNamePrefix", Str), req("beginTimeStep", Int), req("endTimeStep", Int), req("timeStepIncr", Int)]),
+    ),
+    (
+        "esys.lsm",
+        sig!("RestartCheckPointPrms" [req("fileNamePrefix", Str), req("beginTimeStep", Int), req("endTimeStep", Int), req("timeStepIncr", Int), opt("Precision", Int, Def::Int(12))]),
+    ),
+    (
+        "esys.lsm.util",
+        sig!("Vec3" [opt("x", Float, Def::Float(0.0)), opt("y", Float, Def::Float(0.0)), opt("z", Float, Def::Float(0.0))]),
+    ),
+    (
+        "esys.lsm.util",
+        sig!("BoundingBox" [req("minPt", Vec3), req("maxPt", Vec3)]),
+    ),
+    (
+        "esys.lsm.geometry",
+        sig!("CubicBoxPacker" [req("radius", Float), req("bBox", BBox), opt("circDimList", Seq, Def::Absent), opt("tolerance", Float, Def::Float(0.001))]),
+    ),
 ];
 
 /// `LsmMpi` methods.
@@ -145,23 +250,23 @@ pub const LSMMPI_METHODS: &[Sig] = &[
     sig!("initNeighbourSearch" [req("particleType", Str), req("gridSpacing", Float), req("verletDist", Float)]),
     sig!("initNeighborSearch" [req("particleType", Str), req("gridSpacing", Float), req("verletDist", Float)]),
     sig!("initVerletModel" [req("particleType", Str), req("gridSpacing", Float), req("verletDist", Float)]),
-    sig!("setTimeStepSize" [req("dt", Float)]),
+    sig!("setTimeStepSize"[req("dt", Float)]),
     sig!("getTimeStepSize" []),
-    sig!("setNumTimeSteps" [req("numTimeSteps", Int)]),
+    sig!("setNumTimeSteps"[req("numTimeSteps", Int)]),
     sig!("getNumTimeSteps" []),
     sig!("getTimeStep" []),
     sig!("setSpatialDomain" [req("bBox", BBox), opt("circDimList", Seq, Def::Absent)] | [req("minPt", Vec3), req("maxPt", Vec3)]),
-    sig!("readGeometry" [req("fileName", Str)]),
-    sig!("createParticle" [req("particle", Any)]),
-    sig!("createParticles" [req("particleList", Any)]),
+    sig!("readGeometry"[req("fileName", Str)]),
+    sig!("createParticle"[req("particle", Any)]),
+    sig!("createParticles"[req("particleList", Any)]),
     sig!("getNumParticles" []),
-    sig!("getParticleList" [opt("idList", Seq, Def::Absent)]),
-    sig!("getParticlePosn" [req("id", Int)]),
-    sig!("findClosestParticle" [req("pt", Vec3)]),
+    sig!("getParticleList"[opt("idList", Seq, Def::Absent)]),
+    sig!("getParticlePosn"[req("id", Int)]),
+    sig!("findClosestParticle"[req("pt", Vec3)]),
     sig!("setParticleDensity" [req("tag", Int), req("mask", Int), req("Density", Float)]),
-    sig!("setParticleNonDynamic" [req("tag", Int)]),
-    sig!("setParticleNonRotational" [req("tag", Int)]),
-    sig!("setParticleNonTranslational" [req("tag", Int)]),
+    sig!("setParticleNonDynamic"[req("tag", Int)]),
+    sig!("setParticleNonRotational"[req("tag", Int)]),
+    sig!("setParticleNonTranslational"[req("tag", Int)]),
     sig!("setParticleVelocity" [req("id", Int), req("Velocity", Vec3)]),
     sig!("setParticleAngularVelocity" [req("id", Int), req("angularVelocity", Vec3)]),
     sig!("setTaggedParticleVelocity" [req("tag", Int), req("Velocity", Vec3)]),
@@ -172,30 +277,30 @@ pub const LSMMPI_METHODS: &[Sig] = &[
     sig!("moveWallBy" [req("wallName", Str), req("d", Vec3)]),
     sig!("setWallNormal" [req("wallName", Str), req("norm", Vec3)]),
     sig!("setVelocityOfWall" [req("name", Str), req("velocity", Vec3)]),
-    sig!("getWallPosition" [req("name", Str)]),
-    sig!("getWallForce" [req("name", Str)]),
-    sig!("createInteractionGroup" [req("prms", Any)]),
-    sig!("createGravity" [req("prms", Any)]),
-    sig!("createDamping" [req("prms", Any)]),
+    sig!("getWallPosition"[req("name", Str)]),
+    sig!("getWallForce"[req("name", Str)]),
+    sig!("createInteractionGroup"[req("prms", Any)]),
+    sig!("createGravity"[req("prms", Any)]),
+    sig!("createDamping"[req("prms", Any)]),
     sig!("createInteractionGroupTagged" [req("prms", Any), req("tag1", Int), req("mask1", Int), req("tag2", Int), req("mask2", Int)] | [req("prms", Any), req("tag", Int), req("mask", Int)]),
-    sig!("removeInteractionGroup" [req("name", Str)]),
+    sig!("removeInteractionGroup"[req("name", Str)]),
     sig!("createExclusion" [req("interactionName1", Str), req("interactionName2", Str)]),
-    sig!("createFieldSaver" [req("prms", Any)]),
-    sig!("createCheckPointer" [req("prms", Any)]),
-    sig!("createRestartCheckPointer" [req("prms", Any)]),
-    sig!("createCheckPointerWriteThroughMaster" [req("prms", Any)]),
-    sig!("addPreTimeStepRunnable" [req("runnable", Any)]),
-    sig!("addPostTimeStepRunnable" [req("runnable", Any)]),
+    sig!("createFieldSaver"[req("prms", Any)]),
+    sig!("createCheckPointer"[req("prms", Any)]),
+    sig!("createRestartCheckPointer"[req("prms", Any)]),
+    sig!("createCheckPointerWriteThroughMaster"[req("prms", Any)]),
+    sig!("addPreTimeStepRunnable"[req("runnable", Any)]),
+    sig!("addPostTimeStepRunnable"[req("runnable", Any)]),
     sig!("run" []),
     sig!("runTimeStep" []),
     sig!("exit" []),
-    sig!("force2dComputations" [opt("do2d", Bool, Def::Bool(true))]),
-    sig!("setVerbosity" [req("verbose", Bool)]),
-    sig!("setVerbosityLevel" [req("verbose", Int)]),
-    sig!("setTimingFileName" [req("fileName", Str)]),
-    sig!("setSlaveTimingFileName" [req("fileName", Str)]),
-    sig!("setConsoleFilename" [req("fileName", Str)]),
-    sig!("setConsoleBuffered" [req("bufferSize", Int)]),
+    sig!("force2dComputations"[opt("do2d", Bool, Def::Bool(true))]),
+    sig!("setVerbosity"[req("verbose", Bool)]),
+    sig!("setVerbosityLevel"[req("verbose", Int)]),
+    sig!("setTimingFileName"[req("fileName", Str)]),
+    sig!("setSlaveTimingFileName"[req("fileName", Str)]),
+    sig!("setConsoleFilename"[req("fileName", Str)]),
+    sig!("setConsoleBuffered"[req("bufferSize", Int)]),
     sig!("getLsmVersion" []),
     sig!("getNumWorkerProcesses" []),
     sig!("getParticleType" []),
@@ -216,9 +321,17 @@ pub fn lsmmpi_method(name: &str) -> Option<&'static Sig> {
 
 /// Every class a module exports, for `from M import *`.
 pub fn module_classes(module: &str) -> Vec<&'static str> {
-    let mut v: Vec<&'static str> = CLASSES.iter().filter(|(m, _)| *m == module).map(|(_, s)| s.name).collect();
+    let mut v: Vec<&'static str> = CLASSES
+        .iter()
+        .filter(|(m, _)| *m == module)
+        .map(|(_, s)| s.name)
+        .collect();
     if module == "esys.lsm" {
-        v.extend(crate::interactions::registry::ROWS.iter().map(|r| r.sig.name));
+        v.extend(
+            crate::interactions::registry::ROWS
+                .iter()
+                .map(|r| r.sig.name),
+        );
         v.push("Runnable");
     }
     v
@@ -233,7 +346,9 @@ pub fn describe(sig: &Sig) -> String {
                 .iter()
                 .map(|p| match p.def {
                     Def::Required => p.name.to_string(),
-                    Def::Bool(b) | Def::Warn(b) => format!("{}={}", p.name, if b { "True" } else { "False" }),
+                    Def::Bool(b) | Def::Warn(b) => {
+                        format!("{}={}", p.name, if b { "True" } else { "False" })
+                    }
                     Def::Int(i) => format!("{}={}", p.name, i),
                     Def::Float(f) => format!("{}={}", p.name, f),
                     Def::Str(s) => format!("{}=\"{}\"", p.name, s),

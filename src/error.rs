@@ -18,7 +18,10 @@ pub struct Source {
 
 impl Source {
     pub fn new(name: impl Into<String>, text: impl Into<String>) -> Arc<Source> {
-        Arc::new(Source { name: name.into(), text: text.into() })
+        Arc::new(Source {
+            name: name.into(),
+            text: text.into(),
+        })
     }
 
     pub fn read(path: &Path) -> std::result::Result<Arc<Source>, Error> {
@@ -42,7 +45,10 @@ impl Source {
     fn line_text(&self, offset: usize) -> &str {
         let offset = offset.min(self.text.len());
         let start = self.text[..offset].rfind('\n').map(|i| i + 1).unwrap_or(0);
-        let end = self.text[offset..].find('\n').map(|i| offset + i).unwrap_or(self.text.len());
+        let end = self.text[offset..]
+            .find('\n')
+            .map(|i| offset + i)
+            .unwrap_or(self.text.len());
         self.text[start..end].trim_end_matches('\r')
     }
 }
@@ -57,7 +63,11 @@ pub struct Span {
 
 impl Span {
     pub fn new(src: &Arc<Source>, start: usize, end: usize) -> Span {
-        Span { src: src.clone(), start, end: end.max(start) }
+        Span {
+            src: src.clone(),
+            start,
+            end: end.max(start),
+        }
     }
 
     /// `file:line:col`
@@ -113,13 +123,19 @@ pub enum Error {
 
 impl Error {
     pub fn at(span: &Span, msg: impl Into<String>) -> Error {
-        Error::At { span: span.clone(), msg: msg.into() }
+        Error::At {
+            span: span.clone(),
+            msg: msg.into(),
+        }
     }
     pub fn msg(m: impl Into<String>) -> Error {
         Error::Msg(m.into())
     }
     pub fn io(path: &Path, e: &std::io::Error) -> Error {
-        Error::Io { path: path.display().to_string(), msg: io_reason(e) }
+        Error::Io {
+            path: path.display().to_string(),
+            msg: io_reason(e),
+        }
     }
 }
 

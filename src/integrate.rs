@@ -43,7 +43,13 @@ pub fn integrate(p: &mut Particles, dt: f64, rotational_type: bool) {
             .for_each(|(i, ((pos, vel), (w, q)))| step(i, pos, vel, w, q));
     } else {
         for i in 0..n {
-            step(i, &mut p.pos[i], &mut p.vel[i], &mut p.angvel[i], &mut p.quat[i]);
+            step(
+                i,
+                &mut p.pos[i],
+                &mut p.vel[i],
+                &mut p.angvel[i],
+                &mut p.quat[i],
+            );
         }
     }
 }

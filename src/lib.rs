@@ -19,9 +19,18 @@ use std::path::Path;
 
 /// Run (or, with `check_only`, parse and bind) a deck, as `esysparticle deck.py args` would.
 /// On failure every output file the run wrote is removed again.
-pub fn run_deck(deck: &Path, args: Vec<String>, check_only: bool, progress: bool) -> error::Result<i32> {
+pub fn run_deck(
+    deck: &Path,
+    args: Vec<String>,
+    check_only: bool,
+    progress: bool,
+) -> error::Result<i32> {
     let src = error::Source::read(deck)?;
-    let dir = deck.parent().map(|p| p.to_path_buf()).filter(|p| !p.as_os_str().is_empty()).unwrap_or_else(|| ".".into());
+    let dir = deck
+        .parent()
+        .map(|p| p.to_path_buf())
+        .filter(|p| !p.as_os_str().is_empty())
+        .unwrap_or_else(|| ".".into());
     let mut argv = vec![deck.display().to_string()];
     argv.extend(args);
     let mut it = input::deck::interp::Interp::new(dir, argv);

@@ -5,7 +5,11 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 #[derive(Parser)]
-#[command(name = "esys-rs", version, about = "Run ESyS-Particle decks on a Rust DEM engine")]
+#[command(
+    name = "esys-rs",
+    version,
+    about = "Run ESyS-Particle decks on a Rust DEM engine"
+)]
 struct Cli {
     #[command(subcommand)]
     cmd: Cmd,
@@ -37,11 +41,19 @@ enum Cmd {
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let (deck, args, check, threads, quiet) = match cli.cmd {
-        Cmd::Run { deck, threads, quiet, args } => (deck, args, false, threads, quiet),
+        Cmd::Run {
+            deck,
+            threads,
+            quiet,
+            args,
+        } => (deck, args, false, threads, quiet),
         Cmd::Check { deck, args } => (deck, args, true, None, true),
     };
     if let Some(n) = threads {
-        if let Err(e) = rayon::ThreadPoolBuilder::new().num_threads(n.max(1)).build_global() {
+        if let Err(e) = rayon::ThreadPoolBuilder::new()
+            .num_threads(n.max(1))
+            .build_global()
+        {
             eprintln!("esys-rs: error: cannot start {n} threads: {e}");
             return ExitCode::from(2);
         }

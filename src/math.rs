@@ -12,4 +12,5 @@ pub fn v3(x: f64, y: f64, z: f64) -> Vec3 {
 /// The value of pi ESyS hard-codes (3.141592654, not `M_PI`) in `setDensity` (Model/Particle.cpp,
 /// dossier §3.1) and in the elastic wall stiffness `pi R K` (found bitwise: a sphere on a wall
 /// matches ESyS's Precision=17 restart dumps only with this value).
+#[allow(clippy::approx_constant)] // deliberately ESyS's truncated value, not std's PI
 pub const ESYS_PI: f64 = 3.141592654;

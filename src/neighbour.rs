@@ -35,11 +35,25 @@ impl Grid {
         let mut cell = Vec3::zeros();
         for k in 0..3 {
             let l = len[k].max(0.0);
-            n[k] = if domain.periodic[k] { ((l / want).floor() as usize).max(1) } else { ((l / want).ceil() as usize).max(1) };
+            n[k] = if domain.periodic[k] {
+                ((l / want).floor() as usize).max(1)
+            } else {
+                ((l / want).ceil() as usize).max(1)
+            };
             n[k] = n[k].min(1 << 20);
-            cell[k] = if domain.periodic[k] { l / n[k] as f64 } else { want.max(l / n[k] as f64) };
+            cell[k] = if domain.periodic[k] {
+                l / n[k] as f64
+            } else {
+                want.max(l / n[k] as f64)
+            };
         }
-        Grid { origin: domain.min, cell, n, periodic: domain.periodic, len }
+        Grid {
+            origin: domain.min,
+            cell,
+            n,
+            periodic: domain.periodic,
+            len,
+        }
     }
 
     fn coord(&self, p: &Vec3) -> [usize; 3] {
@@ -141,6 +155,10 @@ impl Grid {
     }
 
     pub fn shift_vec(&self, s: [i8; 3]) -> Vec3 {
-        Vec3::new(s[0] as f64 * self.len.x, s[1] as f64 * self.len.y, s[2] as f64 * self.len.z)
+        Vec3::new(
+            s[0] as f64 * self.len.x,
+            s[1] as f64 * self.len.y,
+            s[2] as f64 * self.len.z,
+        )
     }
 }

@@ -25,6 +25,9 @@ use crate::output::savers::{Saver, View};
 use std::collections::HashSet;
 use std::path::PathBuf;
 
+/// `createInteractionGroupTagged` arguments: (tag1, mask1, and for pair groups (tag2, mask2)).
+pub type GroupFilter = (i64, i64, Option<(i64, i64)>);
+
 pub struct Simulation {
     /// `RotSphere` (true) or `NRotSphere` (false), from `initNeighbourSearch`.
     pub particle_type: Option<String>,
@@ -124,8 +127,11 @@ impl Simulation {
                 ));
             }
         }
-        if !(d.radius > 0.0) {
-            return Err(format!("particle {} has radius {}; radii must be > 0", d.id, d.radius));
+        if d.radius.is_nan() || d.radius <= 0.0 {
+            return Err(format!(
+                "particle {} has radius {}; radii must be > 0",
+                d.id, d.radius
+            ));
         }
         if !self.ids.insert(d.id) {
             return Err(format!("a particle with id {} exists already", d.id));
@@ -148,14 +154,19 @@ impl Simulation {
             return Err("2D geometry (Dimension 2D) is not supported by esys-rs yet".into());
         }
         if self.domain.is_none() {
-            self.domain = Some(Domain { min: g.bbox_min, max: g.bbox_max, periodic: g.periodic });
+            self.domain = Some(Domain {
+                min: g.bbox_min,
+                max: g.bbox_max,
+                periodic: g.periodic,
+            });
         }
         for gp in &g.particles {
             let mut d = ParticleData::new(gp.id, gp.pos, gp.radius, g.unit_mass(gp.radius));
             d.tag = gp.tag;
             self.add_particle(&d)?;
         }
-        self.bonds.extend(g.bonds.iter().map(|b| (b.id1, b.id2, b.tag)));
+        self.bonds
+            .extend(g.bonds.iter().map(|b| (b.id1, b.id2, b.tag)));
         Ok(())
     }
 
@@ -179,8 +190,14 @@ impl Simulation {
         }
     }
 
-    pub fn with_particle(&mut self, id: i64, f: impl FnOnce(&mut Particles, usize)) -> std::result::Result<(), String> {
-        let i = self.index_of(id).ok_or_else(|| format!("no particle with id {id}"))?;
+    pub fn with_particle(
+        &mut self,
+        id: i64,
+        f: impl FnOnce(&mut Particles, usize),
+    ) -> std::result::Result<(), String> {
+        let i = self
+            .index_of(id)
+            .ok_or_else(|| format!("no particle with id {id}"))?;
         f(&mut self.p, i);
         Ok(())
     }
@@ -189,7 +206,11 @@ impl Simulation {
         self.walls.iter().position(|w| w.name == name)
     }
 
-    pub fn add_group(&mut self, spec: GroupSpec, filter: Option<(i64, i64, Option<(i64, i64)>)>) -> std::result::Result<(), String> {
+    pub fn add_group(
+        &mut self,
+        spec: GroupSpec,
+        filter: Option<GroupFilter>,
+    ) -> std::result::Result<(), String> {
         let name = match &spec {
             GroupSpec::Pair(g) => g.name.clone(),
             GroupSpec::Wall { name, .. } => name.clone(),
@@ -197,7 +218,9 @@ impl Simulation {
             GroupSpec::Damping(d) => d.name.clone(),
         };
         if self.group_names().iter().any(|n| *n == name) {
-            return Err(format!("an interaction group named '{name}' exists already; group names must be unique"));
+            return Err(format!(
+                "an interaction group named '{name}' exists already; group names must be unique"
+            ));
         }
         match spec {
             GroupSpec::Pair(mut g) => {
@@ -205,23 +228,45 @@ impl Simulation {
                     return Err(format!("{} needs rotational particles; initNeighbourSearch was called with particleType \"NRotSphere\"", g.prms));
                 }
                 match filter {
-                    Some((t1, m1, Some((t2, m2)))) => g.filter = Some(TagFilter::new(t1, m1, t2, m2)),
-                    Some((_, _, None)) => return Err(format!("{} needs two tag/mask pairs in createInteractionGroupTagged", g.prms)),
+                    Some((t1, m1, Some((t2, m2)))) => {
+                        g.filter = Some(TagFilter::new(t1, m1, t2, m2))
+                    }
+                    Some((_, _, None)) => {
+                        return Err(format!(
+                            "{} needs two tag/mask pairs in createInteractionGroupTagged",
+                            g.prms
+                        ))
+                    }
                     None => {}
                 }
                 self.pairs.push(g);
                 self.pairs.sort_by(|a, b| a.name.cmp(&b.name));
             }
-            GroupSpec::Wall { name, prms, wall, normal_k, law } => {
+            GroupSpec::Wall {
+                name,
+                prms,
+                wall,
+                normal_k,
+                law,
+            } => {
                 let wi = self.wall_index(&wall).ok_or_else(|| {
                     let names: Vec<&str> = self.walls.iter().map(|w| w.name.as_str()).collect();
-                    format!("{prms} '{name}' refers to wall '{wall}', which does not exist (walls: {})", if names.is_empty() { "none created yet".to_string() } else { names.join(", ") })
+                    format!(
+                        "{prms} '{name}' refers to wall '{wall}', which does not exist (walls: {})",
+                        if names.is_empty() {
+                            "none created yet".to_string()
+                        } else {
+                            names.join(", ")
+                        }
+                    )
                 })?;
                 let mut g = WallGroup::new(name, prms, wi, normal_k, law);
                 if let Some((t, m, None)) = filter {
                     g.filter = Some((t, m));
                 } else if filter.is_some() {
-                    return Err(format!("{prms} takes one tag and mask in createInteractionGroupTagged"));
+                    return Err(format!(
+                        "{prms} takes one tag and mask in createInteractionGroupTagged"
+                    ));
                 }
                 self.wall_groups.push(g);
                 self.wall_groups.sort_by(|a, b| a.name.cmp(&b.name));
@@ -268,10 +313,14 @@ impl Simulation {
             return Err(Error::msg("initNeighbourSearch(particleType, gridSpacing, verletDist) must be called before the simulation runs"));
         }
         if self.domain.is_none() {
-            return Err(Error::msg("no spatial domain: call setSpatialDomain(...) or readGeometry(...) before running"));
+            return Err(Error::msg(
+                "no spatial domain: call setSpatialDomain(...) or readGeometry(...) before running",
+            ));
         }
-        if !(self.dt > 0.0) {
-            return Err(Error::msg("the time step size is not set: call setTimeStepSize(dt) with dt > 0"));
+        if self.dt.is_nan() || self.dt <= 0.0 {
+            return Err(Error::msg(
+                "the time step size is not set: call setTimeStepSize(dt) with dt > 0",
+            ));
         }
         self.stability_check();
         self.esys_compat_warnings();
@@ -309,7 +358,16 @@ impl Simulation {
     /// Warn when dt is above the explicit stability limit `2 sqrt(m_min / k_max)` of a linear
     /// spring-mass pair (the critical step of central differences; ESyS does not check).
     fn stability_check(&mut self) {
-        let Some(mmin) = self.p.mass.iter().cloned().filter(|m| *m > 0.0).reduce(f64::min) else { return };
+        let Some(mmin) = self
+            .p
+            .mass
+            .iter()
+            .cloned()
+            .filter(|m| *m > 0.0)
+            .reduce(f64::min)
+        else {
+            return;
+        };
         let rmax = self.p.radius.iter().cloned().fold(0.0, f64::max);
         let mut kmax: f64 = 0.0;
         for g in &self.pairs {
@@ -352,7 +410,11 @@ impl Simulation {
     /// ESyS's rebuild rule: some particle moved more than skin/2 since the last rebuild.
     fn needs_rebuild(&self) -> bool {
         let lim = 0.25 * self.skin * self.skin;
-        self.p.pos.iter().zip(&self.p.rebuild_pos).any(|(a, b)| (a - b).norm_squared() > lim)
+        self.p
+            .pos
+            .iter()
+            .zip(&self.p.rebuild_pos)
+            .any(|(a, b)| (a - b).norm_squared() > lim)
     }
 
     fn rebuild_neighbours(&mut self) {
@@ -365,9 +427,15 @@ impl Simulation {
             dom.wrap(x);
             *x0 += *x - before;
         }
-        let outside: Vec<usize> = (0..self.p.len()).filter(|&i| !dom.contains(&self.p.pos[i])).collect();
+        let outside: Vec<usize> = (0..self.p.len())
+            .filter(|&i| !dom.contains(&self.p.pos[i]))
+            .collect();
         if !outside.is_empty() {
-            let ids: Vec<String> = outside.iter().take(5).map(|&i| self.p.id[i].to_string()).collect();
+            let ids: Vec<String> = outside
+                .iter()
+                .take(5)
+                .map(|&i| self.p.id[i].to_string())
+                .collect();
             self.warn(format!(
                 "at time step {}: {} particle(s) left the spatial domain and were removed, as ESyS does (ids {}{})",
                 self.t,
@@ -386,19 +454,37 @@ impl Simulation {
         let rmax = self.p.radius.iter().cloned().fold(0.0, f64::max);
         let grid = Grid::new(&dom, self.grid_spacing, 2.0 * rmax + self.skin);
         let cands = grid.pairs(&self.p.pos, &self.p.radius, self.skin);
-        let old_ids = if self.ids_at_rebuild.is_empty() { None } else { Some(std::mem::take(&mut self.ids_at_rebuild)) };
+        let old_ids = if self.ids_at_rebuild.is_empty() {
+            None
+        } else {
+            Some(std::mem::take(&mut self.ids_at_rebuild))
+        };
         // exclusions: pairs of group A never enter group B
         let mut excluded_pairs: Vec<(String, HashSet<(i64, i64)>)> = Vec::new();
         for (a, b) in &self.exclusions {
             if let Some(ga) = self.pairs.iter().find(|g| &g.name == a) {
-                let set: HashSet<(i64, i64)> = ga.contacts.iter().map(|c| (self.p.id[c.i as usize], self.p.id[c.j as usize])).collect();
+                let set: HashSet<(i64, i64)> = ga
+                    .contacts
+                    .iter()
+                    .map(|c| (self.p.id[c.i as usize], self.p.id[c.j as usize]))
+                    .collect();
                 excluded_pairs.push((b.clone(), set));
             }
         }
         for g in self.pairs.iter_mut() {
-            let sets: Vec<&HashSet<(i64, i64)>> = excluded_pairs.iter().filter(|(b, _)| *b == g.name).map(|(_, s)| s).collect();
+            let sets: Vec<&HashSet<(i64, i64)>> = excluded_pairs
+                .iter()
+                .filter(|(b, _)| *b == g.name)
+                .map(|(_, s)| s)
+                .collect();
             let ex = |a: i64, b: i64| sets.iter().any(|s| s.contains(&(a, b)));
-            g.rebuild(&cands, &self.p, &|s| grid.shift_vec(s), old_ids.as_deref(), &ex);
+            g.rebuild(
+                &cands,
+                &self.p,
+                &|s| grid.shift_vec(s),
+                old_ids.as_deref(),
+                &ex,
+            );
         }
         for g in self.wall_groups.iter_mut() {
             g.rebuild(&self.p, &self.walls, self.grid_spacing);
@@ -449,16 +535,30 @@ impl Simulation {
         let dt = self.dt;
         let bad = (0..p.len()).find(|&i| {
             let v = p.vel[i];
-            !(v.iter().all(|x| x.is_finite()) && p.pos[i].iter().all(|x| x.is_finite())) || (p.dynamic[i] && v.norm() * dt > p.radius[i])
+            !(v.iter().all(|x| x.is_finite()) && p.pos[i].iter().all(|x| x.is_finite()))
+                || (p.dynamic[i] && v.norm() * dt > p.radius[i])
         });
         if let Some(i) = bad {
             let v = p.vel[i];
             let why = if v.iter().all(|x| x.is_finite()) && p.pos[i].iter().all(|x| x.is_finite()) {
-                format!("particle {} moved {} in one step, more than its radius {}", p.id[i], fmt_e(v.norm() * dt, 3), fmt_e(p.radius[i], 3))
+                format!(
+                    "particle {} moved {} in one step, more than its radius {}",
+                    p.id[i],
+                    fmt_e(v.norm() * dt, 3),
+                    fmt_e(p.radius[i], 3)
+                )
             } else {
-                format!("particle {} has a non-finite position or velocity (NaN/inf)", p.id[i])
+                format!(
+                    "particle {} has a non-finite position or velocity (NaN/inf)",
+                    p.id[i]
+                )
             };
-            return Err(Error::Run { step: self.t as u64, msg: format!("{why}: the run blew up; is the time step {dt} too large for the stiffness?") });
+            return Err(Error::Run {
+                step: self.t as u64,
+                msg: format!(
+                    "{why}: the run blew up; is the time step {dt} too large for the stiffness?"
+                ),
+            });
         }
         self.write_savers()?;
         self.write_checkpoints()
@@ -466,7 +566,12 @@ impl Simulation {
 
     fn write_savers(&mut self) -> Result<()> {
         let t = self.t;
-        let view = View { p: &self.p, pairs: &self.pairs, walls: &self.walls, rotational: self.rotational() };
+        let view = View {
+            p: &self.p,
+            pairs: &self.pairs,
+            walls: &self.walls,
+            rotational: self.rotational(),
+        };
         for s in self.savers.iter_mut() {
             if s.due(t) {
                 s.save(&view, &self.out_dir, &mut self.created)?;
@@ -480,7 +585,16 @@ impl Simulation {
         let dom = self.domain.clone().expect("checked in start");
         for c in &self.checkpoints {
             if c.due(t) {
-                c.write(&self.out_dir, t, self.num_steps, self.dt, &dom, &self.p, self.rotational(), &mut self.created)?;
+                c.write(
+                    &self.out_dir,
+                    t,
+                    self.num_steps,
+                    self.dt,
+                    &dom,
+                    &self.p,
+                    self.rotational(),
+                    &mut self.created,
+                )?;
             }
         }
         if self.restarts.iter().any(|c| c.due(t)) {

@@ -9,17 +9,28 @@ use std::collections::BTreeSet;
 use std::path::Path;
 
 fn files(dir: &Path) -> BTreeSet<String> {
-    std::fs::read_dir(dir).unwrap().map(|e| e.unwrap().file_name().to_string_lossy().into_owned()).collect()
+    std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect()
 }
 
-fn each(folder: &str, f: &dyn Fn(&str, &Path, String, std::process::Output, BTreeSet<String>, BTreeSet<String>)) -> usize {
+fn each(
+    folder: &str,
+    f: &dyn Fn(&str, &Path, String, std::process::Output, BTreeSet<String>, BTreeSet<String>),
+) -> usize {
     let root = common::root().join("tests").join(folder);
     let mut n = 0;
-    let mut cases: Vec<_> = std::fs::read_dir(&root).unwrap().map(|e| e.unwrap().path()).filter(|p| p.is_dir()).collect();
+    let mut cases: Vec<_> = std::fs::read_dir(&root)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.is_dir())
+        .collect();
     cases.sort();
     for case in cases {
         let name = case.file_name().unwrap().to_string_lossy().into_owned();
-        let expected = std::fs::read_to_string(case.join("expected.txt")).unwrap_or_else(|_| panic!("{name}: expected.txt missing"));
+        let expected = std::fs::read_to_string(case.join("expected.txt"))
+            .unwrap_or_else(|_| panic!("{name}: expected.txt missing"));
         let dir = common::stage(&case);
         std::fs::remove_file(dir.path().join("expected.txt")).unwrap();
         let before = files(dir.path());
@@ -35,21 +46,40 @@ fn each(folder: &str, f: &dyn Fn(&str, &Path, String, std::process::Output, BTre
 fn bad_inputs_fail_with_their_exact_message_and_leave_nothing() {
     let n = each("bad_inputs", &|name, _dir, expected, out, before, after| {
         let stderr = String::from_utf8_lossy(&out.stderr);
-        assert!(!out.status.success(), "{name}: the run should fail but exited {}", out.status);
+        assert!(
+            !out.status.success(),
+            "{name}: the run should fail but exited {}",
+            out.status
+        );
         assert_eq!(stderr, expected, "{name}: message differs");
         let left: Vec<_> = after.difference(&before).collect();
         assert!(left.is_empty(), "{name}: left files behind: {left:?}");
     });
-    assert!(n >= 20, "the catalogue must hold at least 20 bad inputs, found {n}");
+    assert!(
+        n >= 20,
+        "the catalogue must hold at least 20 bad inputs, found {n}"
+    );
 }
 
 #[test]
 fn warnings_do_not_stop_the_run() {
-    let n = each("warn_inputs", &|name, _dir, expected, out, before, after| {
+    let n = each("warn_inputs", &|name,
+                                  _dir,
+                                  expected,
+                                  out,
+                                  before,
+                                  after| {
         let stderr = String::from_utf8_lossy(&out.stderr);
-        assert!(out.status.success(), "{name}: the run should go on, but exited {}: {stderr}", out.status);
+        assert!(
+            out.status.success(),
+            "{name}: the run should go on, but exited {}: {stderr}",
+            out.status
+        );
         assert_eq!(stderr, expected, "{name}: warning differs");
-        assert!(after.len() > before.len(), "{name}: the run wrote no output");
+        assert!(
+            after.len() > before.len(),
+            "{name}: the run wrote no output"
+        );
     });
     assert!(n >= 1);
 }

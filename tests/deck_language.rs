@@ -9,11 +9,22 @@ use std::process::Command;
 #[test]
 fn python3_subset_prints_what_cpython_prints() {
     let dir = common::root().join("tests/decks");
-    let py = Command::new("python3").arg("lang_py3.py").current_dir(&dir).output().expect("python3 is on PATH (CI installs it)");
-    assert!(py.status.success(), "CPython failed: {}", String::from_utf8_lossy(&py.stderr));
+    let py = Command::new("python3")
+        .arg("lang_py3.py")
+        .current_dir(&dir)
+        .output()
+        .expect("python3 is on PATH (CI installs it)");
+    assert!(
+        py.status.success(),
+        "CPython failed: {}",
+        String::from_utf8_lossy(&py.stderr)
+    );
     let out = common::run(&dir, "lang_py3.py", &[], 1);
     common::check_ok(&out, "esys-rs on lang_py3.py");
-    assert_eq!(String::from_utf8_lossy(&out.stdout), String::from_utf8_lossy(&py.stdout));
+    assert_eq!(
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&py.stdout)
+    );
 }
 
 #[test]
@@ -29,13 +40,21 @@ fn legacy_python2_deck_runs() {
 fn check_validates_without_running() {
     let root = common::root();
     let dir = common::stage(&root.join("esys_scripts/reference"));
-    let out = Command::new(env!("CARGO_BIN_EXE_esys-rs")).current_dir(dir.path()).args(["check", "gravity_deposit.py", "1"]).output().unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_esys-rs"))
+        .current_dir(dir.path())
+        .args(["check", "gravity_deposit.py", "1"])
+        .output()
+        .unwrap();
     common::check_ok(&out, "check on gravity_deposit.py");
     for f in ["ekin.dat", "pos.0.dat", "snap_t=0_0.txt"] {
         assert!(!dir.path().join(f).exists(), "check wrote {f}");
     }
     let bad = common::stage(&root.join("tests/bad_inputs/09_wrong_keyword"));
-    let out = Command::new(env!("CARGO_BIN_EXE_esys-rs")).current_dir(bad.path()).args(["check", "deck.py"]).output().unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_esys-rs"))
+        .current_dir(bad.path())
+        .args(["check", "deck.py"])
+        .output()
+        .unwrap();
     assert!(!out.status.success());
     let expected = std::fs::read_to_string(bad.path().join("expected.txt")).unwrap();
     assert_eq!(String::from_utf8_lossy(&out.stderr), expected);

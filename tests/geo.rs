@@ -10,7 +10,11 @@ fn root() -> PathBuf {
 
 #[test]
 fn real_files_round_trip_exactly() {
-    for f in ["esys_scripts/reference/deposit.geo", "esys_scripts/column_collapse/small_settled.geo", "esys_scripts/column_collapse/bench_settled.geo"] {
+    for f in [
+        "esys_scripts/reference/deposit.geo",
+        "esys_scripts/column_collapse/small_settled.geo",
+        "esys_scripts/column_collapse/bench_settled.geo",
+    ] {
         let g = read_geo(&root().join(f)).unwrap();
         let text = write_geo(&g);
         let back = parse_geo(&Source::new("rewritten.geo", text.clone())).unwrap();
@@ -25,7 +29,8 @@ fn real_files_round_trip_exactly() {
 #[test]
 fn versions_1_1_1_2_1_3_and_bonds() {
     let body = "BeginParticles\nSimple\n2\n0 0 0 0.5 0 1\n1 0 0 0.5 7 2\nEndParticles\nBeginConnect\n1\n0 7 3\nEndConnect\n";
-    let v11 = format!("LSMGeometry 1.1\nBoundingBox -1 -1 -1 2 1 1\nPeriodicBoundaries 0 0 0\n{body}");
+    let v11 =
+        format!("LSMGeometry 1.1\nBoundingBox -1 -1 -1 2 1 1\nPeriodicBoundaries 0 0 0\n{body}");
     let v13 = format!("LSMGeometry 1.3\nBoundingBox -1 -1 -1 2 1 1\nPeriodicBoundaries 1 0 0\nDimension 3D\nGengeoVersion 1.2 r231\n{body}");
     for text in [v11, v13] {
         let g = parse_geo(&Source::new("v.geo", text.clone())).unwrap();

@@ -32,34 +32,63 @@ fn close(a: f64, b: f64, rel: f64) -> bool {
 
 #[test]
 fn normal_force_and_scalings() {
-    let rf = RotFriction { normal_k: 3e5, dynamic_mu: 0.5774, static_mu: 0.5774, shear_k: 2.7e5, scaling: false, mean_r_scaling: true };
+    let rf = RotFriction {
+        normal_k: 3e5,
+        dynamic_mu: 0.5774,
+        static_mu: 0.5774,
+        shear_k: 2.7e5,
+        scaling: false,
+        mean_r_scaling: true,
+    };
     let mut c = contact(&rf);
     rf.eval(&mut c, &kin(), 1e-6);
     // F = K delta = 3 N, repulsive: p1 pushed to -x
     assert!(close(-c.fn1.x, 3.0, 1e-9), "{}", c.fn1.x);
     // scaled: k = K (r0/2)^2 / r0 = K r0 / 4 -> 0.001125 N at this overlap (dossier §4.3 / §9)
-    let rs = RotFriction { scaling: true, ..rf.clone() };
+    let rs = RotFriction {
+        scaling: true,
+        ..rf.clone()
+    };
     let mut c = contact(&rs);
     rs.eval(&mut c, &kin(), 1e-6);
     assert!(close(-c.fn1.x, 0.001125, 1e-9), "{}", c.fn1.x);
     // NRotFriction scaled: k = K (R1+R2)/2, twice the above (0.00225 N)
-    let nf = NRotFriction { normal_k: 3e5, mu: 0.5774, shear_k: 2.7e5, scaling: true };
+    let nf = NRotFriction {
+        normal_k: 3e5,
+        mu: 0.5774,
+        shear_k: 2.7e5,
+        scaling: true,
+    };
     let mut c = contact(&nf);
     nf.eval(&mut c, &kin(), 1e-6);
     assert!(close(-c.fn1.x, 0.00225, 1e-9));
     // NRotElastic scaled: K r0 / 4 like RotFriction
-    let ne = NRotElastic { normal_k: 3e5, scaling: true };
+    let ne = NRotElastic {
+        normal_k: 3e5,
+        scaling: true,
+    };
     assert!(close(ne.stiffness(1e-3, 0.5e-3).0, 112.5, 1e-12));
 }
 
 #[test]
 fn shear_spring_ramps_then_caps_and_moments_balance() {
-    let rf = RotFriction { normal_k: 3e5, dynamic_mu: 0.5774, static_mu: 0.5774, shear_k: 2.7e5, scaling: false, mean_r_scaling: true };
+    let rf = RotFriction {
+        normal_k: 3e5,
+        dynamic_mu: 0.5774,
+        static_mu: 0.5774,
+        shear_k: 2.7e5,
+        scaling: false,
+        mean_r_scaling: true,
+    };
     let mut c = contact(&rf);
     for n in 1..=1000 {
         rf.eval(&mut c, &kin(), 1e-6);
         let expect = (0.0027 * n as f64).min(0.5774 * 3.0);
-        assert!(close(c.ft.y, expect, 1e-9), "step {n}: Ft {} vs {expect}", c.ft.y);
+        assert!(
+            close(c.ft.y, expect, 1e-9),
+            "step {n}: Ft {} vs {expect}",
+            c.ft.y
+        );
     }
     assert!(c.slipping);
     // p1 feels +Ft and p2 -Ft; moments about each centre from the contact point
@@ -71,7 +100,14 @@ fn shear_spring_ramps_then_caps_and_moments_balance() {
 #[test]
 fn saw_tooth_between_static_and_dynamic_mu() {
     // installed ESyS: tests |Ft| > mu_s Fn each step, then rescales to mu_d Fn (1.7994 -> 1.2 N)
-    let rf = RotFriction { normal_k: 3e5, dynamic_mu: 0.4, static_mu: 0.6, shear_k: 2.7e5, scaling: false, mean_r_scaling: true };
+    let rf = RotFriction {
+        normal_k: 3e5,
+        dynamic_mu: 0.4,
+        static_mu: 0.6,
+        shear_k: 2.7e5,
+        scaling: false,
+        mean_r_scaling: true,
+    };
     let mut c = contact(&rf);
     let mut peak: f64 = 0.0;
     let mut drops = 0;
@@ -85,17 +121,30 @@ fn saw_tooth_between_static_and_dynamic_mu() {
         }
         prev = c.ft.y;
     }
-    assert!(close(peak, 1.7982, 1e-3) || close(peak, 1.7994, 1e-3), "peak {peak}");
+    assert!(
+        close(peak, 1.7982, 1e-3) || close(peak, 1.7994, 1e-3),
+        "peak {peak}"
+    );
     assert!(drops >= 1);
 }
 
 #[test]
 fn apart_means_no_force_and_history_reset() {
-    let rf = RotFriction { normal_k: 3e5, dynamic_mu: 0.5774, static_mu: 0.5774, shear_k: 2.7e5, scaling: false, mean_r_scaling: true };
+    let rf = RotFriction {
+        normal_k: 3e5,
+        dynamic_mu: 0.5774,
+        static_mu: 0.5774,
+        shear_k: 2.7e5,
+        scaling: false,
+        mean_r_scaling: true,
+    };
     let mut c = contact(&rf);
     rf.eval(&mut c, &kin(), 1e-6);
     assert!(c.ft.norm() > 0.0);
-    let apart = PairKin { x2: Vec3::new(1.5e-3, 0.0, 0.0), ..kin() }; // exactly touching counts as apart
+    let apart = PairKin {
+        x2: Vec3::new(1.5e-3, 0.0, 0.0),
+        ..kin()
+    }; // exactly touching counts as apart
     rf.eval(&mut c, &apart, 1e-6);
     assert_eq!(c.force_on_1(), Vec3::zeros());
     assert!(!c.touching);

@@ -37,11 +37,20 @@ fn case(name: &str) {
     args.push(nw_a);
     let deck_path = root.join("esys_scripts").join(deck);
     let dir = common::stage(deck_path.parent().unwrap());
-    let out = common::run(dir.path(), deck_path.file_name().unwrap().to_str().unwrap(), &args, 2);
+    let out = common::run(
+        dir.path(),
+        deck_path.file_name().unwrap().to_str().unwrap(),
+        &args,
+        2,
+    );
     common::check_ok(&out, &format!("esys-rs on {name}"));
     let refdir = root.join("reference_data/esys").join(name);
     let a = refdir.join("A");
-    let reruns: Vec<_> = ["B", "P"].iter().map(|d| refdir.join(d)).filter(|d| d.is_dir()).collect();
+    let reruns: Vec<_> = ["B", "P"]
+        .iter()
+        .map(|d| refdir.join(d))
+        .filter(|d| d.is_dir())
+        .collect();
     let series = series_in(&a, &skip).unwrap();
     assert!(!series.is_empty(), "no reference files for {name}");
     let mut report = Vec::new();
@@ -49,7 +58,10 @@ fn case(name: &str) {
     for s in &series {
         let style = Style::default();
         let ours: FileDiff = diff_series(s, &a, dir.path(), style).unwrap();
-        let spread: Vec<FileDiff> = reruns.iter().map(|d| diff_series(s, &a, d, style).unwrap()).collect();
+        let spread: Vec<FileDiff> = reruns
+            .iter()
+            .map(|d| diff_series(s, &a, d, style).unwrap())
+            .collect();
         // ESyS's own spread per row: exact only if every re-run is, drift = the largest of them
         let rows = ours.rows.len();
         let theirs = FileDiff {
@@ -101,7 +113,12 @@ fn case(name: &str) {
         ));
     }
     println!("case {name}:\n  {}", report.join("\n  "));
-    assert!(failures.is_empty(), "case {name}:\n{}\n\nreport:\n  {}", failures.join("\n"), report.join("\n  "));
+    assert!(
+        failures.is_empty(),
+        "case {name}:\n{}\n\nreport:\n  {}",
+        failures.join("\n"),
+        report.join("\n  ")
+    );
 }
 
 macro_rules! cases {

@@ -72,7 +72,9 @@ fn unit(tok: &str, x: f64, style: Style) -> f64 {
 }
 
 fn tokens(line: &str) -> Vec<&str> {
-    line.split([' ', ',', '\t']).filter(|t| !t.is_empty()).collect()
+    line.split([' ', ',', '\t'])
+        .filter(|t| !t.is_empty())
+        .collect()
 }
 
 /// Lines sorted by their leading integer tokens (interaction files list pairs in storage order,
@@ -81,10 +83,26 @@ fn canonical(text: &str, sort_rows: bool) -> Vec<&str> {
     let mut lines: Vec<&str> = text.lines().filter(|l| !l.trim().is_empty()).collect();
     // Files whose every row starts with an integer id or step (after an optional header) are
     // compared in that order: codes and layouts list particles and pairs in their storage order.
-    let body = if lines.first().is_some_and(|l| tokens(l).first().is_some_and(|t| t.parse::<f64>().is_err())) { 1 } else { 0 };
-    let keyed = lines.len() > body && lines[body..].iter().all(|l| tokens(l).first().is_some_and(|t| t.parse::<i64>().is_ok()));
+    let body = if lines
+        .first()
+        .is_some_and(|l| tokens(l).first().is_some_and(|t| t.parse::<f64>().is_err()))
+    {
+        1
+    } else {
+        0
+    };
+    let keyed = lines.len() > body
+        && lines[body..]
+            .iter()
+            .all(|l| tokens(l).first().is_some_and(|t| t.parse::<i64>().is_ok()));
     if sort_rows || keyed {
-        let key = |l: &&str| -> Vec<i64> { tokens(l).iter().take(2).map_while(|t| t.parse::<i64>().ok()).collect() };
+        let key = |l: &&str| -> Vec<i64> {
+            tokens(l)
+                .iter()
+                .take(2)
+                .map_while(|t| t.parse::<i64>().ok())
+                .collect()
+        };
         lines[body..].sort_by_key(key);
     }
     lines
@@ -111,9 +129,18 @@ pub fn diff_text(a: &str, b: &str, style: Style, sort_rows: bool) -> FileDiff {
     }
     let mut rows = Vec::new();
     for (k, (ra, rb)) in ta.iter().zip(&tb).enumerate() {
-        let mut rd = RowDiff { exact: true, rel: 0.0, first: None };
+        let mut rd = RowDiff {
+            exact: true,
+            rel: 0.0,
+            first: None,
+        };
         if ra.len() != rb.len() {
-            structure.get_or_insert(format!("line {}: {} numbers vs {}", k + 1, ra.len(), rb.len()));
+            structure.get_or_insert(format!(
+                "line {}: {} numbers vs {}",
+                k + 1,
+                ra.len(),
+                rb.len()
+            ));
             rd.exact = false;
             rd.rel = f64::INFINITY;
         }
@@ -121,7 +148,8 @@ pub fn diff_text(a: &str, b: &str, style: Style, sort_rows: bool) -> FileDiff {
             match (x.parse::<f64>(), y.parse::<f64>()) {
                 (Ok(u), Ok(v)) => {
                     let d = (u - v).abs();
-                    let tol = unit(x, u, style).max(unit(y, v, style)) * (1.0 + 1e-9) + NOISE_FLOOR * scale[c];
+                    let tol = unit(x, u, style).max(unit(y, v, style)) * (1.0 + 1e-9)
+                        + NOISE_FLOOR * scale[c];
                     if scale[c] > 0.0 {
                         rd.rel = rd.rel.max(d / scale[c]);
                     }
@@ -175,15 +203,24 @@ pub fn series_in(dir: &Path, skip: &dyn Fn(&str) -> bool) -> Result<Vec<Series>,
         let parts: Vec<&str> = n.rsplitn(3, '.').collect();
         if parts.len() == 3 && (parts[0] == "dat" || parts[0] == "dx") {
             if let Ok(k) = parts[1].parse::<u64>() {
-                per_save.entry(parts[2].to_string()).or_default().push((k, n.clone()));
+                per_save
+                    .entry(parts[2].to_string())
+                    .or_default()
+                    .push((k, n.clone()));
                 continue;
             }
         }
-        out.push(Series { name: n.clone(), files: vec![n] });
+        out.push(Series {
+            name: n.clone(),
+            files: vec![n],
+        });
     }
     for (name, mut v) in per_save {
         v.sort();
-        out.push(Series { name, files: v.into_iter().map(|(_, f)| f).collect() });
+        out.push(Series {
+            name,
+            files: v.into_iter().map(|(_, f)| f).collect(),
+        });
     }
     Ok(out)
 }
@@ -201,7 +238,11 @@ pub fn diff_series(s: &Series, a: &Path, b: &Path, style: Style) -> Result<FileD
         let pb = b.join(f);
         if !pb.exists() {
             structure.get_or_insert(format!("{f} is missing"));
-            rows.push(RowDiff { exact: false, rel: f64::INFINITY, first: None });
+            rows.push(RowDiff {
+                exact: false,
+                rel: f64::INFINITY,
+                first: None,
+            });
             continue;
         }
         let d = diff_files(&a.join(f), &pb, style, true)?;
@@ -209,7 +250,11 @@ pub fn diff_series(s: &Series, a: &Path, b: &Path, style: Style) -> Result<FileD
             structure.get_or_insert(format!("{f}: {m}"));
         }
         let first = d.rows.iter().find_map(|r| r.first.clone());
-        rows.push(RowDiff { exact: d.structure.is_none() && d.first_inexact().is_none(), rel: d.max_rel(), first });
+        rows.push(RowDiff {
+            exact: d.structure.is_none() && d.first_inexact().is_none(),
+            rel: d.max_rel(),
+            first,
+        });
     }
     Ok(FileDiff { rows, structure })
 }

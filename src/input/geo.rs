@@ -153,7 +153,10 @@ pub fn read_geo(path: &Path) -> Result<Geometry> {
 
 /// Parse `.geo` text.
 pub fn parse_geo(src: &Arc<Source>) -> Result<Geometry> {
-    let mut r = Reader { src, rest: &src.text };
+    let mut r = Reader {
+        src,
+        rest: &src.text,
+    };
     let magic = r.next("'LSMGeometry'")?;
     let version = if magic.text == "LSMGeometry" {
         let v = r.next("a version number 1.1, 1.2 or 1.3")?;
@@ -213,7 +216,10 @@ pub fn parse_geo(src: &Arc<Source>) -> Result<Geometry> {
         return Err(r.fail(&ptype, "particle type 'Simple'"));
     }
     let count_tok = r.next("the number of particles")?;
-    let n: usize = count_tok.text.parse().map_err(|_| r.fail(&count_tok, "the number of particles"))?;
+    let n: usize = count_tok
+        .text
+        .parse()
+        .map_err(|_| r.fail(&count_tok, "the number of particles"))?;
     let mut particles = Vec::with_capacity(n);
     let mut seen = std::collections::HashMap::with_capacity(n);
     for _ in 0..n {
@@ -221,7 +227,10 @@ pub fn parse_geo(src: &Arc<Source>) -> Result<Geometry> {
         let pos = r.vec3("a number (particle position)")?;
         let radius = r.float("a number (particle radius)")?;
         let id_tok = r.next("an integer particle id")?;
-        let id: i64 = id_tok.text.parse().map_err(|_| r.fail(&id_tok, "an integer particle id"))?;
+        let id: i64 = id_tok
+            .text
+            .parse()
+            .map_err(|_| r.fail(&id_tok, "an integer particle id"))?;
         let tag = r.int("an integer particle tag")?;
         if radius <= 0.0 {
             return Err(Error::at(
@@ -232,22 +241,36 @@ pub fn parse_geo(src: &Arc<Source>) -> Result<Geometry> {
         if seen.insert(id, ()).is_some() {
             return Err(r.fail(&id_tok, "a particle id not used before"));
         }
-        particles.push(GeoParticle { pos, radius, id, tag });
+        particles.push(GeoParticle {
+            pos,
+            radius,
+            id,
+            tag,
+        });
     }
     r.keyword("EndParticles")?;
     let mut bonds = Vec::new();
     if !r.at_end() {
         r.keyword("BeginConnect")?;
         let m_tok = r.next("the number of bonds")?;
-        let m: usize = m_tok.text.parse().map_err(|_| r.fail(&m_tok, "the number of bonds"))?;
+        let m: usize = m_tok
+            .text
+            .parse()
+            .map_err(|_| r.fail(&m_tok, "the number of bonds"))?;
         for _ in 0..m {
             let a = r.next("a particle id")?;
-            let id1: i64 = a.text.parse().map_err(|_| r.fail(&a, "an integer particle id"))?;
+            let id1: i64 = a
+                .text
+                .parse()
+                .map_err(|_| r.fail(&a, "an integer particle id"))?;
             if !seen.contains_key(&id1) {
                 return Err(r.fail(&a, "the id of a particle in the file"));
             }
             let b = r.next("a particle id")?;
-            let id2: i64 = b.text.parse().map_err(|_| r.fail(&b, "an integer particle id"))?;
+            let id2: i64 = b
+                .text
+                .parse()
+                .map_err(|_| r.fail(&b, "an integer particle id"))?;
             if !seen.contains_key(&id2) {
                 return Err(r.fail(&b, "the id of a particle in the file"));
             }
@@ -299,7 +322,12 @@ pub fn write_geo(g: &Geometry) -> String {
     if let Some((a, r)) = &g.gengeo_version {
         let _ = writeln!(s, "GengeoVersion {a} {r}");
     }
-    let _ = writeln!(s, "BeginParticles\n{}\n{}", g.particle_type, g.particles.len());
+    let _ = writeln!(
+        s,
+        "BeginParticles\n{}\n{}",
+        g.particle_type,
+        g.particles.len()
+    );
     for p in &g.particles {
         v(&mut s, &p.pos);
         let _ = writeln!(s, " {} {} {}", p.radius, p.id, p.tag);
@@ -313,6 +341,7 @@ pub fn write_geo(g: &Geometry) -> String {
 }
 
 #[cfg(test)]
+#[allow(clippy::approx_constant)] // values printed by ESyS, not constants
 mod tests {
     use super::*;
 
@@ -322,7 +351,14 @@ mod tests {
     fn reads_tiny() {
         let g = parse_geo(&Source::new("t.geo", TINY)).unwrap();
         assert_eq!(g.particles.len(), 2);
-        assert_eq!(g.bonds, vec![GeoBond { id1: 0, id2: 1, tag: 0 }]);
+        assert_eq!(
+            g.bonds,
+            vec![GeoBond {
+                id1: 0,
+                id2: 1,
+                tag: 0
+            }]
+        );
         // ESyS unit mass for r = 0.5: 0.523598776 (dossier §3.1, [RUN]).
         assert!((g.unit_mass(0.5) - 0.523598776).abs() < 1e-9);
     }
@@ -330,7 +366,12 @@ mod tests {
     #[test]
     fn error_names_place() {
         let bad = TINY.replace("1.0 0.0 0.0 0.5 1 1", "1.0 oops 0.0 0.5 1 1");
-        let e = parse_geo(&Source::new("t.geo", bad)).unwrap_err().to_string();
-        assert!(e.starts_with("t.geo:9:5: error: expected a number (particle position), found 'oops'"), "{e}");
+        let e = parse_geo(&Source::new("t.geo", bad))
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.starts_with("t.geo:9:5: error: expected a number (particle position), found 'oops'"),
+            "{e}"
+        );
     }
 }

@@ -52,23 +52,48 @@ fn viscous(v: Vec3, f: Vec3, m: f64, nu: f64, dt: f64, max_iter: i64) -> Vec3 {
 }
 
 fn local(v: Vec3, f: Vec3, alpha: f64) -> Vec3 {
-    let s = |x: f64| if x > 0.0 { 1.0 } else if x < 0.0 { -1.0 } else { 0.0 };
-    Vec3::new(-alpha * f.x.abs() * s(v.x), -alpha * f.y.abs() * s(v.y), -alpha * f.z.abs() * s(v.z))
+    let s = |x: f64| {
+        if x > 0.0 {
+            1.0
+        } else if x < 0.0 {
+            -1.0
+        } else {
+            0.0
+        }
+    };
+    Vec3::new(
+        -alpha * f.x.abs() * s(v.x),
+        -alpha * f.y.abs() * s(v.y),
+        -alpha * f.z.abs() * s(v.z),
+    )
 }
 
 impl Damping {
     pub fn apply(&self, p: &mut Particles, dt: f64) {
         let n = p.len();
         match self.kind {
-            DampingKind::Linear { viscosity, max_iter } => {
+            DampingKind::Linear {
+                viscosity,
+                max_iter,
+            } => {
                 for i in 0..n {
                     let fd = viscous(p.vel[i], p.force[i], p.mass[i], viscosity, dt, max_iter);
                     p.force[i] += fd;
                 }
             }
-            DampingKind::Rotational { viscosity, max_iter } => {
+            DampingKind::Rotational {
+                viscosity,
+                max_iter,
+            } => {
                 for i in 0..n {
-                    let md = viscous(p.angvel[i], p.moment[i], p.inertia[i], viscosity, dt, max_iter);
+                    let md = viscous(
+                        p.angvel[i],
+                        p.moment[i],
+                        p.inertia[i],
+                        viscosity,
+                        dt,
+                        max_iter,
+                    );
                     p.moment[i] += md;
                 }
             }
@@ -95,7 +120,9 @@ mod tests {
     /// The three measured cases of the module header (free particle, nu dt = 0.1, m = 1).
     #[test]
     fn esys_iteration_rule() {
-        let step = |v: f64, max: i64| v + viscous(Vec3::new(v, 0.0, 0.0), Vec3::zeros(), 1.0, 0.1, 1.0, max).x;
+        let step = |v: f64, max: i64| {
+            v + viscous(Vec3::new(v, 0.0, 0.0), Vec3::zeros(), 1.0, 0.1, 1.0, max).x
+        };
         assert!((step(1.0, 100) - 0.90909).abs() < 1e-5);
         assert!((step(0.01, 100) - 0.0091).abs() < 1e-12);
         assert!((step(1e-4, 100) - 9e-5).abs() < 1e-15);

@@ -48,7 +48,11 @@ impl PairLaw for NRotFriction {
         if !c.touching {
             return 0.0;
         }
-        let es = if c.ks > 0.0 { 0.5 * c.ft.norm_squared() / c.ks } else { 0.0 };
+        let es = if c.ks > 0.0 {
+            0.5 * c.ft.norm_squared() / c.ks
+        } else {
+            0.0
+        };
         0.5 * c.fn1.norm_squared() / c.k + es
     }
     fn rotational(&self) -> bool {

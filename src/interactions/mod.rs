@@ -153,9 +153,19 @@ pub struct TagFilter {
 impl TagFilter {
     pub fn new(tag1: i64, mask1: i64, tag2: i64, mask2: i64) -> TagFilter {
         if tag1 <= tag2 {
-            TagFilter { tag1, mask1, tag2, mask2 }
+            TagFilter {
+                tag1,
+                mask1,
+                tag2,
+                mask2,
+            }
         } else {
-            TagFilter { tag1: tag2, mask1: mask2, tag2: tag1, mask2: mask1 }
+            TagFilter {
+                tag1: tag2,
+                mask1: mask2,
+                tag2: tag1,
+                mask2: mask1,
+            }
         }
     }
     pub fn accepts(&self, a: i64, b: i64) -> bool {
@@ -226,7 +236,15 @@ const PAR_MIN: usize = 512;
 
 impl PairGroup {
     pub fn new(name: String, prms: &'static str, law: Law, filter: Option<TagFilter>) -> PairGroup {
-        PairGroup { name, prms, law, filter, contacts: Vec::new(), adj_start: Vec::new(), adj: Vec::new() }
+        PairGroup {
+            name,
+            prms,
+            law,
+            filter,
+            contacts: Vec::new(),
+            adj_start: Vec::new(),
+            adj: Vec::new(),
+        }
     }
 
     /// Rebuild the contact list from new candidates. As in ESyS, an existing interaction survives
@@ -268,9 +286,18 @@ impl PairGroup {
             let d2 = (p.pos[i] - x2).norm_squared();
             let r0 = p.radius[i] + p.radius[j];
             let c = match old.remove(&(p.id[i], p.id[j])) {
-                Some(prev) if d2 <= r0 * r0 => Contact { i: cd.i, j: cd.j, shift, ..prev },
+                Some(prev) if d2 <= r0 * r0 => Contact {
+                    i: cd.i,
+                    j: cd.j,
+                    shift,
+                    ..prev
+                },
                 _ => {
-                    let pos = if self.law.initial_contact_point() { x2 + (p.pos[i] - x2) * (p.radius[j] / r0) } else { Vec3::zeros() };
+                    let pos = if self.law.initial_contact_point() {
+                        x2 + (p.pos[i] - x2) * (p.radius[j] / r0)
+                    } else {
+                        Vec3::zeros()
+                    };
                     Contact::new(cd.i, cd.j, shift, k, ks, pos)
                 }
             };
@@ -315,7 +342,16 @@ impl PairGroup {
                     c.clear();
                     return;
                 }
-                let kin = PairKin { x1, x2, v1: pp.vel[i], v2: pp.vel[j], w1: pp.angvel[i], w2: pp.angvel[j], r1, r2 };
+                let kin = PairKin {
+                    x1,
+                    x2,
+                    v1: pp.vel[i],
+                    v2: pp.vel[j],
+                    w1: pp.angvel[i],
+                    w2: pp.angvel[j],
+                    r1,
+                    r2,
+                };
                 with_law!(&self.law, l => l.eval(c, &kin, dt));
             };
             if self.contacts.len() >= PAR_MIN {
@@ -344,9 +380,18 @@ impl PairGroup {
             }
         };
         if p.len() >= PAR_MIN {
-            p.force.par_iter_mut().zip(p.moment.par_iter_mut()).enumerate().with_min_len(256).for_each(gather);
+            p.force
+                .par_iter_mut()
+                .zip(p.moment.par_iter_mut())
+                .enumerate()
+                .with_min_len(256)
+                .for_each(gather);
         } else {
-            p.force.iter_mut().zip(p.moment.iter_mut()).enumerate().for_each(gather);
+            p.force
+                .iter_mut()
+                .zip(p.moment.iter_mut())
+                .enumerate()
+                .for_each(gather);
         }
     }
 

@@ -17,7 +17,13 @@ use crate::input::deck::value::Args;
 /// What a Prms object becomes when a deck calls `createInteractionGroup`.
 pub enum GroupSpec {
     Pair(PairGroup),
-    Wall { name: String, prms: &'static str, wall: String, normal_k: f64, law: WallLaw },
+    Wall {
+        name: String,
+        prms: &'static str,
+        wall: String,
+        normal_k: f64,
+        law: WallLaw,
+    },
     Gravity(Gravity),
     Damping(Damping),
 }
@@ -36,26 +42,72 @@ fn nonneg(a: &Args, k: &str) -> Result<f64, String> {
 }
 
 fn pair(a: &Args, prms: &'static str, law: Law) -> Result<GroupSpec, String> {
-    Ok(GroupSpec::Pair(PairGroup::new(a.string("name"), prms, law, None)))
+    Ok(GroupSpec::Pair(PairGroup::new(
+        a.string("name"),
+        prms,
+        law,
+        None,
+    )))
 }
 
 fn damping(a: &Args, prms: &'static str, kind: DampingKind) -> Result<GroupSpec, String> {
-    Ok(GroupSpec::Damping(Damping { name: a.string("name"), prms, kind }))
+    Ok(GroupSpec::Damping(Damping {
+        name: a.string("name"),
+        prms,
+        kind,
+    }))
 }
 
 pub const ROWS: &[Row] = &[
     Row {
-        sig: Sig { name: "NRotElasticPrms", overloads: &[&[req("name", Str), req("normalK", Float), opt("scaling", Bool, Def::Warn(true))]] },
-        build: |a| pair(a, "NRotElasticPrms", Law::NRotElastic(NRotElastic { normal_k: nonneg(a, "normalK")?, scaling: a.bool("scaling") })),
+        sig: Sig {
+            name: "NRotElasticPrms",
+            overloads: &[&[
+                req("name", Str),
+                req("normalK", Float),
+                opt("scaling", Bool, Def::Warn(true)),
+            ]],
+        },
+        build: |a| {
+            pair(
+                a,
+                "NRotElasticPrms",
+                Law::NRotElastic(NRotElastic {
+                    normal_k: nonneg(a, "normalK")?,
+                    scaling: a.bool("scaling"),
+                }),
+            )
+        },
     },
     Row {
-        sig: Sig { name: "RotElasticPrms", overloads: &[&[req("name", Str), req("normalK", Float), opt("scaling", Bool, Def::Warn(true))]] },
-        build: |a| pair(a, "RotElasticPrms", Law::RotElastic(RotElastic { normal_k: nonneg(a, "normalK")? })),
+        sig: Sig {
+            name: "RotElasticPrms",
+            overloads: &[&[
+                req("name", Str),
+                req("normalK", Float),
+                opt("scaling", Bool, Def::Warn(true)),
+            ]],
+        },
+        build: |a| {
+            pair(
+                a,
+                "RotElasticPrms",
+                Law::RotElastic(RotElastic {
+                    normal_k: nonneg(a, "normalK")?,
+                }),
+            )
+        },
     },
     Row {
         sig: Sig {
             name: "NRotFrictionPrms",
-            overloads: &[&[req("name", Str), req("normalK", Float), req("dynamicMu", Float), req("shearK", Float), opt("scaling", Bool, Def::Warn(false))]],
+            overloads: &[&[
+                req("name", Str),
+                req("normalK", Float),
+                req("dynamicMu", Float),
+                req("shearK", Float),
+                opt("scaling", Bool, Def::Warn(false)),
+            ]],
         },
         build: |a| {
             pair(
@@ -138,43 +190,148 @@ pub const ROWS: &[Row] = &[
         },
     },
     Row {
-        sig: Sig { name: "LinearDashpotPrms", overloads: &[&[req("name", Str), req("damp", Float), req("cutoff", Float)]] },
-        build: |a| pair(a, "LinearDashpotPrms", Law::LinearDashpot(LinearDashpot { damp: nonneg(a, "damp")?, cutoff: nonneg(a, "cutoff")? })),
+        sig: Sig {
+            name: "LinearDashpotPrms",
+            overloads: &[&[req("name", Str), req("damp", Float), req("cutoff", Float)]],
+        },
+        build: |a| {
+            pair(
+                a,
+                "LinearDashpotPrms",
+                Law::LinearDashpot(LinearDashpot {
+                    damp: nonneg(a, "damp")?,
+                    cutoff: nonneg(a, "cutoff")?,
+                }),
+            )
+        },
     },
     Row {
-        sig: Sig { name: "GravityPrms", overloads: &[&[req("name", Str), req("acceleration", Vec3)]] },
-        build: |a| Ok(GroupSpec::Gravity(Gravity { name: a.string("name"), g: a.vec3("acceleration") })),
+        sig: Sig {
+            name: "GravityPrms",
+            overloads: &[&[req("name", Str), req("acceleration", Vec3)]],
+        },
+        build: |a| {
+            Ok(GroupSpec::Gravity(Gravity {
+                name: a.string("name"),
+                g: a.vec3("acceleration"),
+            }))
+        },
     },
     Row {
-        sig: Sig { name: "LinDampingPrms", overloads: &[&[req("name", Str), req("viscosity", Float), opt("maxIterations", Int, Def::Int(100))]] },
-        build: |a| damping(a, "LinDampingPrms", DampingKind::Linear { viscosity: nonneg(a, "viscosity")?, max_iter: a.i64("maxIterations") }),
+        sig: Sig {
+            name: "LinDampingPrms",
+            overloads: &[&[
+                req("name", Str),
+                req("viscosity", Float),
+                opt("maxIterations", Int, Def::Int(100)),
+            ]],
+        },
+        build: |a| {
+            damping(
+                a,
+                "LinDampingPrms",
+                DampingKind::Linear {
+                    viscosity: nonneg(a, "viscosity")?,
+                    max_iter: a.i64("maxIterations"),
+                },
+            )
+        },
     },
     Row {
-        sig: Sig { name: "RotDampingPrms", overloads: &[&[req("name", Str), req("viscosity", Float), opt("maxIterations", Int, Def::Int(100))]] },
-        build: |a| damping(a, "RotDampingPrms", DampingKind::Rotational { viscosity: nonneg(a, "viscosity")?, max_iter: a.i64("maxIterations") }),
+        sig: Sig {
+            name: "RotDampingPrms",
+            overloads: &[&[
+                req("name", Str),
+                req("viscosity", Float),
+                opt("maxIterations", Int, Def::Int(100)),
+            ]],
+        },
+        build: |a| {
+            damping(
+                a,
+                "RotDampingPrms",
+                DampingKind::Rotational {
+                    viscosity: nonneg(a, "viscosity")?,
+                    max_iter: a.i64("maxIterations"),
+                },
+            )
+        },
     },
     Row {
-        sig: Sig { name: "DampingPrms", overloads: &[&[req("type", Str), req("name", Str), req("viscosity", Float), opt("maxIterations", Int, Def::Int(100))]] },
+        sig: Sig {
+            name: "DampingPrms",
+            overloads: &[&[
+                req("type", Str),
+                req("name", Str),
+                req("viscosity", Float),
+                opt("maxIterations", Int, Def::Int(100)),
+            ]],
+        },
         build: |a| {
             let v = nonneg(a, "viscosity")?;
             let m = a.i64("maxIterations");
             match a.string("type").as_str() {
-                "Damping" => damping(a, "DampingPrms", DampingKind::Linear { viscosity: v, max_iter: m }),
-                "RotDamping" => damping(a, "DampingPrms", DampingKind::Rotational { viscosity: v, max_iter: m }),
-                t => Err(format!("DampingPrms type must be 'Damping' or 'RotDamping', found '{t}'")),
+                "Damping" => damping(
+                    a,
+                    "DampingPrms",
+                    DampingKind::Linear {
+                        viscosity: v,
+                        max_iter: m,
+                    },
+                ),
+                "RotDamping" => damping(
+                    a,
+                    "DampingPrms",
+                    DampingKind::Rotational {
+                        viscosity: v,
+                        max_iter: m,
+                    },
+                ),
+                t => Err(format!(
+                    "DampingPrms type must be 'Damping' or 'RotDamping', found '{t}'"
+                )),
             }
         },
     },
     Row {
-        sig: Sig { name: "LocalDampingPrms", overloads: &[&[req("name", Str), req("viscosity", Float)]] },
-        build: |a| damping(a, "LocalDampingPrms", DampingKind::Local { alpha: nonneg(a, "viscosity")? }),
+        sig: Sig {
+            name: "LocalDampingPrms",
+            overloads: &[&[req("name", Str), req("viscosity", Float)]],
+        },
+        build: |a| {
+            damping(
+                a,
+                "LocalDampingPrms",
+                DampingKind::Local {
+                    alpha: nonneg(a, "viscosity")?,
+                },
+            )
+        },
     },
     Row {
-        sig: Sig { name: "RotLocalDampingPrms", overloads: &[&[req("name", Str), req("viscosity", Float)]] },
-        build: |a| damping(a, "RotLocalDampingPrms", DampingKind::RotLocal { alpha: nonneg(a, "viscosity")? }),
+        sig: Sig {
+            name: "RotLocalDampingPrms",
+            overloads: &[&[req("name", Str), req("viscosity", Float)]],
+        },
+        build: |a| {
+            damping(
+                a,
+                "RotLocalDampingPrms",
+                DampingKind::RotLocal {
+                    alpha: nonneg(a, "viscosity")?,
+                },
+            )
+        },
     },
     Row {
-        sig: Sig { name: "NRotElasticWallPrms", overloads: &[&[req("name", Str), req("wallName", Str), req("normalK", Float)]] },
+        sig: Sig {
+            name: "NRotElasticWallPrms",
+            overloads: &[&[
+                req("name", Str),
+                req("wallName", Str),
+                req("normalK", Float),
+            ]],
+        },
         build: |a| {
             Ok(GroupSpec::Wall {
                 name: a.string("name"),
@@ -188,7 +345,13 @@ pub const ROWS: &[Row] = &[
     Row {
         sig: Sig {
             name: "NRotBondedWallPrms",
-            overloads: &[&[req("name", Str), req("wallName", Str), req("normalK", Float), req("particleTag", Int), opt("tagMask", Int, Def::Int(-1))]],
+            overloads: &[&[
+                req("name", Str),
+                req("wallName", Str),
+                req("normalK", Float),
+                req("particleTag", Int),
+                opt("tagMask", Int, Def::Int(-1)),
+            ]],
         },
         build: |a| {
             Ok(GroupSpec::Wall {
@@ -196,7 +359,10 @@ pub const ROWS: &[Row] = &[
                 prms: "NRotBondedWallPrms",
                 wall: a.string("wallName"),
                 normal_k: nonneg(a, "normalK")?,
-                law: WallLaw::Bonded { tag: a.i64("particleTag"), mask: a.i64("tagMask") },
+                law: WallLaw::Bonded {
+                    tag: a.i64("particleTag"),
+                    mask: a.i64("tagMask"),
+                },
             })
         },
     },

@@ -29,7 +29,11 @@ impl PairLaw for RotFriction {
         if !self.scaling {
             return (self.normal_k, self.shear_k);
         }
-        let eff_r = if self.mean_r_scaling { 0.5 * (r1 + r2) } else { r1.min(r2) };
+        let eff_r = if self.mean_r_scaling {
+            0.5 * (r1 + r2)
+        } else {
+            r1.min(r2)
+        };
         let eff_l = r1 + r2;
         let eff_a = eff_r * eff_r;
         (self.normal_k * eff_a / eff_l, self.shear_k * eff_a / eff_l)
@@ -66,7 +70,11 @@ impl PairLaw for RotFriction {
         if !c.touching {
             return 0.0;
         }
-        let es = if c.ks > 0.0 { 0.5 * c.ft.norm_squared() / c.ks } else { 0.0 };
+        let es = if c.ks > 0.0 {
+            0.5 * c.ft.norm_squared() / c.ks
+        } else {
+            0.0
+        };
         0.5 * c.fn1.norm_squared() / c.k + es
     }
 

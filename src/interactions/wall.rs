@@ -12,9 +12,9 @@
 //! list that feels no force. The wall's `Force` is the sum of forces it exerted on particles.
 
 use crate::math::Vec3;
+use crate::math::ESYS_PI;
 use crate::model::particles::{tag_matches, Particles};
 use crate::model::walls::Wall;
-use crate::math::ESYS_PI;
 
 #[derive(Debug, Clone)]
 pub enum WallLaw {
@@ -35,8 +35,22 @@ pub struct WallGroup {
 }
 
 impl WallGroup {
-    pub fn new(name: String, prms: &'static str, wall: usize, normal_k: f64, law: WallLaw) -> WallGroup {
-        WallGroup { name, prms, wall, normal_k, law, filter: None, candidates: Vec::new() }
+    pub fn new(
+        name: String,
+        prms: &'static str,
+        wall: usize,
+        normal_k: f64,
+        law: WallLaw,
+    ) -> WallGroup {
+        WallGroup {
+            name,
+            prms,
+            wall,
+            normal_k,
+            law,
+            filter: None,
+            candidates: Vec::new(),
+        }
     }
 
     pub fn rebuild(&mut self, p: &Particles, walls: &[Wall], grid_spacing: f64) {
@@ -57,7 +71,9 @@ impl WallGroup {
             let r = p.radius[i];
             let k = ESYS_PI * r * self.normal_k;
             let f = match self.law {
-                WallLaw::Bonded { tag, mask } if tag_matches(p.tag[i], tag, mask) => -((p.pos[i] - p.init_pos[i]) - dw) * k,
+                WallLaw::Bonded { tag, mask } if tag_matches(p.tag[i], tag, mask) => {
+                    -((p.pos[i] - p.init_pos[i]) - dw) * k
+                }
                 _ => {
                     let dist = (p.pos[i] - w.pos).dot(&w.normal);
                     if dist >= r {

@@ -83,7 +83,15 @@ impl Checkpointer {
             );
             if rotational {
                 let q = &p.quat[i];
-                let _ = write!(d, " {} {} {} {} {}", n9(q.w), n9(q.i), n9(q.j), n9(q.k), v9(&p.angvel[i]));
+                let _ = write!(
+                    d,
+                    " {} {} {} {} {}",
+                    n9(q.w),
+                    n9(q.i),
+                    n9(q.j),
+                    n9(q.k),
+                    v9(&p.angvel[i])
+                );
             }
             d.push('\n');
         }
@@ -100,7 +108,10 @@ impl Checkpointer {
 
 /// The file name part of a prefix (ESyS lists data files relative to the header's folder).
 fn base_name(prefix: &str) -> String {
-    Path::new(prefix).file_name().map(|s| s.to_string_lossy().into_owned()).unwrap_or_else(|| prefix.to_string())
+    Path::new(prefix)
+        .file_name()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_else(|| prefix.to_string())
 }
 
 /// ESyS restart checkpoints (`RestartCheckPointPrms`; SubLattice.hpp `saveCheckPointData`, dossier
@@ -138,7 +149,12 @@ impl RestartCheckpointer {
     pub fn write(&self, dir: &Path, v: &RestartView, created: &mut Vec<PathBuf>) -> Result<()> {
         let n = |x: f64| fmt_g(x, self.precision);
         let v3 = |a: &crate::math::Vec3| format!("{} {} {}", n(a.x), n(a.y), n(a.z));
-        let snap = Checkpointer { prefix: self.prefix.clone(), begin: self.begin, end: self.end, incr: self.incr };
+        let snap = Checkpointer {
+            prefix: self.prefix.clone(),
+            begin: self.begin,
+            end: self.end,
+            incr: self.incr,
+        };
         let header = snap.header(v.t, v.num_steps, v.dt, v.domain);
         let mut d = String::new();
         // base point: the domain padded symmetrically to whole cells (dossier §5.3)
@@ -177,10 +193,14 @@ impl RestartCheckpointer {
             );
         }
         d.push_str("0\n");
-        let fric: Vec<_> = v.pairs.iter().filter_map(|g| match &g.law {
-            crate::interactions::Law::RotFriction(l) => Some((g, l)),
-            _ => None,
-        }).collect();
+        let fric: Vec<_> = v
+            .pairs
+            .iter()
+            .filter_map(|g| match &g.law {
+                crate::interactions::Law::RotFriction(l) => Some((g, l)),
+                _ => None,
+            })
+            .collect();
         let _ = writeln!(d, "{}", fric.len());
         for (g, l) in fric {
             let _ = writeln!(d, "RotFriction\n{}", g.contacts.len());
@@ -207,7 +227,14 @@ impl RestartCheckpointer {
         }
         let _ = writeln!(d, "Walls {}", v.walls.len());
         for w in v.walls {
-            let _ = writeln!(d, "{}\n{} {} {}", w.name, v3(&w.pos), v3(&w.init_pos), v3(&w.normal));
+            let _ = writeln!(
+                d,
+                "{}\n{} {} {}",
+                w.name,
+                v3(&w.pos),
+                v3(&w.init_pos),
+                v3(&w.normal)
+            );
         }
         d.push_str("Spheres 0\nTriMesh 0\nMesh2D 0\n");
         let hp = dir.join(format!("{}_t={}_0.txt", self.prefix, v.t));

@@ -13,10 +13,16 @@ pub fn fmt_g(x: f64, prec: usize) -> String {
         return non_finite(x);
     }
     if x == 0.0 {
-        return if x.is_sign_negative() { "-0".into() } else { "0".into() };
+        return if x.is_sign_negative() {
+            "-0".into()
+        } else {
+            "0".into()
+        };
     }
     let sci = format!("{:.*e}", p - 1, x);
-    let (mant, exp) = sci.split_once('e').expect("Rust {:e} always has an exponent");
+    let (mant, exp) = sci
+        .split_once('e')
+        .expect("Rust {:e} always has an exponent");
     let exp: i32 = exp.parse().expect("exponent is an integer");
     if exp < -4 || exp >= p as i32 {
         format!("{}{}", strip_zeros(mant), exp_suffix(exp))
@@ -37,7 +43,9 @@ pub fn fmt_e(x: f64, prec: usize) -> String {
         return non_finite(x);
     }
     let sci = format!("{:.*e}", prec, x);
-    let (mant, exp) = sci.split_once('e').expect("Rust {:e} always has an exponent");
+    let (mant, exp) = sci
+        .split_once('e')
+        .expect("Rust {:e} always has an exponent");
     let exp: i32 = exp.parse().expect("exponent is an integer");
     format!("{}{}", mant, exp_suffix(exp))
 }
@@ -56,7 +64,11 @@ fn strip_zeros(s: &str) -> &str {
 
 fn non_finite(x: f64) -> String {
     if x.is_nan() {
-        if x.is_sign_negative() { "-nan".into() } else { "nan".into() }
+        if x.is_sign_negative() {
+            "-nan".into()
+        } else {
+            "nan".into()
+        }
     } else if x > 0.0 {
         "inf".into()
     } else {
@@ -66,10 +78,16 @@ fn non_finite(x: f64) -> String {
 
 /// A vector as ESyS prints `Vec3`: components separated by one space.
 pub fn vec_g(v: &crate::math::Vec3, prec: usize) -> String {
-    format!("{} {} {}", fmt_g(v.x, prec), fmt_g(v.y, prec), fmt_g(v.z, prec))
+    format!(
+        "{} {} {}",
+        fmt_g(v.x, prec),
+        fmt_g(v.y, prec),
+        fmt_g(v.z, prec)
+    )
 }
 
 #[cfg(test)]
+#[allow(clippy::approx_constant)] // values printed by ESyS, not constants
 mod tests {
     use super::*;
 

@@ -53,16 +53,53 @@ impl Format {
 
 #[derive(Debug, Clone)]
 pub enum Source {
-    ParticleScalar { field: String, tag: Option<(i64, i64)> },
-    ParticleVector { field: String, tag: Option<(i64, i64)> },
-    InteractionScalar { group: String, field: String },
-    InteractionVector { group: String, field: String },
-    Wall { walls: Vec<String>, field: String },
+    ParticleScalar {
+        field: String,
+        tag: Option<(i64, i64)>,
+    },
+    ParticleVector {
+        field: String,
+        tag: Option<(i64, i64)>,
+    },
+    InteractionScalar {
+        group: String,
+        field: String,
+    },
+    InteractionVector {
+        group: String,
+        field: String,
+    },
+    Wall {
+        walls: Vec<String>,
+        field: String,
+    },
 }
 
-pub const PARTICLE_SCALARS: &[&str] = &["id", "tag", "e_kin", "e_kin_rot", "e_kin_linear", "radius", "v_abs", "mass"];
-pub const PARTICLE_VECTORS: &[&str] = &["displacement", "velocity", "ang_velocity", "position", "force", "moment"];
-pub const INTERACTION_SCALARS: &[&str] = &["potential_energy", "count", "slipping", "sticking", "dissipated_energy"];
+pub const PARTICLE_SCALARS: &[&str] = &[
+    "id",
+    "tag",
+    "e_kin",
+    "e_kin_rot",
+    "e_kin_linear",
+    "radius",
+    "v_abs",
+    "mass",
+];
+pub const PARTICLE_VECTORS: &[&str] = &[
+    "displacement",
+    "velocity",
+    "ang_velocity",
+    "position",
+    "force",
+    "moment",
+];
+pub const INTERACTION_SCALARS: &[&str] = &[
+    "potential_energy",
+    "count",
+    "slipping",
+    "sticking",
+    "dissipated_energy",
+];
 pub const INTERACTION_VECTORS: &[&str] = &["force", "normal_force", "tangential_force"];
 pub const WALL_FIELDS: &[&str] = &["Force", "Position"];
 
@@ -72,7 +109,9 @@ pub fn check_format(src: &Source, f: Format) -> std::result::Result<(), String> 
     let ok = match src {
         Source::ParticleScalar { .. } => matches!(f, Sum | Max | RawSeries | RawWithPosId | Dx),
         Source::ParticleVector { .. } => matches!(f, Sum | Max | RawSeries | Raw2 | RawWithId | Dx),
-        Source::InteractionScalar { .. } => matches!(f, Sum | Max | Raw | Raw2 | RawWithId | RawWithPosId),
+        Source::InteractionScalar { .. } => {
+            matches!(f, Sum | Max | Raw | Raw2 | RawWithId | RawWithPosId)
+        }
         Source::InteractionVector { .. } => matches!(f, Sum | Raw2 | RawWithId | RawWithPosId),
         Source::Wall { .. } => matches!(f, RawSeries),
     };
@@ -103,8 +142,24 @@ pub struct View<'a> {
 }
 
 impl Saver {
-    pub fn new(source: Source, file_name: String, format: Format, begin: i64, end: i64, incr: i64) -> Saver {
-        Saver { source, file_name, format, begin, end, incr: incr.max(1), count: 0, series: None }
+    pub fn new(
+        source: Source,
+        file_name: String,
+        format: Format,
+        begin: i64,
+        end: i64,
+        incr: i64,
+    ) -> Saver {
+        Saver {
+            source,
+            file_name,
+            format,
+            begin,
+            end,
+            incr: incr.max(1),
+            count: 0,
+            series: None,
+        }
     }
 
     pub fn due(&self, t: i64) -> bool {
@@ -122,9 +177,14 @@ impl Saver {
                 self.series = Some(std::io::BufWriter::new(f));
             }
             let w = self.series.as_mut().expect("opened above");
-            w.write_all(text.as_bytes()).map_err(|e| Error::io(Path::new(&self.file_name), &e))?;
+            w.write_all(text.as_bytes())
+                .map_err(|e| Error::io(Path::new(&self.file_name), &e))?;
         } else {
-            let suffix = if self.format == Format::Dx { "dx" } else { "dat" };
+            let suffix = if self.format == Format::Dx {
+                "dx"
+            } else {
+                "dat"
+            };
             let path = dir.join(format!("{}.{}.{}", self.file_name, self.count, suffix));
             std::fs::write(&path, text).map_err(|e| Error::io(&path, &e))?;
             created.push(path);
@@ -135,7 +195,8 @@ impl Saver {
 
     pub fn flush(&mut self) -> Result<()> {
         if let Some(w) = self.series.as_mut() {
-            w.flush().map_err(|e| Error::io(Path::new(&self.file_name), &e))?;
+            w.flush()
+                .map_err(|e| Error::io(Path::new(&self.file_name), &e))?;
         }
         Ok(())
     }
@@ -148,7 +209,15 @@ impl Saver {
                 let vals: Vec<f64> = sel.iter().map(|&i| particle_scalar(v, field, i)).collect();
                 match self.format {
                     Format::Sum => writeln!(s, "{}", g6(vals.iter().fold(0.0, |a, b| a + b))),
-                    Format::Max => writeln!(s, "{}", g6(if vals.is_empty() { 0.0 } else { vals.iter().cloned().fold(f64::NEG_INFINITY, f64::max) })),
+                    Format::Max => writeln!(
+                        s,
+                        "{}",
+                        g6(if vals.is_empty() {
+                            0.0
+                        } else {
+                            vals.iter().cloned().fold(f64::NEG_INFINITY, f64::max)
+                        })
+                    ),
                     Format::RawSeries => {
                         for x in &vals {
                             let _ = write!(s, "{}  ", g6(*x));
@@ -157,7 +226,14 @@ impl Saver {
                     }
                     Format::RawWithPosId => {
                         for (&i, x) in sel.iter().zip(&vals) {
-                            let _ = writeln!(s, "{} {} {} {}", v.p.id[i], vec6(&v.p.pos[i]), g6(v.p.radius[i]), g6(*x));
+                            let _ = writeln!(
+                                s,
+                                "{} {} {} {}",
+                                v.p.id[i],
+                                vec6(&v.p.pos[i]),
+                                g6(v.p.radius[i]),
+                                g6(*x)
+                            );
                         }
                         Ok(())
                     }
@@ -217,7 +293,11 @@ impl Saver {
             }
             Source::InteractionScalar { group, field } => {
                 let g = find_group(v, group)?;
-                let vals: Vec<f64> = g.contacts.iter().map(|c| interaction_scalar(g, c, field)).collect();
+                let vals: Vec<f64> = g
+                    .contacts
+                    .iter()
+                    .map(|c| interaction_scalar(g, c, field))
+                    .collect();
                 match self.format {
                     Format::Sum => {
                         let _ = writeln!(s, "{}", fmt_e(vals.iter().fold(0.0, |a, b| a + b), 10));
@@ -236,7 +316,11 @@ impl Saver {
             }
             Source::InteractionVector { group, field } => {
                 let g = find_group(v, group)?;
-                let vals: Vec<Vec3> = g.contacts.iter().map(|c| interaction_vector(g, c, field)).collect();
+                let vals: Vec<Vec3> = g
+                    .contacts
+                    .iter()
+                    .map(|c| interaction_vector(g, c, field))
+                    .collect();
                 match self.format {
                     Format::Sum => {
                         let t = vals.iter().fold(Vec3::zeros(), |a, b| a + b);
@@ -252,13 +336,20 @@ impl Saver {
             }
             Source::Wall { walls, field } => {
                 for name in walls {
-                    let w = v
-                        .walls
-                        .iter()
-                        .find(|w| &w.name == name)
-                        .ok_or_else(|| Error::msg(format!("wall saver '{}': no wall named '{}'", self.file_name, name)))?;
+                    let w = v.walls.iter().find(|w| &w.name == name).ok_or_else(|| {
+                        Error::msg(format!(
+                            "wall saver '{}': no wall named '{}'",
+                            self.file_name, name
+                        ))
+                    })?;
                     let x = if field == "Force" { w.force } else { w.pos };
-                    let _ = write!(s, "{} {} {}  ", fmt_e(x.x, 10), fmt_e(x.y, 10), fmt_e(x.z, 10));
+                    let _ = write!(
+                        s,
+                        "{} {} {}  ",
+                        fmt_e(x.x, 10),
+                        fmt_e(x.y, 10),
+                        fmt_e(x.z, 10)
+                    );
                 }
                 let _ = writeln!(s);
             }
@@ -272,11 +363,17 @@ fn vec6(x: &Vec3) -> String {
 }
 
 fn selected(p: &Particles, tag: Option<(i64, i64)>) -> Vec<usize> {
-    (0..p.len()).filter(|&i| tag.is_none_or(|(t, m)| tag_matches(p.tag[i], t, m))).collect()
+    (0..p.len())
+        .filter(|&i| tag.is_none_or(|(t, m)| tag_matches(p.tag[i], t, m)))
+        .collect()
 }
 
 fn find_group<'a>(v: &'a View, name: &str) -> Result<&'a PairGroup> {
-    v.pairs.iter().find(|g| g.name == name).ok_or_else(|| Error::msg(format!("interaction saver: no pair interaction group named '{name}'")))
+    v.pairs.iter().find(|g| g.name == name).ok_or_else(|| {
+        Error::msg(format!(
+            "interaction saver: no pair interaction group named '{name}'"
+        ))
+    })
 }
 
 fn dx_header(s: &mut String, n: usize, field: &str, structure: &str) {
@@ -290,7 +387,11 @@ fn dx_header(s: &mut String, n: usize, field: &str, structure: &str) {
 pub fn particle_scalar(v: &View, field: &str, i: usize) -> f64 {
     let p = v.p;
     let lin = 0.5 * p.mass[i] * p.vel[i].norm_squared();
-    let rot = if v.rotational { 0.5 * p.inertia[i] * p.angvel[i].norm_squared() } else { 0.0 };
+    let rot = if v.rotational {
+        0.5 * p.inertia[i] * p.angvel[i].norm_squared()
+    } else {
+        0.0
+    };
     match field {
         "id" => p.id[i] as f64,
         "tag" => p.tag[i] as f64,
@@ -345,13 +446,29 @@ fn interaction_prefix(s: &mut String, v: &View, c: &Contact, f: Format) {
             let _ = write!(s, "{} ", vec6(&c.pos));
         }
         Format::Raw2 => {
-            let _ = write!(s, "{} {} {} {} {} ", vec6(&p.pos[i]), g6(p.radius[i]), vec6(&p.pos[j]), g6(p.radius[j]), vec6(&c.pos));
+            let _ = write!(
+                s,
+                "{} {} {} {} {} ",
+                vec6(&p.pos[i]),
+                g6(p.radius[i]),
+                vec6(&p.pos[j]),
+                g6(p.radius[j]),
+                vec6(&c.pos)
+            );
         }
         Format::RawWithId => {
             let _ = write!(s, "{} {} {} ", p.id[i], p.id[j], vec6(&c.pos));
         }
         Format::RawWithPosId => {
-            let _ = write!(s, "{} {} {} {} {} ", p.id[i], p.id[j], vec6(&p.pos[i]), vec6(&p.pos[j]), vec6(&c.pos));
+            let _ = write!(
+                s,
+                "{} {} {} {} {} ",
+                p.id[i],
+                p.id[j],
+                vec6(&p.pos[i]),
+                vec6(&p.pos[j]),
+                vec6(&c.pos)
+            );
         }
         _ => {}
     }

@@ -36,9 +36,23 @@ impl Expr {
     pub fn sp(&self) -> Sp {
         use Expr::*;
         match self {
-            Name(_, s) | Int(_, s) | Float(_, s) | Str(_, s) | List(_, s) | Tuple(_, s) | Dict(_, s) => *s,
-            Attr(_, _, s) | Subscript(_, _, s) | Slice(_, _, _, s) | Call(_, _, s) | Unary(_, _, s) => *s,
-            Binary(_, _, _, s) | Compare(_, _, s) | And(_, _, s) | Or(_, _, s) | IfExp(_, _, _, s) => *s,
+            Name(_, s)
+            | Int(_, s)
+            | Float(_, s)
+            | Str(_, s)
+            | List(_, s)
+            | Tuple(_, s)
+            | Dict(_, s) => *s,
+            Attr(_, _, s)
+            | Subscript(_, _, s)
+            | Slice(_, _, _, s)
+            | Call(_, _, s)
+            | Unary(_, _, s) => *s,
+            Binary(_, _, _, s)
+            | Compare(_, _, s)
+            | And(_, _, s)
+            | Or(_, _, s)
+            | IfExp(_, _, _, s) => *s,
             ListComp(_, _, _, _, s) | Lambda(_, _, s) => *s,
         }
     }

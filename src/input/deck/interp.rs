@@ -78,16 +78,25 @@ impl Interp {
     }
 
     fn err(&self, s: Sp, msg: impl Into<String>) -> Ctl {
-        Ctl::Err(Error::at(&sp_span(self.src.last().expect("a source is active"), s), msg))
+        Ctl::Err(Error::at(
+            &sp_span(self.src.last().expect("a source is active"), s),
+            msg,
+        ))
     }
 
     /// Run a deck file as `__main__`.
     pub fn run_main(&mut self, src: Arc<Source>) -> crate::error::Result<i32> {
         let stmts = super::parse(&src)?;
         let globals: Dict = Rc::new(RefCell::new(HashMap::new()));
-        globals.borrow_mut().insert("__name__".into(), Value::str("__main__"));
+        globals
+            .borrow_mut()
+            .insert("__name__".into(), Value::str("__main__"));
         self.src.push(src);
-        self.frames.push(Frame { locals: None, globals, global_names: vec![] });
+        self.frames.push(Frame {
+            locals: None,
+            globals,
+            global_names: vec![],
+        });
         let r = self.exec_block(&stmts);
         let _ = std::io::stdout().flush();
         match r {
@@ -95,7 +104,9 @@ impl Interp {
             Err(Ctl::Exit(c)) => Ok(c),
             Err(Ctl::Err(e)) => Err(e),
             Err(Ctl::Return(_)) => Ok(0),
-            Err(Ctl::Break) | Err(Ctl::Continue) => Err(Error::msg("'break' or 'continue' outside a loop")),
+            Err(Ctl::Break) | Err(Ctl::Continue) => {
+                Err(Error::msg("'break' or 'continue' outside a loop"))
+            }
         }
     }
 
@@ -189,7 +200,12 @@ impl Interp {
                         None => None,
                     });
                 }
-                let f = Function { def: fd.clone(), defaults, globals: self.frame().globals.clone(), src: self.src.last().unwrap().clone() };
+                let f = Function {
+                    def: fd.clone(),
+                    defaults,
+                    globals: self.frame().globals.clone(),
+                    src: self.src.last().unwrap().clone(),
+                };
                 self.store(&fd.name, Value::Func(Rc::new(f)));
             }
             Stmt::Class(name, bases, body, _) => {
@@ -198,11 +214,19 @@ impl Interp {
                     bs.push(self.eval(b)?);
                 }
                 let globals = self.frame().globals.clone();
-                self.frames.push(Frame { locals: Some(HashMap::new()), globals, global_names: vec![] });
+                self.frames.push(Frame {
+                    locals: Some(HashMap::new()),
+                    globals,
+                    global_names: vec![],
+                });
                 let r = self.exec_block(body);
                 let fr = self.frames.pop().unwrap();
                 r?;
-                let cls = Class { name: name.clone(), bases: bs, attrs: RefCell::new(fr.locals.unwrap()) };
+                let cls = Class {
+                    name: name.clone(),
+                    bases: bs,
+                    attrs: RefCell::new(fr.locals.unwrap()),
+                };
                 self.store(name, Value::Class(Rc::new(cls)));
             }
             Stmt::Import(items, _) => {
@@ -225,8 +249,13 @@ impl Interp {
                 let module = self.import(m, *sp)?;
                 for (n, alias) in names {
                     if n == "*" {
-                        let all: Vec<(String, Value)> =
-                            module.dict.borrow().iter().filter(|(k, _)| !k.starts_with('_')).map(|(k, v)| (k.clone(), v.clone())).collect();
+                        let all: Vec<(String, Value)> = module
+                            .dict
+                            .borrow()
+                            .iter()
+                            .filter(|(k, _)| !k.starts_with('_'))
+                            .map(|(k, v)| (k.clone(), v.clone()))
+                            .collect();
                         for (k, v) in all {
                             self.store(&k, v);
                         }
@@ -236,7 +265,10 @@ impl Interp {
                             Some(v) => v,
                             None => match self.import(&format!("{m}.{n}"), *sp) {
                                 Ok(sub) => Value::Module(sub),
-                                Err(_) => return Err(self.err(*sp, format!("cannot import name '{n}' from '{m}'"))),
+                                Err(_) => {
+                                    return Err(self
+                                        .err(*sp, format!("cannot import name '{n}' from '{m}'")))
+                                }
                             },
                         };
                         self.store(alias.as_ref().unwrap_or(n), v);
@@ -258,7 +290,11 @@ impl Interp {
                 print!("{out}");
             }
             Stmt::Global(names) => {
-                self.frames.last_mut().unwrap().global_names.extend(names.iter().cloned());
+                self.frames
+                    .last_mut()
+                    .unwrap()
+                    .global_names
+                    .extend(names.iter().cloned());
             }
             Stmt::Del(targets, sp) => {
                 for t in targets {
@@ -274,7 +310,12 @@ impl Interp {
                                 }
                             }
                         }
-                        _ => return Err(self.err(*sp, "unsupported Python construct: 'del' of anything but a name")),
+                        _ => {
+                            return Err(self.err(
+                                *sp,
+                                "unsupported Python construct: 'del' of anything but a name",
+                            ))
+                        }
                     }
                 }
             }
@@ -314,10 +355,15 @@ impl Interp {
                                 }
                                 let parts: Vec<String> = args
                                     .iter()
-                                    .filter_map(|a| if let Arg::Pos(x) = a { Some(x) } else { None })
+                                    .filter_map(
+                                        |a| if let Arg::Pos(x) = a { Some(x) } else { None },
+                                    )
                                     .map(|x| self.eval(x).map(|v| self.to_str(&v)))
                                     .collect::<R<_>>()?;
-                                return Err(self.err(*sp, format!("the deck raised {n}: {}", parts.join(", "))));
+                                return Err(self.err(
+                                    *sp,
+                                    format!("the deck raised {n}: {}", parts.join(", ")),
+                                ));
                             }
                         }
                         let v = self.eval(e)?;
@@ -360,7 +406,14 @@ impl Interp {
             Expr::Tuple(items, sp) | Expr::List(items, sp) => {
                 let vals = self.iterate(&v, *sp)?;
                 if vals.len() != items.len() {
-                    return Err(self.err(*sp, format!("cannot unpack {} values into {} targets", vals.len(), items.len())));
+                    return Err(self.err(
+                        *sp,
+                        format!(
+                            "cannot unpack {} values into {} targets",
+                            vals.len(),
+                            items.len()
+                        ),
+                    ));
                 }
                 for (t, v) in items.iter().zip(vals) {
                     self.assign(t, v)?;
@@ -382,7 +435,10 @@ impl Interp {
                         m.dict.borrow_mut().insert(name.clone(), v);
                         Ok(())
                     }
-                    other => Err(self.err(*sp, format!("cannot set attribute '{name}' on a {}", other.type_name()))),
+                    other => Err(self.err(
+                        *sp,
+                        format!("cannot set attribute '{name}' on a {}", other.type_name()),
+                    )),
                 }
             }
             Expr::Subscript(obj, idx, sp) => {
@@ -404,7 +460,10 @@ impl Interp {
                         }
                         Ok(())
                     }
-                    other => Err(self.err(*sp, format!("a {} does not support item assignment", other.type_name()))),
+                    other => Err(self.err(
+                        *sp,
+                        format!("a {} does not support item assignment", other.type_name()),
+                    )),
                 }
             }
             other => Err(self.err(other.sp(), "cannot assign to this expression")),
@@ -425,8 +484,14 @@ impl Interp {
                     dict.borrow_mut().insert(c.into(), Value::ApiClass(c));
                 }
                 if name == "esys.lsm" {
-                    dict.borrow_mut().insert("util".into(), Value::Module(self.import("esys.lsm.util", sp)?));
-                    dict.borrow_mut().insert("geometry".into(), Value::Module(self.import("esys.lsm.geometry", sp)?));
+                    dict.borrow_mut().insert(
+                        "util".into(),
+                        Value::Module(self.import("esys.lsm.util", sp)?),
+                    );
+                    dict.borrow_mut().insert(
+                        "geometry".into(),
+                        Value::Module(self.import("esys.lsm.geometry", sp)?),
+                    );
                 }
                 true
             }
@@ -434,15 +499,19 @@ impl Interp {
                 for f in MATH_FUNCS {
                     dict.borrow_mut().insert(f[5..].into(), Value::Builtin(f));
                 }
-                dict.borrow_mut().insert("pi".into(), Value::Float(std::f64::consts::PI));
-                dict.borrow_mut().insert("e".into(), Value::Float(std::f64::consts::E));
-                dict.borrow_mut().insert("inf".into(), Value::Float(f64::INFINITY));
+                dict.borrow_mut()
+                    .insert("pi".into(), Value::Float(std::f64::consts::PI));
+                dict.borrow_mut()
+                    .insert("e".into(), Value::Float(std::f64::consts::E));
+                dict.borrow_mut()
+                    .insert("inf".into(), Value::Float(f64::INFINITY));
                 true
             }
             "sys" => {
                 let argv: Vec<Value> = self.argv.iter().map(|a| Value::str(a)).collect();
                 dict.borrow_mut().insert("argv".into(), Value::list(argv));
-                dict.borrow_mut().insert("exit".into(), Value::Builtin("sys.exit"));
+                dict.borrow_mut()
+                    .insert("exit".into(), Value::Builtin("sys.exit"));
                 true
             }
             _ => false,
@@ -452,7 +521,10 @@ impl Interp {
             dict.borrow_mut().insert("lsm".into(), Value::Module(lsm));
         }
         if known {
-            let m = Rc::new(Module { name: name.into(), dict });
+            let m = Rc::new(Module {
+                name: name.into(),
+                dict,
+            });
             self.modules.insert(name.into(), m.clone());
             return Ok(m);
         }
@@ -469,11 +541,19 @@ impl Interp {
         }
         let src = Source::read(&path)?;
         let stmts = super::parse(&src)?;
-        dict.borrow_mut().insert("__name__".into(), Value::str(name));
-        let m = Rc::new(Module { name: name.into(), dict: dict.clone() });
+        dict.borrow_mut()
+            .insert("__name__".into(), Value::str(name));
+        let m = Rc::new(Module {
+            name: name.into(),
+            dict: dict.clone(),
+        });
         self.modules.insert(name.into(), m.clone());
         self.src.push(src);
-        self.frames.push(Frame { locals: None, globals: dict, global_names: vec![] });
+        self.frames.push(Frame {
+            locals: None,
+            globals: dict,
+            global_names: vec![],
+        });
         let r = self.exec_block(&stmts);
         self.frames.pop();
         self.src.pop();
@@ -541,7 +621,9 @@ impl Interp {
                 let i = self.eval(idx)?;
                 self.subscript(o, i, *sp)?
             }
-            Expr::Slice(_, _, _, sp) => return Err(self.err(*sp, "a slice is only allowed inside [...]")),
+            Expr::Slice(_, _, _, sp) => {
+                return Err(self.err(*sp, "a slice is only allowed inside [...]"))
+            }
             Expr::Call(f, args, sp) => {
                 let fv = self.eval(f)?;
                 let mut pos = Vec::new();
@@ -579,7 +661,12 @@ impl Interp {
                     ("-", Value::Vec3(a)) => Value::Vec3(-a),
                     ("+", v @ (Value::Int(_) | Value::Float(_))) => v,
                     ("~", Value::Int(i)) => Value::Int(!i),
-                    (op, v) => return Err(self.err(*sp, format!("bad operand type for unary {op}: {}", v.type_name()))),
+                    (op, v) => {
+                        return Err(self.err(
+                            *sp,
+                            format!("bad operand type for unary {op}: {}", v.type_name()),
+                        ))
+                    }
                 }
             }
             Expr::Binary(op, a, b, sp) => {
@@ -645,13 +732,23 @@ impl Interp {
                         None => None,
                     });
                 }
-                Value::Func(Rc::new(Function { def, defaults, globals: self.frame().globals.clone(), src: self.src.last().unwrap().clone() }))
+                Value::Func(Rc::new(Function {
+                    def,
+                    defaults,
+                    globals: self.frame().globals.clone(),
+                    src: self.src.last().unwrap().clone(),
+                }))
             }
         })
     }
 
     fn index(&self, i: &Value, n: usize, sp: Sp) -> R<usize> {
-        let Some(k) = i.as_i64() else { return Err(self.err(sp, format!("indices must be integers, found {}", i.type_name()))) };
+        let Some(k) = i.as_i64() else {
+            return Err(self.err(
+                sp,
+                format!("indices must be integers, found {}", i.type_name()),
+            ));
+        };
         let k2 = if k < 0 { k + n as i64 } else { k };
         if k2 < 0 || k2 as usize >= n {
             return Err(self.err(sp, format!("index {k} out of range (length {n})")));
@@ -689,7 +786,14 @@ impl Interp {
         }
     }
 
-    fn slice(&mut self, o: Value, lo: Option<Value>, hi: Option<Value>, st: Option<Value>, sp: Sp) -> R<Value> {
+    fn slice(
+        &mut self,
+        o: Value,
+        lo: Option<Value>,
+        hi: Option<Value>,
+        st: Option<Value>,
+        sp: Sp,
+    ) -> R<Value> {
         let items: Vec<Value> = match &o {
             Value::List(l) => l.borrow().clone(),
             Value::Tuple(t) => t.as_ref().clone(),
@@ -708,7 +812,11 @@ impl Interp {
                 None => d,
             }
         };
-        let (a, b) = if step > 0 { (norm(lo, 0), norm(hi, n)) } else { (norm(lo, n - 1), norm(hi, -1)) };
+        let (a, b) = if step > 0 {
+            (norm(lo, 0), norm(hi, n))
+        } else {
+            (norm(lo, n - 1), norm(hi, -1))
+        };
         let mut out = Vec::new();
         let mut k = a;
         while (step > 0 && k < b) || (step < 0 && k > b) {
@@ -728,7 +836,11 @@ impl Interp {
             Value::Tuple(t) => Ok(t.as_ref().clone()),
             Value::Str(s) => Ok(s.chars().map(|c| Value::str(&c.to_string())).collect()),
             Value::Dict(d) => Ok(d.borrow().iter().map(|(k, _)| k.clone()).collect()),
-            Value::Vec3(a) => Ok(vec![Value::Float(a.x), Value::Float(a.y), Value::Float(a.z)]),
+            Value::Vec3(a) => Ok(vec![
+                Value::Float(a.x),
+                Value::Float(a.y),
+                Value::Float(a.z),
+            ]),
             _ => Err(self.err(sp, format!("a {} is not iterable", v.type_name()))),
         }
     }
@@ -738,8 +850,10 @@ impl Interp {
         match op {
             "==" => Ok(values_eq(a, b)),
             "!=" => Ok(!values_eq(a, b)),
-            "is" => Ok(matches!((a, b), (Value::None, Value::None)) || values_eq(a, b) && matches!(a, Value::Bool(_) | Value::None)),
-            "is not" => Ok(!(matches!((a, b), (Value::None, Value::None)) || values_eq(a, b) && matches!(a, Value::Bool(_) | Value::None))),
+            "is" => Ok(matches!((a, b), (Value::None, Value::None))
+                || values_eq(a, b) && matches!(a, Value::Bool(_) | Value::None)),
+            "is not" => Ok(!(matches!((a, b), (Value::None, Value::None))
+                || values_eq(a, b) && matches!(a, Value::Bool(_) | Value::None))),
             "in" | "not in" => {
                 let found = match b {
                     Value::Str(s) => match a {
@@ -747,13 +861,23 @@ impl Interp {
                         _ => false,
                     },
                     Value::Dict(d) => d.borrow().iter().any(|(k, _)| values_eq(k, a)),
-                    other => other.seq().map(|s| s.iter().any(|x| values_eq(x, a))).unwrap_or(false),
+                    other => other
+                        .seq()
+                        .map(|s| s.iter().any(|x| values_eq(x, a)))
+                        .unwrap_or(false),
                 };
                 Ok(if op == "in" { found } else { !found })
             }
             _ => {
                 let Some(o) = order(a, b) else {
-                    return Err(self.err(sp, format!("'{op}' not supported between {} and {}", a.type_name(), b.type_name())));
+                    return Err(self.err(
+                        sp,
+                        format!(
+                            "'{op}' not supported between {} and {}",
+                            a.type_name(),
+                            b.type_name()
+                        ),
+                    ));
                 };
                 Ok(match op {
                     "<" => o == Ordering::Less,
@@ -768,11 +892,22 @@ impl Interp {
 
     fn binop(&mut self, op: &str, a: Value, b: Value, sp: Sp) -> R<Value> {
         use Value::*;
-        let bad = |s: &Self, a: &Value, b: &Value| s.err(sp, format!("unsupported operand types for {op}: {} and {}", a.type_name(), b.type_name()));
+        let bad = |s: &Self, a: &Value, b: &Value| {
+            s.err(
+                sp,
+                format!(
+                    "unsupported operand types for {op}: {} and {}",
+                    a.type_name(),
+                    b.type_name()
+                ),
+            )
+        };
         Ok(match (op, &a, &b) {
             ("%", Str(f), _) => Value::str(&self.percent_format(f, &b, sp)?),
             ("+", Str(x), Str(y)) => Value::str(&format!("{x}{y}")),
-            ("*", Str(x), Int(n)) | ("*", Int(n), Str(x)) => Value::str(&x.repeat((*n).max(0) as usize)),
+            ("*", Str(x), Int(n)) | ("*", Int(n), Str(x)) => {
+                Value::str(&x.repeat((*n).max(0) as usize))
+            }
             ("+", List(x), List(y)) => {
                 let mut v = x.borrow().clone();
                 v.extend(y.borrow().iter().cloned());
@@ -797,7 +932,10 @@ impl Interp {
             ("*", _, Vec3(y)) if a.as_f64().is_some() => Vec3(y * a.as_f64().unwrap()),
             ("/", Vec3(x), _) if b.as_f64().is_some() => Vec3(x / b.as_f64().unwrap()),
             _ => {
-                let (ia, ib) = (a.as_i64().filter(|_| !matches!(a, Float(_))), b.as_i64().filter(|_| !matches!(b, Float(_))));
+                let (ia, ib) = (
+                    a.as_i64().filter(|_| !matches!(a, Float(_))),
+                    b.as_i64().filter(|_| !matches!(b, Float(_))),
+                );
                 if let (Some(x), Some(y)) = (ia, ib) {
                     match op {
                         "+" => Int(x.wrapping_add(y)),
@@ -813,7 +951,12 @@ impl Interp {
                             if y == 0 {
                                 return Err(self.err(sp, "division by zero"));
                             }
-                            Int(x.div_euclid(y) - if (x.rem_euclid(y) != 0) && y < 0 { 1 } else { 0 })
+                            Int(x.div_euclid(y)
+                                - if (x.rem_euclid(y) != 0) && y < 0 {
+                                    1
+                                } else {
+                                    0
+                                })
                         }
                         "%" => {
                             if y == 0 {
@@ -874,18 +1017,46 @@ impl Interp {
             Value::Int(i) => i.to_string(),
             Value::Float(f) => py_float(*f),
             Value::Str(s) => format!("'{s}'"),
-            Value::List(l) => format!("[{}]", l.borrow().iter().map(|x| self.repr(x)).collect::<Vec<_>>().join(", ")),
+            Value::List(l) => format!(
+                "[{}]",
+                l.borrow()
+                    .iter()
+                    .map(|x| self.repr(x))
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            ),
             Value::Tuple(t) => {
                 if t.len() == 1 {
                     format!("({},)", self.repr(&t[0]))
                 } else {
-                    format!("({})", t.iter().map(|x| self.repr(x)).collect::<Vec<_>>().join(", "))
+                    format!(
+                        "({})",
+                        t.iter()
+                            .map(|x| self.repr(x))
+                            .collect::<Vec<_>>()
+                            .join(", ")
+                    )
                 }
             }
-            Value::Dict(d) => format!("{{{}}}", d.borrow().iter().map(|(k, x)| format!("{}: {}", self.repr(k), self.repr(x))).collect::<Vec<_>>().join(", ")),
+            Value::Dict(d) => format!(
+                "{{{}}}",
+                d.borrow()
+                    .iter()
+                    .map(|(k, x)| format!("{}: {}", self.repr(k), self.repr(x)))
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            ),
             // ESyS's Vec3 prints as C++ `<<` does: "x y z"
             Value::Vec3(a) => format!("{} {} {}", g6(a.x), g6(a.y), g6(a.z)),
-            Value::BBox(a, b) => format!("{} {} {} {} {} {}", g6(a.x), g6(a.y), g6(a.z), g6(b.x), g6(b.y), g6(b.z)),
+            Value::BBox(a, b) => format!(
+                "{} {} {} {} {} {}",
+                g6(a.x),
+                g6(a.y),
+                g6(a.z),
+                g6(b.x),
+                g6(b.y),
+                g6(b.z)
+            ),
             Value::Class(c) => format!("<class '{}'>", c.name),
             Value::Instance(i) => format!("<{} object>", i.class.name),
             Value::Module(m) => format!("<module '{}'>", m.name),
@@ -932,14 +1103,28 @@ impl Interp {
                 }
                 prec = Some(p.parse().unwrap_or(0));
             }
-            let Some(&conv) = cs.get(k) else { return Err(self.err(sp, "incomplete format")) };
+            let Some(&conv) = cs.get(k) else {
+                return Err(self.err(sp, "incomplete format"));
+            };
             k += 1;
             if conv == '%' {
                 out.push('%');
                 continue;
             }
-            let v = it.next().ok_or_else(|| self.err(sp, "not enough arguments for format string"))?;
-            let num = |s: &Self| v.as_f64().ok_or_else(|| s.err(sp, format!("%{conv} format: a number is required, not {}", v.type_name())));
+            let v = it
+                .next()
+                .ok_or_else(|| self.err(sp, "not enough arguments for format string"))?;
+            let num = |s: &Self| {
+                v.as_f64().ok_or_else(|| {
+                    s.err(
+                        sp,
+                        format!(
+                            "%{conv} format: a number is required, not {}",
+                            v.type_name()
+                        ),
+                    )
+                })
+            };
             let body = match conv {
                 'd' | 'i' | 'u' => {
                     let x = num(self)?;
@@ -985,7 +1170,11 @@ impl Interp {
                     out.push_str(&body);
                     out.push_str(&" ".repeat(w - len));
                 } else if flags.contains('0') && conv != 's' {
-                    let (sign, digits) = if body.starts_with(['-', '+']) { body.split_at(1) } else { ("", body.as_str()) };
+                    let (sign, digits) = if body.starts_with(['-', '+']) {
+                        body.split_at(1)
+                    } else {
+                        ("", body.as_str())
+                    };
                     out.push_str(sign);
                     out.push_str(&"0".repeat(w - len));
                     out.push_str(digits);
@@ -1020,7 +1209,11 @@ impl Interp {
                     k += 2;
                 }
                 '{' => {
-                    let end = cs[k..].iter().position(|&c| c == '}').ok_or_else(|| self.err(sp, "unmatched '{' in format string"))? + k;
+                    let end = cs[k..]
+                        .iter()
+                        .position(|&c| c == '}')
+                        .ok_or_else(|| self.err(sp, "unmatched '{' in format string"))?
+                        + k;
                     let field: String = cs[k + 1..end].iter().collect();
                     let (name, spec) = field.split_once(':').unwrap_or((&field, ""));
                     let v = if name.is_empty() {
@@ -1031,7 +1224,12 @@ impl Interp {
                     } else {
                         kw.iter().find(|(n, _)| n == name).map(|(_, v)| v.clone())
                     }
-                    .ok_or_else(|| self.err(sp, format!("format field '{{{field}}}' has no matching argument")))?;
+                    .ok_or_else(|| {
+                        self.err(
+                            sp,
+                            format!("format field '{{{field}}}' has no matching argument"),
+                        )
+                    })?;
                     if spec.is_empty() {
                         out.push_str(&self.to_str(&v));
                     } else {
@@ -1060,7 +1258,10 @@ impl Interp {
                 if m.name.starts_with("esys") {
                     return Err(self.err(sp, format!("module '{}' has no attribute '{}' in esys-rs (ESyS-Particle 2.3.5 surface)", m.name, name)));
                 }
-                Err(self.err(sp, format!("module '{}' has no attribute '{}'", m.name, name)))
+                Err(self.err(
+                    sp,
+                    format!("module '{}' has no attribute '{}'", m.name, name),
+                ))
             }
             Value::Instance(inst) => {
                 if let Some(v) = inst.attrs.borrow().get(name) {
@@ -1069,29 +1270,61 @@ impl Interp {
                 match inst.class.lookup(name) {
                     Some(Value::Func(f)) => Ok(Value::Method(Box::new(o.clone()), f)),
                     Some(v) => Ok(v),
-                    None => Err(self.err(sp, format!("'{}' object has no attribute '{}'", inst.class.name, name))),
+                    None => Err(self.err(
+                        sp,
+                        format!("'{}' object has no attribute '{}'", inst.class.name, name),
+                    )),
                 }
             }
-            Value::Class(c) => c.lookup(name).ok_or_else(|| self.err(sp, format!("class '{}' has no attribute '{}'", c.name, name))),
-            Value::ApiClass("Runnable") if name == "__init__" => Ok(Value::NativeMethod(Box::new(o.clone()), Rc::from(name))),
+            Value::Class(c) => c.lookup(name).ok_or_else(|| {
+                self.err(
+                    sp,
+                    format!("class '{}' has no attribute '{}'", c.name, name),
+                )
+            }),
+            Value::ApiClass("Runnable") if name == "__init__" => {
+                Ok(Value::NativeMethod(Box::new(o.clone()), Rc::from(name)))
+            }
             Value::Sim(_) => {
                 if api::lsmmpi_method(name).is_none() {
                     return Err(self.err(sp, format!("LsmMpi has no method '{name}' in ESyS-Particle 2.3.5 (as provided by esys-rs)")));
                 }
                 Ok(Value::NativeMethod(Box::new(o.clone()), Rc::from(name)))
             }
-            Value::Str(_) | Value::List(_) | Value::Dict(_) | Value::Vec3(_) | Value::BBox(..) | Value::Particle(..) | Value::File(_) | Value::Prms(_) | Value::Tuple(_) => {
-                Ok(Value::NativeMethod(Box::new(o.clone()), Rc::from(name)))
-            }
-            _ => Err(self.err(sp, format!("a {} has no attribute '{}'", o.type_name(), name))),
+            Value::Str(_)
+            | Value::List(_)
+            | Value::Dict(_)
+            | Value::Vec3(_)
+            | Value::BBox(..)
+            | Value::Particle(..)
+            | Value::File(_)
+            | Value::Prms(_)
+            | Value::Tuple(_) => Ok(Value::NativeMethod(Box::new(o.clone()), Rc::from(name))),
+            _ => Err(self.err(
+                sp,
+                format!("a {} has no attribute '{}'", o.type_name(), name),
+            )),
         }
     }
 
-    pub fn call(&mut self, f: Value, pos: Vec<Value>, kw: Vec<(String, Value)>, sp: Sp) -> R<Value> {
+    pub fn call(
+        &mut self,
+        f: Value,
+        pos: Vec<Value>,
+        kw: Vec<(String, Value)>,
+        sp: Sp,
+    ) -> R<Value> {
         self.call_at(f, pos, kw, sp, None)
     }
 
-    fn call_at(&mut self, f: Value, pos: Vec<Value>, kw: Vec<(String, Value)>, sp: Sp, args: Option<&Vec<Arg>>) -> R<Value> {
+    fn call_at(
+        &mut self,
+        f: Value,
+        pos: Vec<Value>,
+        kw: Vec<(String, Value)>,
+        sp: Sp,
+        args: Option<&Vec<Arg>>,
+    ) -> R<Value> {
         // point binding errors at the offending argument where we can
         let arg_sp = |k: Option<usize>| -> Sp {
             match (k, args) {
@@ -1106,7 +1339,10 @@ impl Interp {
             Value::Func(func) => self.call_function(&func, None, pos, kw, sp),
             Value::Method(recv, func) => self.call_function(&func, Some(*recv), pos, kw, sp),
             Value::Class(c) => {
-                let inst = Value::Instance(Rc::new(Instance { class: c.clone(), attrs: RefCell::new(HashMap::new()) }));
+                let inst = Value::Instance(Rc::new(Instance {
+                    class: c.clone(),
+                    attrs: RefCell::new(HashMap::new()),
+                }));
                 if let Some(Value::Func(init)) = c.lookup("__init__") {
                     self.call_function(&init, Some(inst.clone()), pos, kw, sp)?;
                 }
@@ -1121,12 +1357,21 @@ impl Interp {
                 let a = bind(sig, &pos, &kw).map_err(|e| self.err(arg_sp(e.arg), e.msg))?;
                 self.construct(name, a, sp)
             }
-            Value::NativeMethod(recv, name) => self.native_method(*recv, &name, pos, kw, sp, &arg_sp, args),
+            Value::NativeMethod(recv, name) => {
+                self.native_method(*recv, &name, pos, kw, sp, &arg_sp, args)
+            }
             other => Err(self.err(sp, format!("a {} is not callable", other.type_name()))),
         }
     }
 
-    fn call_function(&mut self, f: &Rc<Function>, recv: Option<Value>, pos: Vec<Value>, kw: Vec<(String, Value)>, sp: Sp) -> R<Value> {
+    fn call_function(
+        &mut self,
+        f: &Rc<Function>,
+        recv: Option<Value>,
+        pos: Vec<Value>,
+        kw: Vec<(String, Value)>,
+        sp: Sp,
+    ) -> R<Value> {
         let mut args: Vec<Value> = Vec::new();
         if let Some(r) = recv {
             args.push(r);
@@ -1137,7 +1382,10 @@ impl Interp {
         let mut k = 0;
         for (pi, p) in params.iter().enumerate() {
             if p.star {
-                locals.insert(p.name.clone(), Value::Tuple(Rc::new(args[k.min(args.len())..].to_vec())));
+                locals.insert(
+                    p.name.clone(),
+                    Value::Tuple(Rc::new(args[k.min(args.len())..].to_vec())),
+                );
                 k = args.len();
                 continue;
             }
@@ -1152,19 +1400,40 @@ impl Interp {
             } else if let Some(Some(d)) = f.defaults.get(pi) {
                 locals.insert(p.name.clone(), d.clone());
             } else {
-                return Err(self.err(sp, format!("{}() missing required argument '{}'", f.def.name, p.name)));
+                return Err(self.err(
+                    sp,
+                    format!("{}() missing required argument '{}'", f.def.name, p.name),
+                ));
             }
         }
         if k < args.len() {
-            return Err(self.err(sp, format!("{}() takes {} positional arguments but {} were given", f.def.name, params.len(), args.len())));
+            return Err(self.err(
+                sp,
+                format!(
+                    "{}() takes {} positional arguments but {} were given",
+                    f.def.name,
+                    params.len(),
+                    args.len()
+                ),
+            ));
         }
         for (n, _) in &kw {
             if !params.iter().any(|p| &p.name == n) && !params.iter().any(|p| p.starstar) {
-                return Err(self.err(sp, format!("{}() got an unexpected keyword argument '{}'", f.def.name, n)));
+                return Err(self.err(
+                    sp,
+                    format!(
+                        "{}() got an unexpected keyword argument '{}'",
+                        f.def.name, n
+                    ),
+                ));
             }
         }
         self.src.push(f.src.clone());
-        self.frames.push(Frame { locals: Some(locals), globals: f.globals.clone(), global_names: vec![] });
+        self.frames.push(Frame {
+            locals: Some(locals),
+            globals: f.globals.clone(),
+            global_names: vec![],
+        });
         let r = self.exec_block(&f.def.body);
         self.frames.pop();
         self.src.pop();
@@ -1183,15 +1452,26 @@ impl Interp {
                 let dims = a.get("mpiDimList").seq().unwrap_or_default();
                 let d: Vec<i64> = dims.iter().map(|v| v.as_i64().unwrap_or(0)).collect();
                 if d.len() != 3 {
-                    return Err(self.err(sp, format!("LsmMpi(): mpiDimList must have 3 entries, found {}", d.len())));
+                    return Err(self.err(
+                        sp,
+                        format!(
+                            "LsmMpi(): mpiDimList must have 3 entries, found {}",
+                            d.len()
+                        ),
+                    ));
                 }
-                let sim = Rc::new(RefCell::new(Simulation::new(a.i64("numWorkerProcesses"), [d[0], d[1], d[2]])));
-                sim.borrow_mut().out_dir = std::env::current_dir().unwrap_or_else(|_| PathBuf::from("."));
+                let sim = Rc::new(RefCell::new(Simulation::new(
+                    a.i64("numWorkerProcesses"),
+                    [d[0], d[1], d[2]],
+                )));
+                sim.borrow_mut().out_dir =
+                    std::env::current_dir().unwrap_or_else(|_| PathBuf::from("."));
                 self.sims.push(sim.clone());
                 Value::Sim(sim)
             }
             "RotSphere" | "NRotSphere" => {
-                let mut d = ParticleData::new(a.i64("id"), a.vec3("posn"), a.f64("radius"), a.f64("mass"));
+                let mut d =
+                    ParticleData::new(a.i64("id"), a.vec3("posn"), a.f64("radius"), a.f64("mass"));
                 d.tag = -1; // ESyS's default tag for these objects
                 Value::Particle(Rc::new(RefCell::new(d)), name == "RotSphere")
             }
@@ -1203,7 +1483,10 @@ impl Interp {
                         );
                     }
                 }
-                Value::Prms(Rc::new(Prms { class: name, args: a }))
+                Value::Prms(Rc::new(Prms {
+                    class: name,
+                    args: a,
+                }))
             }
         })
     }
@@ -1238,7 +1521,13 @@ impl Interp {
                 "join" => {
                     nargs(self, 1)?;
                     let items = self.iterate(&pos[0], sp)?;
-                    Ok(Value::str(&items.iter().map(|v| self.to_str(v)).collect::<Vec<_>>().join(s)))
+                    Ok(Value::str(
+                        &items
+                            .iter()
+                            .map(|v| self.to_str(v))
+                            .collect::<Vec<_>>()
+                            .join(s),
+                    ))
                 }
                 "split" => {
                     let parts: Vec<Value> = match pos.first() {
@@ -1261,10 +1550,15 @@ impl Interp {
                         "startswith" => Value::Bool(s.starts_with(&a[0])),
                         "endswith" => Value::Bool(s.ends_with(&a[0])),
                         "find" => Value::Int(s.find(&a[0]).map(|i| i as i64).unwrap_or(-1)),
-                        _ => Value::str(&s.replace(&a[0], a.get(1).map(|x| x.as_str()).unwrap_or(""))),
+                        _ => Value::str(
+                            &s.replace(&a[0], a.get(1).map(|x| x.as_str()).unwrap_or("")),
+                        ),
                     })
                 }
-                _ => Err(self.err(sp, format!("str has no method '{name}' in the deck language"))),
+                _ => Err(self.err(
+                    sp,
+                    format!("str has no method '{name}' in the deck language"),
+                )),
             },
             Value::List(l) => match name {
                 "append" => {
@@ -1298,7 +1592,11 @@ impl Interp {
                 }
                 "index" => {
                     nargs(self, 1)?;
-                    l.borrow().iter().position(|x| values_eq(x, &pos[0])).map(|i| Value::Int(i as i64)).ok_or_else(|| self.err(sp, "value is not in list"))
+                    l.borrow()
+                        .iter()
+                        .position(|x| values_eq(x, &pos[0]))
+                        .map(|i| Value::Int(i as i64))
+                        .ok_or_else(|| self.err(sp, "value is not in list"))
                 }
                 "sort" => {
                     let mut v = l.borrow().clone();
@@ -1312,27 +1610,68 @@ impl Interp {
                 }
                 "count" => {
                     nargs(self, 1)?;
-                    Ok(Value::Int(l.borrow().iter().filter(|x| values_eq(x, &pos[0])).count() as i64))
+                    Ok(Value::Int(
+                        l.borrow().iter().filter(|x| values_eq(x, &pos[0])).count() as i64,
+                    ))
                 }
-                _ => Err(self.err(sp, format!("list has no method '{name}' in the deck language"))),
+                _ => Err(self.err(
+                    sp,
+                    format!("list has no method '{name}' in the deck language"),
+                )),
             },
             Value::Dict(d) => match name {
-                "keys" => Ok(Value::list(d.borrow().iter().map(|(k, _)| k.clone()).collect())),
-                "values" => Ok(Value::list(d.borrow().iter().map(|(_, v)| v.clone()).collect())),
-                "items" => Ok(Value::list(d.borrow().iter().map(|(k, v)| Value::Tuple(Rc::new(vec![k.clone(), v.clone()]))).collect())),
-                "get" => Ok(d.borrow().iter().find(|(k, _)| pos.first().is_some_and(|p| values_eq(k, p))).map(|(_, v)| v.clone()).unwrap_or(pos.get(1).cloned().unwrap_or(Value::None))),
-                _ => Err(self.err(sp, format!("dict has no method '{name}' in the deck language"))),
+                "keys" => Ok(Value::list(
+                    d.borrow().iter().map(|(k, _)| k.clone()).collect(),
+                )),
+                "values" => Ok(Value::list(
+                    d.borrow().iter().map(|(_, v)| v.clone()).collect(),
+                )),
+                "items" => Ok(Value::list(
+                    d.borrow()
+                        .iter()
+                        .map(|(k, v)| Value::Tuple(Rc::new(vec![k.clone(), v.clone()])))
+                        .collect(),
+                )),
+                "get" => Ok(d
+                    .borrow()
+                    .iter()
+                    .find(|(k, _)| pos.first().is_some_and(|p| values_eq(k, p)))
+                    .map(|(_, v)| v.clone())
+                    .unwrap_or(pos.get(1).cloned().unwrap_or(Value::None))),
+                _ => Err(self.err(
+                    sp,
+                    format!("dict has no method '{name}' in the deck language"),
+                )),
             },
             Value::Vec3(a) => match name {
                 "dot" | "cross" => {
                     nargs(self, 1)?;
-                    let Value::Vec3(b) = &pos[0] else { return Err(self.err(sp, format!("Vec3.{name}() needs a Vec3"))) };
-                    Ok(if name == "dot" { Value::Float(a.dot(b)) } else { Value::Vec3(a.cross(b)) })
+                    let Value::Vec3(b) = &pos[0] else {
+                        return Err(self.err(sp, format!("Vec3.{name}() needs a Vec3")));
+                    };
+                    Ok(if name == "dot" {
+                        Value::Float(a.dot(b))
+                    } else {
+                        Value::Vec3(a.cross(b))
+                    })
                 }
                 "norm" => Ok(Value::Float(a.norm())),
-                "toList" => Ok(Value::list(vec![Value::Float(a.x), Value::Float(a.y), Value::Float(a.z)])),
-                "toTuple" => Ok(Value::Tuple(Rc::new(vec![Value::Float(a.x), Value::Float(a.y), Value::Float(a.z)]))),
-                _ => Err(self.err(sp, format!("Vec3 has no method '{name}' (ESyS's Vec3 is indexed: v[0], v[1], v[2])"))),
+                "toList" => Ok(Value::list(vec![
+                    Value::Float(a.x),
+                    Value::Float(a.y),
+                    Value::Float(a.z),
+                ])),
+                "toTuple" => Ok(Value::Tuple(Rc::new(vec![
+                    Value::Float(a.x),
+                    Value::Float(a.y),
+                    Value::Float(a.z),
+                ]))),
+                _ => Err(self.err(
+                    sp,
+                    format!(
+                        "Vec3 has no method '{name}' (ESyS's Vec3 is indexed: v[0], v[1], v[2])"
+                    ),
+                )),
             },
             Value::BBox(lo, hi) => match name {
                 "getMinPt" => Ok(Value::Vec3(*lo)),
@@ -1347,7 +1686,9 @@ impl Interp {
                     "getTag" => Value::Int(d.tag),
                     "setTag" => {
                         nargs(self, 1)?;
-                        pd.borrow_mut().tag = pos[0].as_i64().ok_or_else(|| self.err(sp, "setTag() needs an int"))?;
+                        pd.borrow_mut().tag = pos[0]
+                            .as_i64()
+                            .ok_or_else(|| self.err(sp, "setTag() needs an int"))?;
                         Value::None
                     }
                     "getPosn" | "getPosition" => Value::Vec3(d.pos),
@@ -1357,7 +1698,15 @@ impl Interp {
                     "getMass" => Value::Float(d.mass),
                     "getRad" | "getRadius" => Value::Float(d.radius),
                     "getForce" if !*rot => Value::Vec3(d.force),
-                    _ => return Err(self.err(sp, format!("{} has no method '{name}' in ESyS-Particle 2.3.5", recv.type_name()))),
+                    _ => {
+                        return Err(self.err(
+                            sp,
+                            format!(
+                                "{} has no method '{name}' in ESyS-Particle 2.3.5",
+                                recv.type_name()
+                            ),
+                        ))
+                    }
                 })
             }
             Value::File(f) => match name {
@@ -1366,13 +1715,23 @@ impl Interp {
                     let s = self.to_str(&pos[0]);
                     let mut f = f.borrow_mut();
                     let path = f.path.clone();
-                    let w = f.out.as_mut().ok_or_else(|| self.err(sp, "file is not open for writing"))?;
-                    w.write_all(s.as_bytes()).map_err(|e| Ctl::Err(Error::io(&path, &e)))?;
+                    let w = f
+                        .out
+                        .as_mut()
+                        .ok_or_else(|| self.err(sp, "file is not open for writing"))?;
+                    w.write_all(s.as_bytes())
+                        .map_err(|e| Ctl::Err(Error::io(&path, &e)))?;
                     Ok(Value::None)
                 }
                 "read" => Ok(Value::str(f.borrow().content.as_deref().unwrap_or(""))),
                 "readlines" => Ok(Value::list(
-                    f.borrow().content.as_deref().unwrap_or("").split_inclusive('\n').map(Value::str).collect(),
+                    f.borrow()
+                        .content
+                        .as_deref()
+                        .unwrap_or("")
+                        .split_inclusive('\n')
+                        .map(Value::str)
+                        .collect(),
                 )),
                 "close" | "flush" => {
                     if let Some(w) = f.borrow_mut().out.as_mut() {
@@ -1383,13 +1742,18 @@ impl Interp {
                     }
                     Ok(Value::None)
                 }
-                _ => Err(self.err(sp, format!("file has no method '{name}' in the deck language"))),
+                _ => Err(self.err(
+                    sp,
+                    format!("file has no method '{name}' in the deck language"),
+                )),
             },
             Value::Prms(p) => {
                 // getters such as getFileNamePrefix / getName
                 let key = name.strip_prefix("get").map(|k| {
                     let mut c = k.chars();
-                    c.next().map(|f| f.to_lowercase().collect::<String>() + c.as_str()).unwrap_or_default()
+                    c.next()
+                        .map(|f| f.to_lowercase().collect::<String>() + c.as_str())
+                        .unwrap_or_default()
                 });
                 if let Some(k) = key {
                     if p.args.has(&k) {
@@ -1411,16 +1775,36 @@ impl Interp {
             })
         });
         if bad {
-            return Err(self.err(sp, "cannot sort values that do not compare ('<' is not defined between them)"));
+            return Err(self.err(
+                sp,
+                "cannot sort values that do not compare ('<' is not defined between them)",
+            ));
         }
         Ok(())
     }
 
     // ---------------------------------------------------------------- builtins
 
-    fn builtin(&mut self, name: &'static str, pos: Vec<Value>, kw: Vec<(String, Value)>, sp: Sp) -> R<Value> {
-        let num = |s: &Self, v: &Value| v.as_f64().ok_or_else(|| s.err(sp, format!("{name}(): a number is required, found {}", v.type_name())));
-        let one = |s: &Self| -> R<Value> { pos.first().cloned().ok_or_else(|| s.err(sp, format!("{name}() needs an argument"))) };
+    fn builtin(
+        &mut self,
+        name: &'static str,
+        pos: Vec<Value>,
+        kw: Vec<(String, Value)>,
+        sp: Sp,
+    ) -> R<Value> {
+        let num = |s: &Self, v: &Value| {
+            v.as_f64().ok_or_else(|| {
+                s.err(
+                    sp,
+                    format!("{name}(): a number is required, found {}", v.type_name()),
+                )
+            })
+        };
+        let one = |s: &Self| -> R<Value> {
+            pos.first()
+                .cloned()
+                .ok_or_else(|| s.err(sp, format!("{name}() needs an argument")))
+        };
         if let Some(m) = name.strip_prefix("math.") {
             let x = num(self, &one(self)?)?;
             let y = pos.get(1).map(|v| num(self, v)).transpose()?;
@@ -1457,8 +1841,16 @@ impl Interp {
         }
         match name {
             "print" => {
-                let sep = kw.iter().find(|(k, _)| k == "sep").map(|(_, v)| self.to_str(v)).unwrap_or(" ".into());
-                let end = kw.iter().find(|(k, _)| k == "end").map(|(_, v)| self.to_str(v)).unwrap_or("\n".into());
+                let sep = kw
+                    .iter()
+                    .find(|(k, _)| k == "sep")
+                    .map(|(_, v)| self.to_str(v))
+                    .unwrap_or(" ".into());
+                let end = kw
+                    .iter()
+                    .find(|(k, _)| k == "end")
+                    .map(|(_, v)| self.to_str(v))
+                    .unwrap_or("\n".into());
                 let s: Vec<String> = pos.iter().map(|v| self.to_str(v)).collect();
                 print!("{}{}", s.join(&sep), end);
                 Ok(Value::None)
@@ -1475,7 +1867,13 @@ impl Interp {
                 Err(Ctl::Exit(code))
             }
             "range" => {
-                let ints: Vec<i64> = pos.iter().map(|v| v.as_i64().ok_or_else(|| self.err(sp, "range() needs integers"))).collect::<R<_>>()?;
+                let ints: Vec<i64> = pos
+                    .iter()
+                    .map(|v| {
+                        v.as_i64()
+                            .ok_or_else(|| self.err(sp, "range() needs integers"))
+                    })
+                    .collect::<R<_>>()?;
                 let (a, b, s) = match ints.as_slice() {
                     [b] => (0, *b, 1),
                     [a, b] => (*a, *b, 1),
@@ -1499,24 +1897,33 @@ impl Interp {
                     Value::Str(s) => s.chars().count(),
                     Value::Dict(d) => d.borrow().len(),
                     Value::Vec3(_) => 3,
-                    other => other.seq().map(|s| s.len()).ok_or_else(|| self.err(sp, format!("a {} has no len()", other.type_name())))?,
+                    other => other.seq().map(|s| s.len()).ok_or_else(|| {
+                        self.err(sp, format!("a {} has no len()", other.type_name()))
+                    })?,
                 } as i64))
             }
             "int" => {
                 let v = one(self)?;
                 Ok(Value::Int(match &v {
-                    Value::Str(s) => s.trim().parse::<i64>().map_err(|_| self.err(sp, format!("invalid literal for int(): '{s}'")))?,
+                    Value::Str(s) => s
+                        .trim()
+                        .parse::<i64>()
+                        .map_err(|_| self.err(sp, format!("invalid literal for int(): '{s}'")))?,
                     other => num(self, other)?.trunc() as i64,
                 }))
             }
             "float" => {
                 let v = one(self)?;
                 Ok(Value::Float(match &v {
-                    Value::Str(s) => s.trim().parse::<f64>().map_err(|_| self.err(sp, format!("could not convert string to float: '{s}'")))?,
+                    Value::Str(s) => s.trim().parse::<f64>().map_err(|_| {
+                        self.err(sp, format!("could not convert string to float: '{s}'"))
+                    })?,
                     other => num(self, other)?,
                 }))
             }
-            "str" => Ok(Value::str(&pos.first().map(|v| self.to_str(v)).unwrap_or_default())),
+            "str" => Ok(Value::str(
+                &pos.first().map(|v| self.to_str(v)).unwrap_or_default(),
+            )),
             "repr" => Ok(Value::str(&self.repr(&one(self)?))),
             "bool" => Ok(Value::Bool(pos.first().is_some_and(|v| v.truthy()))),
             "abs" => Ok(match one(self)? {
@@ -1528,7 +1935,9 @@ impl Interp {
                 match pos.get(1).and_then(|v| v.as_i64()) {
                     // Python rounds the exact binary value: round(2.675, 2) is 2.67. Rust's
                     // fixed-point formatting is exact too, so go through it.
-                    Some(nd) if nd >= 0 => Ok(Value::Float(format!("{:.*}", nd as usize, x).parse().unwrap_or(x))),
+                    Some(nd) if nd >= 0 => Ok(Value::Float(
+                        format!("{:.*}", nd as usize, x).parse().unwrap_or(x),
+                    )),
                     Some(nd) => {
                         let f = 10f64.powi((-nd) as i32);
                         Ok(Value::Float((x / f).round_ties_even() * f))
@@ -1537,12 +1946,22 @@ impl Interp {
                 }
             }
             "min" | "max" | "sum" | "sorted" | "list" | "tuple" | "reversed" | "enumerate" => {
-                let items = if pos.len() == 1 { self.iterate(&pos[0], sp)? } else { pos.clone() };
+                let items = if pos.len() == 1 {
+                    self.iterate(&pos[0], sp)?
+                } else {
+                    pos.clone()
+                };
                 match name {
                     "list" => Ok(Value::list(items)),
                     "tuple" => Ok(Value::Tuple(Rc::new(items))),
                     "reversed" => Ok(Value::list(items.into_iter().rev().collect())),
-                    "enumerate" => Ok(Value::list(items.into_iter().enumerate().map(|(i, v)| Value::Tuple(Rc::new(vec![Value::Int(i as i64), v]))).collect())),
+                    "enumerate" => Ok(Value::list(
+                        items
+                            .into_iter()
+                            .enumerate()
+                            .map(|(i, v)| Value::Tuple(Rc::new(vec![Value::Int(i as i64), v])))
+                            .collect(),
+                    )),
                     "sorted" => {
                         let mut v = items;
                         self.sort_values(&mut v, sp)?;
@@ -1575,13 +1994,22 @@ impl Interp {
                 }
             }
             "zip" => {
-                let seqs: Vec<Vec<Value>> = pos.iter().map(|v| self.iterate(v, sp)).collect::<R<_>>()?;
+                let seqs: Vec<Vec<Value>> =
+                    pos.iter().map(|v| self.iterate(v, sp)).collect::<R<_>>()?;
                 let n = seqs.iter().map(|s| s.len()).min().unwrap_or(0);
-                Ok(Value::list((0..n).map(|k| Value::Tuple(Rc::new(seqs.iter().map(|s| s[k].clone()).collect()))).collect()))
+                Ok(Value::list(
+                    (0..n)
+                        .map(|k| Value::Tuple(Rc::new(seqs.iter().map(|s| s[k].clone()).collect())))
+                        .collect(),
+                ))
             }
-            "dict" => Ok(Value::Dict(Rc::new(RefCell::new(kw.into_iter().map(|(k, v)| (Value::str(&k), v)).collect())))),
+            "dict" => Ok(Value::Dict(Rc::new(RefCell::new(
+                kw.into_iter().map(|(k, v)| (Value::str(&k), v)).collect(),
+            )))),
             "isinstance" => Ok(Value::Bool(match (pos.first(), pos.get(1)) {
-                (Some(Value::Instance(i)), Some(Value::Class(c))) => Rc::ptr_eq(&i.class, c) || i.class.lookup("__never__").is_some(),
+                (Some(Value::Instance(i)), Some(Value::Class(c))) => {
+                    Rc::ptr_eq(&i.class, c) || i.class.lookup("__never__").is_some()
+                }
                 (Some(v), Some(Value::Builtin(t))) => v.type_name() == *t,
                 _ => false,
             })),
@@ -1599,20 +2027,46 @@ impl Interp {
             }
             "open" => {
                 let path = self.to_str(&one(self)?);
-                let mode = pos.get(1).map(|v| self.to_str(v)).or_else(|| kw.iter().find(|(k, _)| k == "mode").map(|(_, v)| self.to_str(v))).unwrap_or("r".into());
+                let mode = pos
+                    .get(1)
+                    .map(|v| self.to_str(v))
+                    .or_else(|| {
+                        kw.iter()
+                            .find(|(k, _)| k == "mode")
+                            .map(|(_, v)| self.to_str(v))
+                    })
+                    .unwrap_or("r".into());
                 let full = PathBuf::from(&path);
                 if mode.starts_with('w') || mode.starts_with('a') {
-                    let f = std::fs::OpenOptions::new().create(true).write(true).append(mode.starts_with('a')).truncate(mode.starts_with('w')).open(&full).map_err(|e| Ctl::Err(Error::io(&full, &e)))?;
+                    let f = std::fs::OpenOptions::new()
+                        .create(true)
+                        .write(true)
+                        .append(mode.starts_with('a'))
+                        .truncate(mode.starts_with('w'))
+                        .open(&full)
+                        .map_err(|e| Ctl::Err(Error::io(&full, &e)))?;
                     if let Some(sim) = self.sims.last() {
                         sim.borrow_mut().created.push(full.clone());
                     }
-                    Ok(Value::File(Rc::new(RefCell::new(FileObj { path: full, out: Some(std::io::BufWriter::new(f)), content: None }))))
+                    Ok(Value::File(Rc::new(RefCell::new(FileObj {
+                        path: full,
+                        out: Some(std::io::BufWriter::new(f)),
+                        content: None,
+                    }))))
                 } else {
-                    let text = std::fs::read_to_string(&full).map_err(|e| Ctl::Err(Error::io(&full, &e)))?;
-                    Ok(Value::File(Rc::new(RefCell::new(FileObj { path: full, out: None, content: Some(text) }))))
+                    let text = std::fs::read_to_string(&full)
+                        .map_err(|e| Ctl::Err(Error::io(&full, &e)))?;
+                    Ok(Value::File(Rc::new(RefCell::new(FileObj {
+                        path: full,
+                        out: None,
+                        content: Some(text),
+                    }))))
                 }
             }
-            _ => Err(self.err(sp, format!("builtin '{name}' is not available in the deck language"))),
+            _ => Err(self.err(
+                sp,
+                format!("builtin '{name}' is not available in the deck language"),
+            )),
         }
     }
 
@@ -1646,8 +2100,14 @@ impl Interp {
                 }
                 let gs = a.f64("gridSpacing");
                 let skin = a.f64("verletDist");
-                if !(gs > 0.0) || !(skin >= 0.0) {
-                    return Err(self.sim_err(sp, name, format!("gridSpacing must be > 0 and verletDist >= 0, found {gs} and {skin}")));
+                if gs.is_nan() || gs <= 0.0 || skin.is_nan() || skin < 0.0 {
+                    return Err(self.sim_err(
+                        sp,
+                        name,
+                        format!(
+                            "gridSpacing must be > 0 and verletDist >= 0, found {gs} and {skin}"
+                        ),
+                    ));
                 }
                 let mut s = sim.borrow_mut();
                 s.particle_type = Some(pt);
@@ -1657,8 +2117,12 @@ impl Interp {
             }
             "setTimeStepSize" => {
                 let dt = a.f64("dt");
-                if !(dt > 0.0) || !dt.is_finite() {
-                    return Err(self.sim_err(sp, name, format!("the time step must be a number > 0, found {dt}")));
+                if !dt.is_finite() || dt <= 0.0 {
+                    return Err(self.sim_err(
+                        sp,
+                        name,
+                        format!("the time step must be a number > 0, found {dt}"),
+                    ));
                 }
                 sim.borrow_mut().dt = dt;
                 Ok(Value::None)
@@ -1667,7 +2131,11 @@ impl Interp {
             "setNumTimeSteps" => {
                 let n = a.i64("numTimeSteps");
                 if n < 0 {
-                    return Err(self.sim_err(sp, name, format!("the number of time steps must be >= 0, found {n}")));
+                    return Err(self.sim_err(
+                        sp,
+                        name,
+                        format!("the number of time steps must be >= 0, found {n}"),
+                    ));
                 }
                 sim.borrow_mut().num_steps = n;
                 Ok(Value::None)
@@ -1676,7 +2144,9 @@ impl Interp {
             "getTimeStep" => Ok(Value::Int(sim.borrow().t)),
             "setSpatialDomain" => {
                 let (lo, hi, circ) = if a.has("bBox") {
-                    let Value::BBox(lo, hi) = a.get("bBox").clone() else { unreachable!("bound as a BoundingBox") };
+                    let Value::BBox(lo, hi) = a.get("bBox").clone() else {
+                        unreachable!("bound as a BoundingBox")
+                    };
                     (lo, hi, a.get("circDimList").seq())
                 } else {
                     (a.vec3("minPt"), a.vec3("maxPt"), None)
@@ -1684,16 +2154,29 @@ impl Interp {
                 let mut periodic = [false; 3];
                 if let Some(c) = circ {
                     if c.len() != 3 {
-                        return Err(self.sim_err(sp, name, format!("circDimList must have 3 entries, found {}", c.len())));
+                        return Err(self.sim_err(
+                            sp,
+                            name,
+                            format!("circDimList must have 3 entries, found {}", c.len()),
+                        ));
                     }
                     for k in 0..3 {
                         periodic[k] = c[k].truthy();
                     }
                 }
                 if (0..3).any(|k| hi[k] <= lo[k]) {
-                    return Err(self.sim_err(sp, name, "the box's maximum corner must exceed its minimum corner on every axis".into()));
+                    return Err(self.sim_err(
+                        sp,
+                        name,
+                        "the box's maximum corner must exceed its minimum corner on every axis"
+                            .into(),
+                    ));
                 }
-                sim.borrow_mut().domain = Some(crate::model::domain::Domain { min: lo, max: hi, periodic });
+                sim.borrow_mut().domain = Some(crate::model::domain::Domain {
+                    min: lo,
+                    max: hi,
+                    periodic,
+                });
                 Ok(Value::None)
             }
             "readGeometry" => {
@@ -1703,26 +2186,48 @@ impl Interp {
                 if g.version == "1.3" {
                     sim.borrow_mut().warn(format!("{f}: LSMGeometry 1.3 files are rejected by the installed ESyS-Particle 2.3.5 (it reads 1.1 and 1.2)"));
                 }
-                sim.borrow_mut().read_geometry(&g).map_err(|m| self.sim_err(sp, name, format!("{f}: {m}")))?;
+                sim.borrow_mut()
+                    .read_geometry(&g)
+                    .map_err(|m| self.sim_err(sp, name, format!("{f}: {m}")))?;
                 Ok(Value::None)
             }
             "createParticle" => {
                 let Value::Particle(pd, rot) = a.get("particle").clone() else {
-                    return Err(self.sim_err(sp, name, format!("expected a RotSphere or NRotSphere, found {}", a.get("particle").type_name())));
+                    return Err(self.sim_err(
+                        sp,
+                        name,
+                        format!(
+                            "expected a RotSphere or NRotSphere, found {}",
+                            a.get("particle").type_name()
+                        ),
+                    ));
                 };
                 let is_rot = sim.borrow().rotational();
                 if rot != is_rot {
-                    return Err(self.sim_err(sp, name, format!("a {} cannot be added to a simulation of {} particles", if rot { "RotSphere" } else { "NRotSphere" }, if is_rot { "RotSphere" } else { "NRotSphere" })));
+                    return Err(self.sim_err(
+                        sp,
+                        name,
+                        format!(
+                            "a {} cannot be added to a simulation of {} particles",
+                            if rot { "RotSphere" } else { "NRotSphere" },
+                            if is_rot { "RotSphere" } else { "NRotSphere" }
+                        ),
+                    ));
                 }
                 let d = pd.borrow().clone();
-                sim.borrow_mut().add_particle(&d).map_err(|m| self.sim_err(sp, name, m))?;
+                sim.borrow_mut()
+                    .add_particle(&d)
+                    .map_err(|m| self.sim_err(sp, name, m))?;
                 Ok(Value::None)
             }
             "getNumParticles" => Ok(Value::Int(sim.borrow().p.len() as i64)),
             "getParticleList" => {
                 let s = sim.borrow();
                 let rot = s.rotational();
-                let ids: Option<Vec<i64>> = a.get("idList").seq().map(|l| l.iter().filter_map(|v| v.as_i64()).collect());
+                let ids: Option<Vec<i64>> = a
+                    .get("idList")
+                    .seq()
+                    .map(|l| l.iter().filter_map(|v| v.as_i64()).collect());
                 let out: Vec<Value> = (0..s.p.len())
                     .filter(|&i| ids.as_ref().is_none_or(|l| l.contains(&s.p.id[i])))
                     .map(|i| Value::Particle(Rc::new(RefCell::new(s.p.get(i))), rot))
@@ -1732,21 +2237,36 @@ impl Interp {
             "getParticlePosn" => {
                 let s = sim.borrow();
                 let id = a.i64("id");
-                let i = s.p.id.iter().position(|&x| x == id).ok_or_else(|| self.sim_err(sp, name, format!("no particle with id {id}")))?;
+                let i =
+                    s.p.id.iter().position(|&x| x == id).ok_or_else(|| {
+                        self.sim_err(sp, name, format!("no particle with id {id}"))
+                    })?;
                 Ok(Value::Vec3(s.p.pos[i]))
             }
             "findClosestParticle" => {
                 let s = sim.borrow();
                 let pt = a.vec3("pt");
-                let best = (0..s.p.len()).min_by(|&i, &j| (s.p.pos[i] - pt).norm().partial_cmp(&(s.p.pos[j] - pt).norm()).unwrap());
-                Ok(best.map(|i| Value::Int(s.p.id[i])).unwrap_or(Value::Int(-1)))
+                let best = (0..s.p.len()).min_by(|&i, &j| {
+                    (s.p.pos[i] - pt)
+                        .norm()
+                        .partial_cmp(&(s.p.pos[j] - pt).norm())
+                        .unwrap()
+                });
+                Ok(best
+                    .map(|i| Value::Int(s.p.id[i]))
+                    .unwrap_or(Value::Int(-1)))
             }
             "setParticleDensity" => {
                 let rho = a.f64("Density");
-                if !(rho > 0.0) {
-                    return Err(self.sim_err(sp, name, format!("Density must be > 0, found {rho}")));
+                if rho.is_nan() || rho <= 0.0 {
+                    return Err(self.sim_err(
+                        sp,
+                        name,
+                        format!("Density must be > 0, found {rho}"),
+                    ));
                 }
-                sim.borrow_mut().set_density(a.i64("tag"), a.i64("mask"), rho);
+                sim.borrow_mut()
+                    .set_density(a.i64("tag"), a.i64("mask"), rho);
                 Ok(Value::None)
             }
             "setParticleNonDynamic" => {
@@ -1757,11 +2277,13 @@ impl Interp {
                 Ok(Value::None)
             }
             "setParticleNonRotational" => {
-                sim.borrow_mut().for_tag(a.i64("tag"), |p, i| p.rotational[i] = false);
+                sim.borrow_mut()
+                    .for_tag(a.i64("tag"), |p, i| p.rotational[i] = false);
                 Ok(Value::None)
             }
             "setParticleNonTranslational" => {
-                sim.borrow_mut().for_tag(a.i64("tag"), |p, i| p.translational[i] = false);
+                sim.borrow_mut()
+                    .for_tag(a.i64("tag"), |p, i| p.translational[i] = false);
                 Ok(Value::None)
             }
             "setParticleVelocity" | "setParticleAngularVelocity" | "moveParticleTo" => {
@@ -1794,7 +2316,12 @@ impl Interp {
             "tagParticleNearestTo" => {
                 let mut s = sim.borrow_mut();
                 let pt = a.vec3("Position");
-                if let Some(i) = (0..s.p.len()).min_by(|&i, &j| (s.p.pos[i] - pt).norm().partial_cmp(&(s.p.pos[j] - pt).norm()).unwrap()) {
+                if let Some(i) = (0..s.p.len()).min_by(|&i, &j| {
+                    (s.p.pos[i] - pt)
+                        .norm()
+                        .partial_cmp(&(s.p.pos[j] - pt).norm())
+                        .unwrap()
+                }) {
                     let (t, m) = (a.i64("tag"), a.i64("mask"));
                     s.p.tag[i] = (s.p.tag[i] & !m) | (t & m);
                 }
@@ -1804,7 +2331,11 @@ impl Interp {
                 let mut s = sim.borrow_mut();
                 let nm = a.string("name");
                 if s.wall_index(&nm).is_some() {
-                    return Err(self.sim_err(sp, name, format!("a wall named '{nm}' exists already")));
+                    return Err(self.sim_err(
+                        sp,
+                        name,
+                        format!("a wall named '{nm}' exists already"),
+                    ));
                 }
                 let n = a.vec3("normal");
                 if (n.norm() - 1.0).abs() > 1e-6 {
@@ -1813,7 +2344,14 @@ impl Interp {
                     s = sim.borrow_mut();
                 }
                 let pos = a.vec3("posn");
-                s.walls.push(crate::model::walls::Wall { name: nm, pos, normal: n, vel: Vec3::zeros(), init_pos: pos, force: Vec3::zeros() });
+                s.walls.push(crate::model::walls::Wall {
+                    name: nm,
+                    pos,
+                    normal: n,
+                    vel: Vec3::zeros(),
+                    init_pos: pos,
+                    force: Vec3::zeros(),
+                });
                 Ok(Value::None)
             }
             "moveWallBy" | "setWallNormal" | "setVelocityOfWall" => {
@@ -1824,7 +2362,9 @@ impl Interp {
                 };
                 let v = a.vec3(vkey);
                 let mut s = sim.borrow_mut();
-                let wi = s.wall_index(&wname).ok_or_else(|| self.sim_err(sp, name, format!("no wall named '{wname}'")))?;
+                let wi = s
+                    .wall_index(&wname)
+                    .ok_or_else(|| self.sim_err(sp, name, format!("no wall named '{wname}'")))?;
                 let w = &mut s.walls[wi];
                 match name {
                     "moveWallBy" => w.pos += v,
@@ -1836,28 +2376,61 @@ impl Interp {
             "getWallPosition" | "getWallForce" => {
                 let s = sim.borrow();
                 // ESyS returns (0,0,0) for an unknown wall
-                let v = s.walls.iter().find(|w| w.name == a.string("name")).map(|w| if name == "getWallForce" { w.force } else { w.pos }).unwrap_or_else(Vec3::zeros);
+                let v = s
+                    .walls
+                    .iter()
+                    .find(|w| w.name == a.string("name"))
+                    .map(|w| {
+                        if name == "getWallForce" {
+                            w.force
+                        } else {
+                            w.pos
+                        }
+                    })
+                    .unwrap_or_else(Vec3::zeros);
                 Ok(Value::Vec3(v))
             }
-            "createInteractionGroup" | "createGravity" | "createDamping" | "createInteractionGroupTagged" => {
+            "createInteractionGroup"
+            | "createGravity"
+            | "createDamping"
+            | "createInteractionGroupTagged" => {
                 let pv = a.get("prms").clone();
                 let Value::Prms(p) = pv else {
-                    return Err(self.err(arg_sp(Some(0)), format!("{name}(): expected an interaction *Prms object, found {}", pv.type_name())));
+                    return Err(self.err(
+                        arg_sp(Some(0)),
+                        format!(
+                            "{name}(): expected an interaction *Prms object, found {}",
+                            pv.type_name()
+                        ),
+                    ));
                 };
                 let Some(row) = registry::row(p.class) else {
-                    return Err(self.err(arg_sp(Some(0)), format!("{name}(): a {} is not an interaction parameter object", p.class)));
+                    return Err(self.err(
+                        arg_sp(Some(0)),
+                        format!(
+                            "{name}(): a {} is not an interaction parameter object",
+                            p.class
+                        ),
+                    ));
                 };
-                let spec = (row.build)(&p.args).map_err(|m| self.err(arg_sp(Some(0)), format!("{}: {m}", p.class)))?;
+                let spec = (row.build)(&p.args)
+                    .map_err(|m| self.err(arg_sp(Some(0)), format!("{}: {m}", p.class)))?;
                 let filter = if name == "createInteractionGroupTagged" {
                     if a.has("tag1") {
-                        Some((a.i64("tag1"), a.i64("mask1"), Some((a.i64("tag2"), a.i64("mask2")))))
+                        Some((
+                            a.i64("tag1"),
+                            a.i64("mask1"),
+                            Some((a.i64("tag2"), a.i64("mask2"))),
+                        ))
                     } else {
                         Some((a.i64("tag"), a.i64("mask"), None))
                     }
                 } else {
                     None
                 };
-                sim.borrow_mut().add_group(spec, filter).map_err(|m| self.sim_err(sp, name, m))?;
+                sim.borrow_mut()
+                    .add_group(spec, filter)
+                    .map_err(|m| self.sim_err(sp, name, m))?;
                 Ok(Value::None)
             }
             "removeInteractionGroup" => {
@@ -1871,29 +2444,72 @@ impl Interp {
             }
             "createFieldSaver" => {
                 let pv = a.get("prms").clone();
-                let Value::Prms(p) = pv else { return Err(self.sim_err(sp, name, format!("expected a *FieldSaverPrms, found {}", pv.type_name()))) };
-                let saver = self.make_saver(&sim, &p).map_err(|m| self.err(arg_sp(Some(0)), format!("{}: {m}", p.class)))?;
+                let Value::Prms(p) = pv else {
+                    return Err(self.sim_err(
+                        sp,
+                        name,
+                        format!("expected a *FieldSaverPrms, found {}", pv.type_name()),
+                    ));
+                };
+                let saver = self
+                    .make_saver(&sim, &p)
+                    .map_err(|m| self.err(arg_sp(Some(0)), format!("{}: {m}", p.class)))?;
                 sim.borrow_mut().savers.push(saver);
                 Ok(Value::None)
             }
-            "createCheckPointer" | "createRestartCheckPointer" | "createCheckPointerWriteThroughMaster" => {
+            "createCheckPointer"
+            | "createRestartCheckPointer"
+            | "createCheckPointerWriteThroughMaster" => {
                 let pv = a.get("prms").clone();
-                let Value::Prms(p) = pv else { return Err(self.sim_err(sp, name, format!("expected CheckPointPrms, found {}", pv.type_name()))) };
-                let (prefix, begin, end, incr) =
-                    (p.args.string("fileNamePrefix"), p.args.i64("beginTimeStep"), p.args.i64("endTimeStep"), p.args.i64("timeStepIncr"));
+                let Value::Prms(p) = pv else {
+                    return Err(self.sim_err(
+                        sp,
+                        name,
+                        format!("expected CheckPointPrms, found {}", pv.type_name()),
+                    ));
+                };
+                let (prefix, begin, end, incr) = (
+                    p.args.string("fileNamePrefix"),
+                    p.args.i64("beginTimeStep"),
+                    p.args.i64("endTimeStep"),
+                    p.args.i64("timeStepIncr"),
+                );
                 if incr <= 0 {
-                    return Err(self.sim_err(sp, name, format!("timeStepIncr must be > 0, found {incr}")));
+                    return Err(self.sim_err(
+                        sp,
+                        name,
+                        format!("timeStepIncr must be > 0, found {incr}"),
+                    ));
                 }
                 if name == "createRestartCheckPointer" {
-                    let precision = if p.args.has("Precision") { p.args.i64("Precision") } else { 12 };
+                    let precision = if p.args.has("Precision") {
+                        p.args.i64("Precision")
+                    } else {
+                        12
+                    };
                     if !(1..=17).contains(&precision) {
-                        return Err(self.sim_err(sp, name, format!("Precision must be 1 to 17 digits, found {precision}")));
+                        return Err(self.sim_err(
+                            sp,
+                            name,
+                            format!("Precision must be 1 to 17 digits, found {precision}"),
+                        ));
                     }
-                    let c = crate::output::checkpoint::RestartCheckpointer { prefix, begin, end, incr, precision: precision as usize };
+                    let c = crate::output::checkpoint::RestartCheckpointer {
+                        prefix,
+                        begin,
+                        end,
+                        incr,
+                        precision: precision as usize,
+                    };
                     sim.borrow_mut().restarts.push(c);
                     return Ok(Value::None);
                 }
-                let c = crate::output::checkpoint::Checkpointer { prefix, begin, end, incr };
+                let c = crate::output::checkpoint::Checkpointer {
+                    prefix,
+                    begin,
+                    end,
+                    incr,
+                };
                 sim.borrow_mut().checkpoints.push(c);
                 Ok(Value::None)
             }
@@ -1903,15 +2519,22 @@ impl Interp {
                 }
                 let r = a.get("runnable").clone();
                 let what = match &r {
-                    Value::Instance(i) if !i.class.derives_from("Runnable") => Some(format!("an instance of {}, which does not derive from Runnable", i.class.name)),
-                    Value::Instance(i) if i.class.lookup("run").is_none() => Some(format!("an instance of {}, which has no run(self) method", i.class.name)),
+                    Value::Instance(i) if !i.class.derives_from("Runnable") => Some(format!(
+                        "an instance of {}, which does not derive from Runnable",
+                        i.class.name
+                    )),
+                    Value::Instance(i) if i.class.lookup("run").is_none() => Some(format!(
+                        "an instance of {}, which has no run(self) method",
+                        i.class.name
+                    )),
                     Value::Instance(_) => None,
                     other => Some(format!("a {}", other.type_name())),
                 };
                 if let Some(w) = what {
                     return Err(self.sim_err(sp, name, format!("expected an instance of a Runnable subclass with a run(self) method, found {w}")));
                 }
-                self.runnables.push((sim.clone(), r, name == "addPreTimeStepRunnable"));
+                self.runnables
+                    .push((sim.clone(), r, name == "addPreTimeStepRunnable"));
                 Ok(Value::None)
             }
             "run" => {
@@ -1928,77 +2551,141 @@ impl Interp {
                 sim.borrow_mut().finish()?;
                 Ok(Value::None)
             }
-            "force2dComputations" => Err(self.sim_err(sp, name, "2D mode is not supported by esys-rs yet".into())),
-            "setVerbosity" | "setVerbosityLevel" | "setTimingFileName" | "setSlaveTimingFileName" | "setConsoleFilename" | "setConsoleBuffered" => Ok(Value::None),
+            "force2dComputations" => {
+                Err(self.sim_err(sp, name, "2D mode is not supported by esys-rs yet".into()))
+            }
+            "setVerbosity"
+            | "setVerbosityLevel"
+            | "setTimingFileName"
+            | "setSlaveTimingFileName"
+            | "setConsoleFilename"
+            | "setConsoleBuffered" => Ok(Value::None),
             "getLsmVersion" => Ok(Value::str("2.3.4")),
             "getNumWorkerProcesses" => Ok(Value::Int(sim.borrow().workers)),
-            "getParticleType" => Ok(Value::str(sim.borrow().particle_type.as_deref().unwrap_or(""))),
-            other => Err(self.sim_err(sp, other, "is part of the ESyS surface but not implemented in esys-rs yet".into())),
+            "getParticleType" => Ok(Value::str(
+                sim.borrow().particle_type.as_deref().unwrap_or(""),
+            )),
+            other => Err(self.sim_err(
+                sp,
+                other,
+                "is part of the ESyS surface but not implemented in esys-rs yet".into(),
+            )),
         }
     }
 
-    fn make_saver(&self, sim: &Rc<RefCell<Simulation>>, p: &Prms) -> std::result::Result<Saver, String> {
+    fn make_saver(
+        &self,
+        sim: &Rc<RefCell<Simulation>>,
+        p: &Prms,
+    ) -> std::result::Result<Saver, String> {
         let a = &p.args;
         let fmt_s = a.string("fileFormat");
         let format = Format::parse(&fmt_s).ok_or_else(|| format!("unknown fileFormat '{fmt_s}'; esys-rs writes SUM, MAX, RAW_SERIES, RAW, RAW2, RAW_WITH_ID, RAW_WITH_POS_ID, DX"))?;
         let field = a.string("fieldName");
-        let tagged = if a.has("tag") { Some((a.i64("tag"), a.i64("mask"))) } else { None };
+        let tagged = if a.has("tag") {
+            Some((a.i64("tag"), a.i64("mask")))
+        } else {
+            None
+        };
         let check_field = |list: &[&str]| -> std::result::Result<(), String> {
             if list.contains(&field.as_str()) {
                 Ok(())
             } else {
-                Err(format!("unknown fieldName '{field}'; valid: {}", list.join(", ")))
+                Err(format!(
+                    "unknown fieldName '{field}'; valid: {}",
+                    list.join(", ")
+                ))
             }
         };
         let source = match p.class {
             "ParticleScalarFieldSaverPrms" | "TaggedParticleScalarFieldSaverPrms" => {
                 check_field(savers::PARTICLE_SCALARS)?;
-                savers::Source::ParticleScalar { field: field.clone(), tag: tagged }
+                savers::Source::ParticleScalar {
+                    field: field.clone(),
+                    tag: tagged,
+                }
             }
             "ParticleVectorFieldSaverPrms" | "TaggedParticleVectorFieldSaverPrms" => {
                 check_field(savers::PARTICLE_VECTORS)?;
-                savers::Source::ParticleVector { field: field.clone(), tag: tagged }
+                savers::Source::ParticleVector {
+                    field: field.clone(),
+                    tag: tagged,
+                }
             }
-            "InteractionScalarFieldSaverPrms" | "CheckedInteractionScalarFieldSaverPrms" | "TaggedInteractionScalarFieldSaverPrms" => {
+            "InteractionScalarFieldSaverPrms"
+            | "CheckedInteractionScalarFieldSaverPrms"
+            | "TaggedInteractionScalarFieldSaverPrms" => {
                 check_field(savers::INTERACTION_SCALARS)?;
                 self.check_group(sim, &a.string("interactionName"))?;
-                savers::Source::InteractionScalar { group: a.string("interactionName"), field: field.clone() }
+                savers::Source::InteractionScalar {
+                    group: a.string("interactionName"),
+                    field: field.clone(),
+                }
             }
             "InteractionVectorFieldSaverPrms" | "CheckedInteractionVectorFieldSaverPrms" => {
                 check_field(savers::INTERACTION_VECTORS)?;
                 self.check_group(sim, &a.string("interactionName"))?;
-                savers::Source::InteractionVector { group: a.string("interactionName"), field: field.clone() }
+                savers::Source::InteractionVector {
+                    group: a.string("interactionName"),
+                    field: field.clone(),
+                }
             }
             "WallVectorFieldSaverPrms" | "WallFieldSaverPrms" => {
                 check_field(savers::WALL_FIELDS)?;
                 let walls: Vec<String> = match a.get("wallName") {
                     Value::Str(s) => vec![s.to_string()],
-                    other => other.seq().unwrap_or_default().iter().map(|v| self.to_str(v)).collect(),
+                    other => other
+                        .seq()
+                        .unwrap_or_default()
+                        .iter()
+                        .map(|v| self.to_str(v))
+                        .collect(),
                 };
                 for w in &walls {
                     if sim.borrow().wall_index(w).is_none() {
-                        return Err(format!("no wall named '{w}' (create it with createWall first)"));
+                        return Err(format!(
+                            "no wall named '{w}' (create it with createWall first)"
+                        ));
                     }
                 }
-                savers::Source::Wall { walls, field: field.clone() }
+                savers::Source::Wall {
+                    walls,
+                    field: field.clone(),
+                }
             }
             other => return Err(format!("{other} is not a field saver parameter object")),
         };
-        savers::check_format(&source, format).map_err(|m| format!("fileFormat '{fmt_s}' for field '{field}': {m}"))?;
-        let (b, e, i) = (a.i64("beginTimeStep"), a.i64("endTimeStep"), a.i64("timeStepIncr"));
+        savers::check_format(&source, format)
+            .map_err(|m| format!("fileFormat '{fmt_s}' for field '{field}': {m}"))?;
+        let (b, e, i) = (
+            a.i64("beginTimeStep"),
+            a.i64("endTimeStep"),
+            a.i64("timeStepIncr"),
+        );
         if i <= 0 {
             return Err(format!("timeStepIncr must be > 0, found {i}"));
         }
         Ok(Saver::new(source, a.string("fileName"), format, b, e, i))
     }
 
-    fn check_group(&self, sim: &Rc<RefCell<Simulation>>, g: &str) -> std::result::Result<(), String> {
+    fn check_group(
+        &self,
+        sim: &Rc<RefCell<Simulation>>,
+        g: &str,
+    ) -> std::result::Result<(), String> {
         let s = sim.borrow();
         if s.pairs.iter().any(|x| x.name == g) {
             Ok(())
         } else {
             let names: Vec<&str> = s.pairs.iter().map(|x| x.name.as_str()).collect();
-            Err(format!("no pair interaction group named '{g}' (groups: {})", if names.is_empty() { "none".to_string() } else { names.join(", ") }))
+            Err(format!(
+                "no pair interaction group named '{g}' (groups: {})",
+                if names.is_empty() {
+                    "none".to_string()
+                } else {
+                    names.join(", ")
+                }
+            ))
         }
     }
 
@@ -2006,7 +2693,9 @@ impl Interp {
     fn run_steps(&mut self, sim: &Rc<RefCell<Simulation>>, until: i64, sp: Sp) -> R<()> {
         self.ran = true;
         if self.check_only {
-            sim.borrow_mut().start().map_err(|e| self.err(sp, e.to_string()))?;
+            sim.borrow_mut()
+                .start()
+                .map_err(|e| self.err(sp, e.to_string()))?;
             return Ok(());
         }
         sim.borrow_mut().start()?;
@@ -2014,13 +2703,28 @@ impl Interp {
         let total = (until - start_t).max(0) as u64;
         let bar = if self.progress && total > 0 {
             let b = indicatif::ProgressBar::new(total);
-            b.set_style(indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} steps  {per_sec}  ETA {eta}").unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()));
+            b.set_style(
+                indicatif::ProgressStyle::with_template(
+                    "{bar:40} {pos}/{len} steps  {per_sec}  ETA {eta}",
+                )
+                .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+            );
             Some(b)
         } else {
             None
         };
-        let pre: Vec<Value> = self.runnables.iter().filter(|(s, _, p)| Rc::ptr_eq(s, sim) && *p).map(|(_, r, _)| r.clone()).collect();
-        let post: Vec<Value> = self.runnables.iter().filter(|(s, _, p)| Rc::ptr_eq(s, sim) && !*p).map(|(_, r, _)| r.clone()).collect();
+        let pre: Vec<Value> = self
+            .runnables
+            .iter()
+            .filter(|(s, _, p)| Rc::ptr_eq(s, sim) && *p)
+            .map(|(_, r, _)| r.clone())
+            .collect();
+        let post: Vec<Value> = self
+            .runnables
+            .iter()
+            .filter(|(s, _, p)| Rc::ptr_eq(s, sim) && !*p)
+            .map(|(_, r, _)| r.clone())
+            .collect();
         while sim.borrow().t < until {
             sim.borrow_mut().begin_step()?;
             for r in &pre {
@@ -2045,9 +2749,16 @@ impl Interp {
         let m = self.getattr(r.clone(), "run", sp)?;
         match self.call(m, vec![], vec![], sp) {
             Err(Ctl::Err(Error::At { span, msg })) => {
-                let class = if let Value::Instance(i) = r { i.class.name.clone() } else { "Runnable".into() };
+                let class = if let Value::Instance(i) = r {
+                    i.class.name.clone()
+                } else {
+                    "Runnable".into()
+                };
                 let t = self.sims.iter().map(|s| s.borrow().t).max().unwrap_or(0);
-                Err(Ctl::Err(Error::At { span, msg: format!("{msg} (in {class}.run() at time step {t})") }))
+                Err(Ctl::Err(Error::At {
+                    span,
+                    msg: format!("{msg} (in {class}.run() at time step {t})"),
+                }))
             }
             other => other.map(|_| ()),
         }
@@ -2055,13 +2766,51 @@ impl Interp {
 }
 
 const BUILTINS: &[&str] = &[
-    "print", "range", "len", "int", "float", "str", "repr", "bool", "abs", "round", "min", "max", "sum", "sorted", "list", "tuple",
-    "reversed", "enumerate", "zip", "dict", "isinstance", "pow", "divmod", "open",
+    "print",
+    "range",
+    "len",
+    "int",
+    "float",
+    "str",
+    "repr",
+    "bool",
+    "abs",
+    "round",
+    "min",
+    "max",
+    "sum",
+    "sorted",
+    "list",
+    "tuple",
+    "reversed",
+    "enumerate",
+    "zip",
+    "dict",
+    "isinstance",
+    "pow",
+    "divmod",
+    "open",
 ];
 
 const MATH_FUNCS: &[&str] = &[
-    "math.sqrt", "math.sin", "math.cos", "math.tan", "math.asin", "math.acos", "math.atan", "math.atan2", "math.exp", "math.log",
-    "math.log10", "math.fabs", "math.pow", "math.hypot", "math.radians", "math.degrees", "math.floor", "math.ceil",
+    "math.sqrt",
+    "math.sin",
+    "math.cos",
+    "math.tan",
+    "math.asin",
+    "math.acos",
+    "math.atan",
+    "math.atan2",
+    "math.exp",
+    "math.log",
+    "math.log10",
+    "math.fabs",
+    "math.pow",
+    "math.hypot",
+    "math.radians",
+    "math.degrees",
+    "math.floor",
+    "math.ceil",
 ];
 
 /// Python's ordering: numbers by value, strings lexicographically, lists and tuples element-wise.
@@ -2089,7 +2838,11 @@ pub fn values_eq(a: &Value, b: &Value) -> bool {
         (Value::Vec3(x), Value::Vec3(y)) => x == y,
         (Value::List(_) | Value::Tuple(_), Value::List(_) | Value::Tuple(_)) => {
             let (x, y) = (a.seq().unwrap(), b.seq().unwrap());
-            matches!((a, b), (Value::List(_), Value::List(_)) | (Value::Tuple(_), Value::Tuple(_))) && x.len() == y.len() && x.iter().zip(&y).all(|(p, q)| values_eq(p, q))
+            matches!(
+                (a, b),
+                (Value::List(_), Value::List(_)) | (Value::Tuple(_), Value::Tuple(_))
+            ) && x.len() == y.len()
+                && x.iter().zip(&y).all(|(p, q)| values_eq(p, q))
         }
         _ => match (a.as_f64(), b.as_f64()) {
             (Some(x), Some(y)) => x == y,
@@ -2107,14 +2860,22 @@ pub fn py_float(f: f64) -> String {
         return if f > 0.0 { "inf".into() } else { "-inf".into() };
     }
     if f == 0.0 {
-        return if f.is_sign_negative() { "-0.0".into() } else { "0.0".into() };
+        return if f.is_sign_negative() {
+            "-0.0".into()
+        } else {
+            "0.0".into()
+        };
     }
     let sci = format!("{:e}", f);
     let (mant, exp) = sci.split_once('e').unwrap();
     let exp: i32 = exp.parse().unwrap();
     if !(-4..16).contains(&exp) {
-        let mant = if mant.contains('.') { mant.to_string() } else { mant.to_string() };
-        format!("{}e{}{:02}", mant, if exp < 0 { '-' } else { '+' }, exp.abs())
+        format!(
+            "{}e{}{:02}",
+            mant,
+            if exp < 0 { '-' } else { '+' },
+            exp.abs()
+        )
     } else {
         let s = format!("{}", f);
         if s.contains('.') {

@@ -75,7 +75,10 @@ fn operator(i: &str) -> IResult<&str, &'static str> {
             return Ok((rest, op));
         }
     }
-    Err(nom::Err::Error(nom::error::Error::new(i, nom::error::ErrorKind::Tag)))
+    Err(nom::Err::Error(nom::error::Error::new(
+        i,
+        nom::error::ErrorKind::Tag,
+    )))
 }
 
 pub fn tokenize(src: &Arc<Source>) -> Result<Vec<Token>> {
@@ -118,14 +121,26 @@ pub fn tokenize(src: &Arc<Source>) -> Result<Vec<Token>> {
             let top = *indents.last().unwrap();
             if col > top {
                 indents.push(col);
-                toks.push(Token { tok: Tok::Indent, start: p, end: p });
+                toks.push(Token {
+                    tok: Tok::Indent,
+                    start: p,
+                    end: p,
+                });
             } else {
                 while col < *indents.last().unwrap() {
                     indents.pop();
-                    toks.push(Token { tok: Tok::Dedent, start: p, end: p });
+                    toks.push(Token {
+                        tok: Tok::Dedent,
+                        start: p,
+                        end: p,
+                    });
                 }
                 if col != *indents.last().unwrap() {
-                    return Err(err(p, p + 1, "unindent does not match any outer indentation level".into()));
+                    return Err(err(
+                        p,
+                        p + 1,
+                        "unindent does not match any outer indentation level".into(),
+                    ));
                 }
             }
             pos = p;
@@ -143,9 +158,14 @@ pub fn tokenize(src: &Arc<Source>) -> Result<Vec<Token>> {
             }
             '\n' => {
                 if depth == 0 {
-                    let last_is_nl = matches!(toks.last().map(|t| &t.tok), Some(Tok::Newline) | None);
+                    let last_is_nl =
+                        matches!(toks.last().map(|t| &t.tok), Some(Tok::Newline) | None);
                     if !last_is_nl {
-                        toks.push(Token { tok: Tok::Newline, start: pos, end: pos + 1 });
+                        toks.push(Token {
+                            tok: Tok::Newline,
+                            start: pos,
+                            end: pos + 1,
+                        });
                     }
                     at_line_start = true;
                 }
@@ -157,21 +177,39 @@ pub fn tokenize(src: &Arc<Source>) -> Result<Vec<Token>> {
                 } else if rest[1..].starts_with("\r\n") {
                     pos += 3;
                 } else {
-                    return Err(err(pos, pos + 1, "unexpected character '\\' after line continuation".into()));
+                    return Err(err(
+                        pos,
+                        pos + 1,
+                        "unexpected character '\\' after line continuation".into(),
+                    ));
                 }
             }
             _ => {
                 // string literal, possibly prefixed
-                if let Some((len, s)) = string_literal(rest).map_err(|(o, m)| err(pos + o, pos + o + 1, m))? {
-                    toks.push(Token { tok: Tok::Str(s), start: pos, end: pos + len });
+                if let Some((len, s)) =
+                    string_literal(rest).map_err(|(o, m)| err(pos + o, pos + o + 1, m))?
+                {
+                    toks.push(Token {
+                        tok: Tok::Str(s),
+                        start: pos,
+                        end: pos + len,
+                    });
                     pos += len;
                     continue;
                 }
-                if c.is_ascii_digit() || (c == '.' && rest[1..].starts_with(|d: char| d.is_ascii_digit())) {
+                if c.is_ascii_digit()
+                    || (c == '.' && rest[1..].starts_with(|d: char| d.is_ascii_digit()))
+                {
                     if let Ok((r, f)) = float_lit(rest) {
-                        let v: f64 = f.parse().map_err(|_| err(pos, pos + f.len(), format!("invalid number '{f}'")))?;
+                        let v: f64 = f.parse().map_err(|_| {
+                            err(pos, pos + f.len(), format!("invalid number '{f}'"))
+                        })?;
                         let len = rest.len() - r.len();
-                        toks.push(Token { tok: Tok::Float(v), start: pos, end: pos + len });
+                        toks.push(Token {
+                            tok: Tok::Float(v),
+                            start: pos,
+                            end: pos + len,
+                        });
                         pos += len;
                         continue;
                     }
@@ -181,19 +219,34 @@ pub fn tokenize(src: &Arc<Source>) -> Result<Vec<Token>> {
                     if r.starts_with(['L', 'l']) {
                         len += 1;
                     }
-                    let v = if let Some(h) = s.strip_prefix("0x").or_else(|| s.strip_prefix("0X")) {
-                        i64::from_str_radix(h, 16)
-                    } else {
-                        s.parse::<i64>()
-                    }
-                    .map_err(|_| err(pos, pos + len, format!("integer literal '{s}' is too large")))?;
-                    toks.push(Token { tok: Tok::Int(v), start: pos, end: pos + len });
+                    let v =
+                        if let Some(h) = s.strip_prefix("0x").or_else(|| s.strip_prefix("0X")) {
+                            i64::from_str_radix(h, 16)
+                        } else {
+                            s.parse::<i64>()
+                        }
+                        .map_err(|_| {
+                            err(
+                                pos,
+                                pos + len,
+                                format!("integer literal '{s}' is too large"),
+                            )
+                        })?;
+                    toks.push(Token {
+                        tok: Tok::Int(v),
+                        start: pos,
+                        end: pos + len,
+                    });
                     pos += len;
                     continue;
                 }
                 if let Ok((r, n)) = name(rest) {
                     let len = rest.len() - r.len();
-                    toks.push(Token { tok: Tok::Name(n.to_string()), start: pos, end: pos + len });
+                    toks.push(Token {
+                        tok: Tok::Name(n.to_string()),
+                        start: pos,
+                        end: pos + len,
+                    });
                     pos += len;
                     continue;
                 }
@@ -209,11 +262,19 @@ pub fn tokenize(src: &Arc<Source>) -> Result<Vec<Token>> {
                         _ => {}
                     }
                     let len = rest.len() - r.len();
-                    toks.push(Token { tok: Tok::Op(op), start: pos, end: pos + len });
+                    toks.push(Token {
+                        tok: Tok::Op(op),
+                        start: pos,
+                        end: pos + len,
+                    });
                     pos += len;
                     continue;
                 }
-                return Err(err(pos, pos + c.len_utf8(), format!("unexpected character '{c}'")));
+                return Err(err(
+                    pos,
+                    pos + c.len_utf8(),
+                    format!("unexpected character '{c}'"),
+                ));
             }
         }
     }
@@ -236,13 +297,25 @@ pub fn tokenize(src: &Arc<Source>) -> Result<Vec<Token>> {
     }
     let end = text.len();
     if !matches!(toks.last().map(|t| &t.tok), Some(Tok::Newline) | None) {
-        toks.push(Token { tok: Tok::Newline, start: end, end });
+        toks.push(Token {
+            tok: Tok::Newline,
+            start: end,
+            end,
+        });
     }
     while indents.len() > 1 {
         indents.pop();
-        toks.push(Token { tok: Tok::Dedent, start: end, end });
+        toks.push(Token {
+            tok: Tok::Dedent,
+            start: end,
+            end,
+        });
     }
-    toks.push(Token { tok: Tok::Eof, start: end, end });
+    toks.push(Token {
+        tok: Tok::Eof,
+        start: end,
+        end,
+    });
     Ok(toks)
 }
 
@@ -257,7 +330,11 @@ fn string_literal(s: &str) -> std::result::Result<Option<(usize, String)>, (usiz
             'u' | 'U' | 'b' | 'B' => {}
             'f' | 'F' => {
                 if s[k + 1..].starts_with(['"', '\'']) {
-                    return Err((0, "f-strings are not supported in decks; use '%' formatting or str.format".into()));
+                    return Err((
+                        0,
+                        "f-strings are not supported in decks; use '%' formatting or str.format"
+                            .into(),
+                    ));
                 }
                 return Ok(None);
             }
@@ -274,7 +351,11 @@ fn string_literal(s: &str) -> std::result::Result<Option<(usize, String)>, (usiz
     let body = &s[prefix_len..];
     let q = body.chars().next().unwrap();
     let triple: String = std::iter::repeat_n(q, 3).collect();
-    let (delim, start) = if body.starts_with(&triple) { (triple.as_str(), 3) } else { (&body[..1], 1) };
+    let (delim, start) = if body.starts_with(&triple) {
+        (triple.as_str(), 3)
+    } else {
+        (&body[..1], 1)
+    };
     let mut out = String::new();
     let mut chars = body[start..].char_indices();
     while let Some((k, ch)) = chars.next() {
@@ -282,7 +363,12 @@ fn string_literal(s: &str) -> std::result::Result<Option<(usize, String)>, (usiz
             return Ok(Some((prefix_len + start + k + delim.len(), out)));
         }
         match ch {
-            '\n' if delim.len() == 1 => return Err((prefix_len, "string literal is not terminated before the end of the line".into())),
+            '\n' if delim.len() == 1 => {
+                return Err((
+                    prefix_len,
+                    "string literal is not terminated before the end of the line".into(),
+                ))
+            }
             '\\' => {
                 let Some((_, e)) = chars.next() else { break };
                 if raw {

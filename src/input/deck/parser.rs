@@ -1,6 +1,6 @@
 //! Deck parser: tokens -> [`ast`](super::ast), by recursive descent following Python's grammar
-//! (precedence from lowest: lambda, if-else, or, and, not, comparisons, |, ^, &, shifts, +/-,
-//! * / // %, unary, **, primaries). Constructs outside the subset ESyS decks use are rejected with
+//! (precedence from lowest: lambda, if-else, or, and, not, comparisons, `|`, `^`, `&`, shifts,
+//! `+ -`, `* / // %`, unary, `**`, primaries). Constructs outside the subset ESyS decks use are rejected with
 //! an error naming the construct, never skipped.
 
 use super::ast::*;
@@ -97,7 +97,10 @@ impl<'a> Parser<'a> {
         Error::at(&Span::new(self.src, t.start, t.end.max(t.start + 1)), msg)
     }
     fn expected(&self, what: &str) -> Error {
-        self.err_here(format!("expected {what}, found {}", Self::describe(self.peek())))
+        self.err_here(format!(
+            "expected {what}, found {}",
+            Self::describe(self.peek())
+        ))
     }
     fn expect_op(&mut self, op: &str) -> Result<()> {
         if self.eat_op(op) {
@@ -160,7 +163,9 @@ impl<'a> Parser<'a> {
     fn statement(&mut self, out: &mut Vec<Stmt>) -> Result<()> {
         let s0 = self.start();
         if matches!(self.peek(), Tok::Indent) {
-            return Err(self.err_here("unexpected indent: this line is indented more than the block it is in".into()));
+            return Err(self.err_here(
+                "unexpected indent: this line is indented more than the block it is in".into(),
+            ));
         }
         if let Tok::Name(n) = self.peek().clone() {
             for (kw, what) in UNSUPPORTED {
@@ -196,8 +201,18 @@ impl<'a> Parser<'a> {
                     }
                     let iter = self.expr_list()?;
                     let body = self.block()?;
-                    let orelse = if self.eat_kw("else") { Some(self.block()?) } else { None };
-                    out.push(Stmt::For(target, iter, body, orelse, sp(s0, self.prev_end())));
+                    let orelse = if self.eat_kw("else") {
+                        Some(self.block()?)
+                    } else {
+                        None
+                    };
+                    out.push(Stmt::For(
+                        target,
+                        iter,
+                        body,
+                        orelse,
+                        sp(s0, self.prev_end()),
+                    ));
                     return Ok(());
                 }
                 "while" => {
@@ -205,7 +220,9 @@ impl<'a> Parser<'a> {
                     let cond = self.expr()?;
                     let body = self.block()?;
                     if self.is_kw("else") {
-                        return Err(self.err_here("unsupported Python construct: 'while ... else'".into()));
+                        return Err(
+                            self.err_here("unsupported Python construct: 'while ... else'".into())
+                        );
                     }
                     out.push(Stmt::While(cond, body, sp(s0, self.prev_end())));
                     return Ok(());
@@ -220,7 +237,12 @@ impl<'a> Parser<'a> {
                         self.expr()?;
                     }
                     let body = self.block()?;
-                    out.push(Stmt::Def(Rc::new(FuncDef { name, params, body, sp: sp(s0, self.prev_end()) })));
+                    out.push(Stmt::Def(Rc::new(FuncDef {
+                        name,
+                        params,
+                        body,
+                        sp: sp(s0, self.prev_end()),
+                    })));
                     return Ok(());
                 }
                 "class" => {
@@ -288,7 +310,11 @@ impl<'a> Parser<'a> {
                 }
                 "return" => {
                     self.bump();
-                    let v = if self.at_stmt_end() { None } else { Some(self.expr_list()?) };
+                    let v = if self.at_stmt_end() {
+                        None
+                    } else {
+                        Some(self.expr_list()?)
+                    };
                     return Ok(Stmt::Return(v, sp(s0, self.prev_end())));
                 }
                 "global" => {
@@ -310,12 +336,20 @@ impl<'a> Parser<'a> {
                 "assert" => {
                     self.bump();
                     let c = self.expr()?;
-                    let m = if self.eat_op(",") { Some(self.expr()?) } else { None };
+                    let m = if self.eat_op(",") {
+                        Some(self.expr()?)
+                    } else {
+                        None
+                    };
                     return Ok(Stmt::Assert(c, m, sp(s0, self.prev_end())));
                 }
                 "raise" => {
                     self.bump();
-                    let v = if self.at_stmt_end() { None } else { Some(self.expr()?) };
+                    let v = if self.at_stmt_end() {
+                        None
+                    } else {
+                        Some(self.expr()?)
+                    };
                     return Ok(Stmt::Raise(v, sp(s0, self.prev_end())));
                 }
                 "import" => {
@@ -324,7 +358,11 @@ impl<'a> Parser<'a> {
                     loop {
                         let a = self.start();
                         let m = self.dotted_name()?;
-                        let alias = if self.eat_kw("as") { Some(self.expect_name()?) } else { None };
+                        let alias = if self.eat_kw("as") {
+                            Some(self.expect_name()?)
+                        } else {
+                            None
+                        };
                         items.push((m, alias, sp(a, self.prev_end())));
                         if !self.eat_op(",") {
                             break;
@@ -335,7 +373,9 @@ impl<'a> Parser<'a> {
                 "from" => {
                     self.bump();
                     if self.is_op(".") {
-                        return Err(self.err_here("unsupported Python construct: relative imports".into()));
+                        return Err(
+                            self.err_here("unsupported Python construct: relative imports".into())
+                        );
                     }
                     let m = self.dotted_name()?;
                     if !self.eat_kw("import") {
@@ -348,7 +388,11 @@ impl<'a> Parser<'a> {
                         let paren = self.eat_op("(");
                         loop {
                             let n = self.expect_name()?;
-                            let alias = if self.eat_kw("as") { Some(self.expect_name()?) } else { None };
+                            let alias = if self.eat_kw("as") {
+                                Some(self.expect_name()?)
+                            } else {
+                                None
+                            };
                             names.push((n, alias));
                             if !self.eat_op(",") || (paren && self.is_op(")")) {
                                 break;
@@ -364,7 +408,9 @@ impl<'a> Parser<'a> {
                     // Python 2 print statement
                     self.bump();
                     if self.is_op(">>") {
-                        return Err(self.err_here("unsupported Python construct: 'print >>file' redirection".into()));
+                        return Err(self.err_here(
+                            "unsupported Python construct: 'print >>file' redirection".into(),
+                        ));
                     }
                     let mut items = Vec::new();
                     let mut trailing = false;
@@ -431,8 +477,17 @@ impl<'a> Parser<'a> {
             let star = self.eat_op("*");
             let starstar = !star && self.eat_op("**");
             let name = self.expect_name()?;
-            let default = if self.eat_op("=") { Some(self.expr()?) } else { None };
-            ps.push(Param { name, default, star, starstar });
+            let default = if self.eat_op("=") {
+                Some(self.expr()?)
+            } else {
+                None
+            };
+            ps.push(Param {
+                name,
+                default,
+                star,
+                starstar,
+            });
             if !self.eat_op(",") {
                 break;
             }
@@ -479,7 +534,9 @@ impl<'a> Parser<'a> {
 
     fn expr_list_star(&mut self) -> Result<Expr> {
         if self.is_op("*") {
-            return Err(self.err_here("unsupported Python construct: starred assignment targets".into()));
+            return Err(
+                self.err_here("unsupported Python construct: starred assignment targets".into())
+            );
         }
         self.expr_list()
     }
@@ -490,7 +547,11 @@ impl<'a> Parser<'a> {
             let params = self.params(":")?;
             self.expect_op(":")?;
             let body = self.expr()?;
-            return Ok(Expr::Lambda(params, Box::new(body), sp(s0, self.prev_end())));
+            return Ok(Expr::Lambda(
+                params,
+                Box::new(body),
+                sp(s0, self.prev_end()),
+            ));
         }
         let e = self.or_test()?;
         if self.is_kw("if") {
@@ -500,7 +561,12 @@ impl<'a> Parser<'a> {
                 return Err(self.expected("'else' of the conditional expression"));
             }
             let other = self.expr()?;
-            return Ok(Expr::IfExp(Box::new(cond), Box::new(e), Box::new(other), sp(s0, self.prev_end())));
+            return Ok(Expr::IfExp(
+                Box::new(cond),
+                Box::new(e),
+                Box::new(other),
+                sp(s0, self.prev_end()),
+            ));
         }
         Ok(e)
     }
@@ -549,7 +615,9 @@ impl<'a> Parser<'a> {
                     self.bump();
                     "in"
                 }
-                Tok::Name(n) if n == "not" && matches!(self.peek_at(1), Tok::Name(m) if m == "in") => {
+                Tok::Name(n)
+                    if n == "not" && matches!(self.peek_at(1), Tok::Name(m) if m == "in") =>
+                {
                     self.bump();
                     self.bump();
                     "not in"
@@ -569,11 +637,19 @@ impl<'a> Parser<'a> {
         if rest.is_empty() {
             Ok(first)
         } else {
-            Ok(Expr::Compare(Box::new(first), rest, sp(s0, self.prev_end())))
+            Ok(Expr::Compare(
+                Box::new(first),
+                rest,
+                sp(s0, self.prev_end()),
+            ))
         }
     }
 
-    fn binary_level(&mut self, ops: &[&'static str], next: fn(&mut Self) -> Result<Expr>) -> Result<Expr> {
+    fn binary_level(
+        &mut self,
+        ops: &[&'static str],
+        next: fn(&mut Self) -> Result<Expr>,
+    ) -> Result<Expr> {
         let s0 = self.start();
         let mut e = next(self)?;
         'outer: loop {
@@ -629,7 +705,12 @@ impl<'a> Parser<'a> {
         let base = self.primary()?;
         if self.eat_op("**") {
             let exp = self.factor()?;
-            return Ok(Expr::Binary("**", Box::new(base), Box::new(exp), sp(s0, self.prev_end())));
+            return Ok(Expr::Binary(
+                "**",
+                Box::new(base),
+                Box::new(exp),
+                sp(s0, self.prev_end()),
+            ));
         }
         Ok(base)
     }
@@ -663,16 +744,30 @@ impl<'a> Parser<'a> {
 
     fn subscript(&mut self) -> Result<Expr> {
         let s0 = self.start();
-        let lo = if self.is_op(":") { None } else { Some(Box::new(self.expr()?)) };
+        let lo = if self.is_op(":") {
+            None
+        } else {
+            Some(Box::new(self.expr()?))
+        };
         if !self.eat_op(":") {
             let lo = lo.expect("an index expression was parsed");
             if self.is_op(",") {
-                return Err(self.err_here("unsupported Python construct: multi-dimensional subscripts".into()));
+                return Err(self.err_here(
+                    "unsupported Python construct: multi-dimensional subscripts".into(),
+                ));
             }
             return Ok(*lo);
         }
-        let hi = if self.is_op("]") || self.is_op(":") { None } else { Some(Box::new(self.expr()?)) };
-        let step = if self.eat_op(":") && !self.is_op("]") { Some(Box::new(self.expr()?)) } else { None };
+        let hi = if self.is_op("]") || self.is_op(":") {
+            None
+        } else {
+            Some(Box::new(self.expr()?))
+        };
+        let step = if self.eat_op(":") && !self.is_op("]") {
+            Some(Box::new(self.expr()?))
+        } else {
+            None
+        };
         Ok(Expr::Slice(lo, hi, step, sp(s0, self.prev_end())))
     }
 
@@ -684,7 +779,8 @@ impl<'a> Parser<'a> {
                 args.push(Arg::StarStar(self.expr()?));
             } else if self.eat_op("*") {
                 args.push(Arg::Star(self.expr()?));
-            } else if matches!(self.peek(), Tok::Name(_)) && matches!(self.peek_at(1), Tok::Op("=")) {
+            } else if matches!(self.peek(), Tok::Name(_)) && matches!(self.peek_at(1), Tok::Op("="))
+            {
                 let n = self.expect_name()?;
                 self.bump();
                 let v = self.expr()?;
@@ -728,7 +824,9 @@ impl<'a> Parser<'a> {
                 if is_keyword(&n) && !matches!(n.as_str(), "None" | "True" | "False") {
                     for (kw, what) in UNSUPPORTED {
                         if n == *kw {
-                            return Err(self.err_here(format!("unsupported Python construct: {what}")));
+                            return Err(
+                                self.err_here(format!("unsupported Python construct: {what}"))
+                            );
                         }
                     }
                     return Err(self.expected("an expression"));
@@ -769,9 +867,15 @@ impl<'a> Parser<'a> {
                             return Err(self.expected("'in'"));
                         }
                         let iter = self.or_test()?;
-                        let cond = if self.eat_kw("if") { Some(Box::new(self.or_test()?)) } else { None };
+                        let cond = if self.eat_kw("if") {
+                            Some(Box::new(self.or_test()?))
+                        } else {
+                            None
+                        };
                         if self.is_kw("for") {
-                            return Err(self.err_here("unsupported Python construct: nested comprehensions".into()));
+                            return Err(self.err_here(
+                                "unsupported Python construct: nested comprehensions".into(),
+                            ));
                         }
                         self.expect_op("]")?;
                         return Ok(Expr::ListComp(
@@ -799,7 +903,9 @@ impl<'a> Parser<'a> {
                 while !self.is_op("}") {
                     let k = self.expr()?;
                     if !self.is_op(":") {
-                        return Err(self.err_here("unsupported Python construct: set literals".into()));
+                        return Err(
+                            self.err_here("unsupported Python construct: set literals".into())
+                        );
                     }
                     self.bump();
                     let v = self.expr()?;
@@ -819,20 +925,56 @@ impl<'a> Parser<'a> {
 fn is_keyword(n: &str) -> bool {
     matches!(
         n,
-        "and" | "as" | "assert" | "break" | "class" | "continue" | "def" | "del" | "elif" | "else"
-            | "except" | "finally" | "for" | "from" | "global" | "if" | "import" | "in" | "is"
-            | "lambda" | "not" | "or" | "pass" | "raise" | "return" | "try" | "while" | "with"
-            | "yield" | "None" | "True" | "False" | "nonlocal" | "async" | "await"
+        "and"
+            | "as"
+            | "assert"
+            | "break"
+            | "class"
+            | "continue"
+            | "def"
+            | "del"
+            | "elif"
+            | "else"
+            | "except"
+            | "finally"
+            | "for"
+            | "from"
+            | "global"
+            | "if"
+            | "import"
+            | "in"
+            | "is"
+            | "lambda"
+            | "not"
+            | "or"
+            | "pass"
+            | "raise"
+            | "return"
+            | "try"
+            | "while"
+            | "with"
+            | "yield"
+            | "None"
+            | "True"
+            | "False"
+            | "nonlocal"
+            | "async"
+            | "await"
     )
 }
 
 fn check_target(e: &Expr, src: &Arc<Source>) -> Result<()> {
     match e {
         Expr::Name(..) | Expr::Attr(..) | Expr::Subscript(..) => Ok(()),
-        Expr::Tuple(items, _) | Expr::List(items, _) => items.iter().try_for_each(|i| check_target(i, src)),
+        Expr::Tuple(items, _) | Expr::List(items, _) => {
+            items.iter().try_for_each(|i| check_target(i, src))
+        }
         other => {
             let s = other.sp();
-            Err(Error::at(&Span::new(src, s.start, s.end), "cannot assign to this expression".to_string()))
+            Err(Error::at(
+                &Span::new(src, s.start, s.end),
+                "cannot assign to this expression".to_string(),
+            ))
         }
     }
 }

@@ -52,9 +52,18 @@ pub struct Function {
 }
 
 /// `lambda` bodies are stored as a one-statement function.
-pub fn lambda_def(name: &str, params: Vec<super::ast::Param>, body: super::ast::Expr) -> Rc<FuncDef> {
+pub fn lambda_def(
+    name: &str,
+    params: Vec<super::ast::Param>,
+    body: super::ast::Expr,
+) -> Rc<FuncDef> {
     let sp = body.sp();
-    Rc::new(FuncDef { name: name.into(), params, body: vec![Stmt::Return(Some(body), sp)], sp })
+    Rc::new(FuncDef {
+        name: name.into(),
+        params,
+        body: vec![Stmt::Return(Some(body), sp)],
+        sp,
+    })
 }
 
 pub struct Class {
@@ -199,7 +208,10 @@ pub struct BindError {
 
 impl Args {
     fn idx(&self, name: &str) -> usize {
-        self.params.iter().position(|p| p.name == name).unwrap_or_else(|| panic!("api table has no parameter {name}"))
+        self.params
+            .iter()
+            .position(|p| p.name == name)
+            .unwrap_or_else(|| panic!("api table has no parameter {name}"))
     }
     pub fn has(&self, name: &str) -> bool {
         self.params.iter().any(|p| p.name == name)
@@ -276,17 +288,29 @@ pub fn bind(sig: &'static Sig, pos: &[Value], kw: &[(String, Value)]) -> Result<
     }
     let mut e = first_err.expect("a signature has at least one overload");
     if sig.overloads.len() > 1 {
-        e.msg.push_str(&format!("; accepted forms: {}", crate::api::describe(sig)));
+        e.msg
+            .push_str(&format!("; accepted forms: {}", crate::api::describe(sig)));
     }
     Err(e)
 }
 
-fn bind_one(sig: &Sig, params: &'static [P], pos: &[Value], kw: &[(String, Value)]) -> Result<Args, BindError> {
+fn bind_one(
+    sig: &Sig,
+    params: &'static [P],
+    pos: &[Value],
+    kw: &[(String, Value)],
+) -> Result<Args, BindError> {
     let n = params.len();
     let mut vals: Vec<Option<Value>> = vec![None; n];
     if pos.len() > n {
         return Err(BindError {
-            msg: format!("{}() takes at most {} arguments, {} given ({})", sig.name, n, pos.len(), crate::api::describe(sig)),
+            msg: format!(
+                "{}() takes at most {} arguments, {} given ({})",
+                sig.name,
+                n,
+                pos.len(),
+                crate::api::describe(sig)
+            ),
             arg: Some(n),
         });
     }
@@ -307,7 +331,10 @@ fn bind_one(sig: &Sig, params: &'static [P], pos: &[Value], kw: &[(String, Value
             });
         };
         if vals[k].is_some() {
-            return Err(BindError { msg: format!("{}() got multiple values for argument '{}'", sig.name, name), arg: Some(pos.len() + ki) });
+            return Err(BindError {
+                msg: format!("{}() got multiple values for argument '{}'", sig.name, name),
+                arg: Some(pos.len() + ki),
+            });
         }
         vals[k] = Some(v.clone());
     }
@@ -317,9 +344,19 @@ fn bind_one(sig: &Sig, params: &'static [P], pos: &[Value], kw: &[(String, Value
         match vals[k].take() {
             Some(v) => {
                 if !type_ok(p.ty, &v) {
-                    let argi = if k < pos.len() { k } else { pos.len() + kw.iter().position(|(nm, _)| nm == p.name).unwrap_or(0) };
+                    let argi = if k < pos.len() {
+                        k
+                    } else {
+                        pos.len() + kw.iter().position(|(nm, _)| nm == p.name).unwrap_or(0)
+                    };
                     return Err(BindError {
-                        msg: format!("{}() argument '{}': expected {}, found {}", sig.name, p.name, ty_name(p.ty), v.type_name()),
+                        msg: format!(
+                            "{}() argument '{}': expected {}, found {}",
+                            sig.name,
+                            p.name,
+                            ty_name(p.ty),
+                            v.type_name()
+                        ),
                         arg: Some(argi),
                     });
                 }
@@ -335,7 +372,12 @@ fn bind_one(sig: &Sig, params: &'static [P], pos: &[Value], kw: &[(String, Value
                 let d = match p.def {
                     Def::Required => {
                         return Err(BindError {
-                            msg: format!("{}() missing required argument '{}' ({})", sig.name, p.name, crate::api::describe(sig)),
+                            msg: format!(
+                                "{}() missing required argument '{}' ({})",
+                                sig.name,
+                                p.name,
+                                crate::api::describe(sig)
+                            ),
                             arg: None,
                         })
                     }
@@ -350,5 +392,9 @@ fn bind_one(sig: &Sig, params: &'static [P], pos: &[Value], kw: &[(String, Value
             }
         }
     }
-    Ok(Args { params, vals: out, omitted })
+    Ok(Args {
+        params,
+        vals: out,
+        omitted,
+    })
 }
