@@ -15,10 +15,16 @@ fn files(dir: &Path) -> BTreeSet<String> {
         .collect()
 }
 
-fn each(
-    folder: &str,
-    f: &dyn Fn(&str, &Path, String, std::process::Output, BTreeSet<String>, BTreeSet<String>),
-) -> usize {
+/// One case's run: its name, expected.txt, the run's output, and the files before and after.
+struct CaseRun {
+    name: String,
+    expected: String,
+    out: std::process::Output,
+    before: BTreeSet<String>,
+    after: BTreeSet<String>,
+}
+
+fn each(folder: &str, f: &dyn Fn(&CaseRun)) -> usize {
     let root = common::root().join("tests").join(folder);
     let mut n = 0;
     let mut cases: Vec<_> = std::fs::read_dir(&root)
@@ -36,7 +42,13 @@ fn each(
         let before = files(dir.path());
         let out = common::run(dir.path(), "deck.py", &[], 2);
         let after = files(dir.path());
-        f(&name, dir.path(), expected, out, before, after);
+        f(&CaseRun {
+            name,
+            expected,
+            out,
+            before,
+            after,
+        });
         n += 1;
     }
     n
@@ -44,14 +56,16 @@ fn each(
 
 #[test]
 fn bad_inputs_fail_with_their_exact_message_and_leave_nothing() {
-    let n = each("bad_inputs", &|name, _dir, expected, out, before, after| {
+    let n = each("bad_inputs", &|r| {
+        let (name, expected, out, before, after) =
+            (&r.name, &r.expected, &r.out, &r.before, &r.after);
         let stderr = String::from_utf8_lossy(&out.stderr);
         assert!(
             !out.status.success(),
             "{name}: the run should fail but exited {}",
             out.status
         );
-        assert_eq!(stderr, expected, "{name}: message differs");
+        assert_eq!(&stderr, expected, "{name}: message differs");
         let left: Vec<_> = after.difference(&before).collect();
         assert!(left.is_empty(), "{name}: left files behind: {left:?}");
     });
@@ -63,19 +77,16 @@ fn bad_inputs_fail_with_their_exact_message_and_leave_nothing() {
 
 #[test]
 fn warnings_do_not_stop_the_run() {
-    let n = each("warn_inputs", &|name,
-                                  _dir,
-                                  expected,
-                                  out,
-                                  before,
-                                  after| {
+    let n = each("warn_inputs", &|r| {
+        let (name, expected, out, before, after) =
+            (&r.name, &r.expected, &r.out, &r.before, &r.after);
         let stderr = String::from_utf8_lossy(&out.stderr);
         assert!(
             out.status.success(),
             "{name}: the run should go on, but exited {}: {stderr}",
             out.status
         );
-        assert_eq!(stderr, expected, "{name}: warning differs");
+        assert_eq!(&stderr, expected, "{name}: warning differs");
         assert!(
             after.len() > before.len(),
             "{name}: the run wrote no output"
