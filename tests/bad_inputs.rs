@@ -66,7 +66,7 @@ fn bad_inputs_fail_with_their_exact_message_and_leave_nothing() {
             out.status
         );
         assert_eq!(&stderr, expected, "{name}: message differs");
-        let left: Vec<_> = after.difference(&before).collect();
+        let left: Vec<_> = after.difference(before).collect();
         assert!(left.is_empty(), "{name}: left files behind: {left:?}");
     });
     assert!(
