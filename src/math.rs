@@ -14,3 +14,8 @@ pub fn v3(x: f64, y: f64, z: f64) -> Vec3 {
 /// matches ESyS's Precision=17 restart dumps only with this value).
 #[allow(clippy::approx_constant)] // deliberately ESyS's truncated value, not std's PI
 pub const ESYS_PI: f64 = 3.141592654;
+
+/// The value of pi in ESyS's bonded-wall spring `pi R K` (3.1415926536, yet another truncation:
+/// found bitwise on its Precision=17 restart dumps of a particle tied to a moving wall).
+#[allow(clippy::approx_constant)]
+pub const ESYS_PI_BONDED_WALL: f64 = 3.1415926536;

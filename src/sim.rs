@@ -228,6 +228,11 @@ impl Simulation {
                     return Err(format!("{} needs rotational particles; initNeighbourSearch was called with particleType \"NRotSphere\"", g.prms));
                 }
                 match filter {
+                    // measured: ESyS 2.3.5 builds a tagged RotElastic group over all pairs
+                    Some(_) if g.prms == "RotElasticPrms" => self.warn(format!(
+                        "createInteractionGroupTagged: ESyS-Particle 2.3.5 ignores the tags of a RotElasticPrms group (measured: '{}' acts on every pair); esys-rs does the same",
+                        g.name
+                    )),
                     Some((t1, m1, Some((t2, m2)))) => {
                         g.filter = Some(TagFilter::new(t1, m1, t2, m2))
                     }
@@ -277,7 +282,10 @@ impl Simulation {
             }
             GroupSpec::Damping(d) => {
                 self.damping.push(d);
-                self.damping.sort_by(|a, b| a.name.cmp(&b.name));
+                // ESyS visits damping groups by kind, then by name (measured: the result does
+                // not depend on creation order, and is not name order across kinds)
+                self.damping
+                    .sort_by(|a, b| (a.kind.rank(), &a.name).cmp(&(b.kind.rank(), &b.name)));
             }
         }
         if self.started {
@@ -325,7 +333,9 @@ impl Simulation {
         self.stability_check();
         self.esys_compat_warnings();
         self.started = true;
-        // ESyS order at t = 0: field savers (no interactions exist yet), neighbour search, checkpoints.
+        // ESyS order at t = 0: field savers (no interactions exist yet), neighbour search,
+        // checkpoints. (Some decks with `createExclusion` make ESyS list candidate pairs in its
+        // t = 0 interaction files; the rule is not determined yet, see the README.)
         self.sort_by_id();
         self.write_savers()?;
         self.sort_and_rebuild();
@@ -459,31 +469,17 @@ impl Simulation {
         } else {
             Some(std::mem::take(&mut self.ids_at_rebuild))
         };
-        // exclusions: pairs of group A never enter group B
-        let mut excluded_pairs: Vec<(String, HashSet<(i64, i64)>)> = Vec::new();
-        for (a, b) in &self.exclusions {
-            if let Some(ga) = self.pairs.iter().find(|g| &g.name == a) {
-                let set: HashSet<(i64, i64)> = ga
-                    .contacts
-                    .iter()
-                    .map(|c| (self.p.id[c.i as usize], self.p.id[c.j as usize]))
-                    .collect();
-                excluded_pairs.push((b.clone(), set));
-            }
-        }
+        // `createExclusion(A, B)` with A a dynamic (contact) group has no effect in ESyS 2.3.5:
+        // measured, a touching pair is counted in both groups from the first step on. Only
+        // bonded groups exclude, and esys-rs has none yet, so no pair is excluded here.
+        let no_exclusion = |_: i64, _: i64| false;
         for g in self.pairs.iter_mut() {
-            let sets: Vec<&HashSet<(i64, i64)>> = excluded_pairs
-                .iter()
-                .filter(|(b, _)| *b == g.name)
-                .map(|(_, s)| s)
-                .collect();
-            let ex = |a: i64, b: i64| sets.iter().any(|s| s.contains(&(a, b)));
             g.rebuild(
                 &cands,
                 &self.p,
                 &|s| grid.shift_vec(s),
                 old_ids.as_deref(),
-                &ex,
+                &no_exclusion,
             );
         }
         for g in self.wall_groups.iter_mut() {

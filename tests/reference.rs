@@ -139,5 +139,6 @@ cases!(
     gravity_deposit,
     periodic_x,
     runnable_wall,
-    column_small
+    column_small,
+    api_mix
 );

@@ -21,6 +21,18 @@ pub enum DampingKind {
     RotLocal { alpha: f64 },
 }
 
+impl DampingKind {
+    /// The order in which ESyS applies damping kinds within a step (measured on its outputs).
+    pub fn rank(&self) -> u8 {
+        match self {
+            DampingKind::Linear { .. } => 0,
+            DampingKind::Local { .. } => 1,
+            DampingKind::Rotational { .. } => 2,
+            DampingKind::RotLocal { .. } => 3,
+        }
+    }
+}
+
 #[derive(Debug, Clone)]
 pub struct Damping {
     pub name: String,

@@ -5,14 +5,15 @@
 //! `pi = 3.141592654` ([`ESYS_PI`]); with
 //! `dist = (x - o).n` and `dist < R` the particle gets `F = k (R - dist) n` (one-sided, no moment,
 //! frictionless, and it keeps pushing a centre that is behind the plane). Bonded wall: particles
-//! whose tag matches are tied by an isotropic spring `F = -pi R normalK (dx_p - dx_wall)` on their
-//! total displacements since the start; the others feel the elastic law. Candidate particles are
-//! those with `|(x - o).n| < gridSpacing` at the last neighbour rebuild (ntable.hpp,
+//! with a matching tag that are near the wall at the last neighbour rebuild are tied to it by an
+//! isotropic spring `F = -pi R normalK (dx_p - dx_wall)` on their total displacements since the
+//! start; the others feel the elastic law. Candidate particles are
+//! those with `|(x - o).n| <= gridSpacing` at the last neighbour rebuild (ntable.hpp,
 //! `getParticlesAtPlane`), exactly as ESyS, so a wall moved far away (a removed gate) keeps a stale
 //! list that feels no force. The wall's `Force` is the sum of forces it exerted on particles.
 
 use crate::math::Vec3;
-use crate::math::ESYS_PI;
+use crate::math::{ESYS_PI, ESYS_PI_BONDED_WALL};
 use crate::model::particles::{tag_matches, Particles};
 use crate::model::walls::Wall;
 
@@ -32,6 +33,10 @@ pub struct WallGroup {
     /// `createInteractionGroupTagged(NRotElasticWallPrms, tag, mask)`: only matching particles.
     pub filter: Option<(i64, i64)>,
     candidates: Vec<u32>,
+    /// Per candidate: tied to the wall by a bond.
+    tied: Vec<bool>,
+    /// Bonded wall: the ids of the tied particles, as of the last neighbour rebuild.
+    bonded_ids: Option<std::collections::HashSet<i64>>,
 }
 
 impl WallGroup {
@@ -50,36 +55,52 @@ impl WallGroup {
             law,
             filter: None,
             candidates: Vec::new(),
+            tied: Vec::new(),
+            bonded_ids: None,
         }
     }
 
     pub fn rebuild(&mut self, p: &Particles, walls: &[Wall], grid_spacing: f64) {
         let w = &walls[self.wall];
+        // measured: a particle exactly gridSpacing from the wall is taken (<=, not <)
+        let near = |i: usize| (p.pos[i] - w.pos).dot(&w.normal).abs() <= grid_spacing;
+        if let WallLaw::Bonded { tag, mask } = &self.law {
+            // the bonded set is re-taken at every neighbour rebuild like the candidates (measured:
+            // fixing it at the first search departs from ESyS as the wall moves)
+            let ids = (0..p.len())
+                .filter(|&i| near(i) && tag_matches(p.tag[i], *tag, *mask))
+                .map(|i| p.id[i])
+                .collect();
+            self.bonded_ids = Some(ids);
+        }
+        let bonded = self.bonded_ids.as_ref();
+        let tied = |i: usize| bonded.is_some_and(|b| b.contains(&p.id[i]));
         self.candidates = (0..p.len())
-            .filter(|&i| (p.pos[i] - w.pos).dot(&w.normal).abs() < grid_spacing)
-            .filter(|&i| self.filter.is_none_or(|(t, m)| tag_matches(p.tag[i], t, m)))
+            .filter(|&i| {
+                tied(i) || (near(i) && self.filter.is_none_or(|(t, m)| tag_matches(p.tag[i], t, m)))
+            })
             .map(|i| i as u32)
             .collect();
+        self.tied = self.candidates.iter().map(|&i| tied(i as usize)).collect();
     }
 
     pub fn apply(&self, p: &mut Particles, walls: &mut [Wall]) {
         let w = &mut walls[self.wall];
         let dw = w.pos - w.init_pos;
         let mut total = Vec3::zeros();
-        for &i in &self.candidates {
+        for (&i, &tied) in self.candidates.iter().zip(&self.tied) {
             let i = i as usize;
             let r = p.radius[i];
-            let k = ESYS_PI * r * self.normal_k;
-            let f = match self.law {
-                WallLaw::Bonded { tag, mask } if tag_matches(p.tag[i], tag, mask) => {
-                    -((p.pos[i] - p.init_pos[i]) - dw) * k
+            let f = match tied {
+                true => {
+                    -((p.pos[i] - p.init_pos[i]) - dw) * (ESYS_PI_BONDED_WALL * r * self.normal_k)
                 }
-                _ => {
+                false => {
                     let dist = (p.pos[i] - w.pos).dot(&w.normal);
                     if dist >= r {
                         continue;
                     }
-                    w.normal * (k * (r - dist))
+                    w.normal * (ESYS_PI * r * self.normal_k * (r - dist))
                 }
             };
             p.force[i] += f;

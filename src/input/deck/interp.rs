@@ -2355,6 +2355,9 @@ impl Interp {
                 Ok(Value::None)
             }
             "moveWallBy" | "setWallNormal" | "setVelocityOfWall" => {
+                if name == "setVelocityOfWall" {
+                    sim.borrow_mut().warn("setVelocityOfWall: real ESyS-Particle 2.3.5 hangs on this call for a wall made by createWall (measured); esys-rs moves the wall by velocity*dt every step".into());
+                }
                 let (wname, vkey) = match name {
                     "moveWallBy" => (a.string("wallName"), "d"),
                     "setWallNormal" => (a.string("wallName"), "norm"),
@@ -2439,7 +2442,20 @@ impl Interp {
             }
             "createExclusion" => {
                 let (g1, g2) = (a.string("interactionName1"), a.string("interactionName2"));
-                sim.borrow_mut().exclusions.push((g1, g2));
+                let mut s = sim.borrow_mut();
+                for g in [&g1, &g2] {
+                    if !s.pairs.iter().any(|x| &x.name == g) {
+                        return Err(self.sim_err(
+                            sp,
+                            name,
+                            format!("no pair interaction group named '{g}'"),
+                        ));
+                    }
+                }
+                s.warn(format!(
+                    "createExclusion('{g1}', '{g2}'): ESyS-Particle 2.3.5 excludes only pairs of bonded groups; between two contact groups it has no effect (measured: a touching pair acts in both), and esys-rs does the same"
+                ));
+                s.exclusions.push((g1, g2));
                 Ok(Value::None)
             }
             "createFieldSaver" => {
