@@ -2,7 +2,7 @@
 //! two spheres R1 = 1 mm, R2 = 0.5 mm overlapping by 1e-5 m, K = 3e5, KS = 2.7e5, p2 sliding at
 //! 0.01 m/s tangentially, dt = 1e-6.
 
-use esys_rs::interactions::elastic::NRotElastic;
+use esys_rs::interactions::elastic::{Elastic, ElasticScaling};
 use esys_rs::interactions::friction::NRotFriction;
 use esys_rs::interactions::rot_friction::RotFriction;
 use esys_rs::interactions::{Contact, PairKin, PairLaw};
@@ -26,20 +26,24 @@ fn contact<L: PairLaw>(l: &L) -> Contact {
     Contact::new(0, 1, Vec3::zeros(), k, ks, Vec3::zeros())
 }
 
+fn rot_friction(mu_d: f64, mu_s: f64) -> RotFriction {
+    RotFriction {
+        normal_k: 3e5,
+        dynamic_mu: mu_d,
+        static_mu: mu_s,
+        shear_k: 2.7e5,
+        scaling: false,
+        mean_r_scaling: true,
+    }
+}
+
 fn close(a: f64, b: f64, rel: f64) -> bool {
     (a - b).abs() <= rel * b.abs()
 }
 
 #[test]
 fn normal_force_and_scalings() {
-    let rf = RotFriction {
-        normal_k: 3e5,
-        dynamic_mu: 0.5774,
-        static_mu: 0.5774,
-        shear_k: 2.7e5,
-        scaling: false,
-        mean_r_scaling: true,
-    };
+    let rf = rot_friction(0.5774, 0.5774);
     let mut c = contact(&rf);
     rf.eval(&mut c, &kin(), 1e-6);
     // F = K delta = 3 N, repulsive: p1 pushed to -x
@@ -63,23 +67,17 @@ fn normal_force_and_scalings() {
     nf.eval(&mut c, &kin(), 1e-6);
     assert!(close(-c.fn1.x, 0.00225, 1e-9));
     // NRotElastic scaled: K r0 / 4 like RotFriction
-    let ne = NRotElastic {
+    let ne = Elastic {
         normal_k: 3e5,
-        scaling: true,
+        scaling: ElasticScaling::MeanArea,
+        rotational: false,
     };
     assert!(close(ne.stiffness(1e-3, 0.5e-3).0, 112.5, 1e-12));
 }
 
 #[test]
 fn shear_spring_ramps_then_caps_and_moments_balance() {
-    let rf = RotFriction {
-        normal_k: 3e5,
-        dynamic_mu: 0.5774,
-        static_mu: 0.5774,
-        shear_k: 2.7e5,
-        scaling: false,
-        mean_r_scaling: true,
-    };
+    let rf = rot_friction(0.5774, 0.5774);
     let mut c = contact(&rf);
     for n in 1..=1000 {
         rf.eval(&mut c, &kin(), 1e-6);
@@ -100,14 +98,7 @@ fn shear_spring_ramps_then_caps_and_moments_balance() {
 #[test]
 fn saw_tooth_between_static_and_dynamic_mu() {
     // installed ESyS: tests |Ft| > mu_s Fn each step, then rescales to mu_d Fn (1.7994 -> 1.2 N)
-    let rf = RotFriction {
-        normal_k: 3e5,
-        dynamic_mu: 0.4,
-        static_mu: 0.6,
-        shear_k: 2.7e5,
-        scaling: false,
-        mean_r_scaling: true,
-    };
+    let rf = rot_friction(0.4, 0.6);
     let mut c = contact(&rf);
     let mut peak: f64 = 0.0;
     let mut drops = 0;
@@ -130,14 +121,7 @@ fn saw_tooth_between_static_and_dynamic_mu() {
 
 #[test]
 fn apart_means_no_force_and_history_reset() {
-    let rf = RotFriction {
-        normal_k: 3e5,
-        dynamic_mu: 0.5774,
-        static_mu: 0.5774,
-        shear_k: 2.7e5,
-        scaling: false,
-        mean_r_scaling: true,
-    };
+    let rf = rot_friction(0.5774, 0.5774);
     let mut c = contact(&rf);
     rf.eval(&mut c, &kin(), 1e-6);
     assert!(c.ft.norm() > 0.0);

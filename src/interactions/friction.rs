@@ -7,7 +7,7 @@
 //! scaling (3D) `k = K (R1+R2)/2`, `ks = KS (R1+R2)/2` — twice NRotElastic's scaled value; ESyS's
 //! short constructor leaves scaling off even though its warning says otherwise (measured).
 
-use super::{linear_normal, Contact, PairKin, PairLaw};
+use super::{linear_normal, shear_spring, spring_energy, Contact, PairKin, PairLaw};
 
 #[derive(Debug, Clone)]
 pub struct NRotFriction {
@@ -30,30 +30,18 @@ impl PairLaw for NRotFriction {
         c.fn1 = -f_on_2;
         c.pos = pos;
         c.touching = true;
-        let mut ds = (k.v2 - k.v1) * dt;
-        ds -= d * (ds.dot(&d) / dist2);
-        c.ft += ds * c.ks;
-        let fn_abs = f_on_2.norm();
-        let ft_abs = c.ft.norm();
-        if ft_abs > self.mu * fn_abs {
-            c.ft *= self.mu * fn_abs / ft_abs;
-            c.slipping = true;
-            c.e_diss = c.ft.dot(&ds).abs();
-        } else {
-            c.slipping = false;
-            c.e_diss = 0.0;
-        }
+        shear_spring(
+            c,
+            (k.v2 - k.v1) * dt,
+            &d,
+            dist2,
+            f_on_2.norm(),
+            self.mu,
+            self.mu,
+        );
     }
     fn potential_energy(&self, c: &Contact) -> f64 {
-        if !c.touching {
-            return 0.0;
-        }
-        let es = if c.ks > 0.0 {
-            0.5 * c.ft.norm_squared() / c.ks
-        } else {
-            0.0
-        };
-        0.5 * c.fn1.norm_squared() / c.k + es
+        spring_energy(c)
     }
     fn rotational(&self) -> bool {
         false

@@ -140,6 +140,47 @@ pub fn linear_normal(k: &PairKin, stiff: f64) -> Option<(Vec3, Vec3, Vec3, f64)>
     Some((f_on_2, pos, d, dist2))
 }
 
+/// The incremental shear spring with a Coulomb cap shared by ESyS's friction laws: add the
+/// tangential part of the relative displacement `ds` (its component along `d` removed) times
+/// `ks` to `Ft`; if `|Ft| > mu_test |Fn|`, rescale it to `mu_cap |Fn|` and record the slip and the
+/// energy it dissipated, `|Ft . ds|` (Model/FrictionInteraction.cpp, RotFricInteraction.cpp).
+#[inline]
+pub fn shear_spring(
+    c: &mut Contact,
+    mut ds: Vec3,
+    d: &Vec3,
+    dist2: f64,
+    fn_abs: f64,
+    mu_test: f64,
+    mu_cap: f64,
+) {
+    ds -= d * (ds.dot(d) / dist2);
+    c.ft += ds * c.ks;
+    let ft_abs = c.ft.norm();
+    if ft_abs > mu_test * fn_abs {
+        c.ft *= mu_cap * fn_abs / ft_abs;
+        c.slipping = true;
+        c.e_diss = c.ft.dot(&ds).abs();
+    } else {
+        c.slipping = false;
+        c.e_diss = 0.0;
+    }
+}
+
+/// Elastic energy of a touching linear contact: `Fn^2/(2k) + Ft^2/(2ks)` (ESyS's
+/// `potential_energy` field; the shear term vanishes for laws without a shear spring).
+pub fn spring_energy(c: &Contact) -> f64 {
+    if !c.touching {
+        return 0.0;
+    }
+    let es = if c.ks > 0.0 {
+        0.5 * c.ft.norm_squared() / c.ks
+    } else {
+        0.0
+    };
+    0.5 * c.fn1.norm_squared() / c.k + es
+}
+
 /// Which pairs a group acts on: all, or ESyS's tagged rule (tags sorted ascending on both sides,
 /// `(t1&m1)==(tag1&m1) && (t2&m2)==(tag2&m2)`, pis/pi_storage_ne_t.hpp, dossier §3.1).
 #[derive(Debug, Clone)]
@@ -177,8 +218,7 @@ impl TagFilter {
 /// The laws a pair group can hold (static dispatch: one monomorphic loop per law).
 #[derive(Debug, Clone)]
 pub enum Law {
-    NRotElastic(elastic::NRotElastic),
-    RotElastic(elastic::RotElastic),
+    Elastic(elastic::Elastic),
     NRotFriction(friction::NRotFriction),
     RotFriction(rot_friction::RotFriction),
     LinearDashpot(dashpot::LinearDashpot),
@@ -187,8 +227,7 @@ pub enum Law {
 macro_rules! with_law {
     ($law:expr, $l:ident => $body:expr) => {
         match $law {
-            Law::NRotElastic($l) => $body,
-            Law::RotElastic($l) => $body,
+            Law::Elastic($l) => $body,
             Law::NRotFriction($l) => $body,
             Law::RotFriction($l) => $body,
             Law::LinearDashpot($l) => $body,

@@ -6,7 +6,7 @@
 use super::body::Gravity;
 use super::damping::{Damping, DampingKind};
 use super::dashpot::LinearDashpot;
-use super::elastic::{NRotElastic, RotElastic};
+use super::elastic::{Elastic, ElasticScaling};
 use super::friction::NRotFriction;
 use super::rot_friction::RotFriction;
 use super::wall::WallLaw;
@@ -72,9 +72,14 @@ pub const ROWS: &[Row] = &[
             pair(
                 a,
                 "NRotElasticPrms",
-                Law::NRotElastic(NRotElastic {
+                Law::Elastic(Elastic {
                     normal_k: nonneg(a, "normalK")?,
-                    scaling: a.bool("scaling"),
+                    scaling: if a.bool("scaling") {
+                        ElasticScaling::MeanArea
+                    } else {
+                        ElasticScaling::None
+                    },
+                    rotational: false,
                 }),
             )
         },
@@ -92,8 +97,10 @@ pub const ROWS: &[Row] = &[
             pair(
                 a,
                 "RotElasticPrms",
-                Law::RotElastic(RotElastic {
+                Law::Elastic(Elastic {
                     normal_k: nonneg(a, "normalK")?,
+                    scaling: ElasticScaling::MeanRadius,
+                    rotational: true,
                 }),
             )
         },

@@ -12,7 +12,7 @@
 //! `min(R1,R2)`, `effA = effR^2`, `effL = R1+R2`; same for ks. `FrictionPrms(E, nu, ...)` is this law
 //! with `K = pi E`, `KS = pi E/(2(1+nu))` and scaling on.
 
-use super::{linear_normal, Contact, PairKin, PairLaw};
+use super::{linear_normal, shear_spring, spring_energy, Contact, PairKin, PairLaw};
 
 #[derive(Debug, Clone)]
 pub struct RotFriction {
@@ -49,33 +49,21 @@ impl PairLaw for RotFriction {
         c.touching = true;
         let vp1 = k.v1 + k.w1.cross(&(pos - k.x1));
         let vp2 = k.v2 + k.w2.cross(&(pos - k.x2));
-        let mut ds = (vp2 - vp1) * dt;
-        ds -= d * (ds.dot(&d) / dist2);
-        c.ft += ds * c.ks;
-        let fn_abs = f_on_2.norm();
-        let ft_abs = c.ft.norm();
-        if ft_abs > self.static_mu * fn_abs {
-            c.ft *= self.dynamic_mu * fn_abs / ft_abs;
-            c.slipping = true;
-            c.e_diss = c.ft.dot(&ds).abs();
-        } else {
-            c.slipping = false;
-            c.e_diss = 0.0;
-        }
+        shear_spring(
+            c,
+            (vp2 - vp1) * dt,
+            &d,
+            dist2,
+            f_on_2.norm(),
+            self.static_mu,
+            self.dynamic_mu,
+        );
         c.m1 = (pos - k.x1).cross(&c.ft);
         c.m2 = (pos - k.x2).cross(&(-c.ft));
     }
 
     fn potential_energy(&self, c: &Contact) -> f64 {
-        if !c.touching {
-            return 0.0;
-        }
-        let es = if c.ks > 0.0 {
-            0.5 * c.ft.norm_squared() / c.ks
-        } else {
-            0.0
-        };
-        0.5 * c.fn1.norm_squared() / c.k + es
+        spring_energy(c)
     }
 
     fn rotational(&self) -> bool {

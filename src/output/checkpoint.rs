@@ -96,14 +96,26 @@ impl Checkpointer {
             d.push('\n');
         }
         d.push_str("0\nTMIG 0\n");
-        let hp = dir.join(format!("{}_t={}_0.txt", self.prefix, t));
-        let dp = dir.join(format!("{}_t={}_1.txt", self.prefix, t));
-        std::fs::write(&hp, h).map_err(|e| Error::io(&hp, &e))?;
-        created.push(hp);
-        std::fs::write(&dp, d).map_err(|e| Error::io(&dp, &e))?;
-        created.push(dp);
-        Ok(())
+        write_pair(dir, &self.prefix, t, &h, &d, created)
     }
+}
+
+/// Writes a checkpoint's header `<prefix>_t=<t>_0.txt` and data file `<prefix>_t=<t>_1.txt`
+/// (ESyS: one data file per worker; esys-rs is one worker).
+fn write_pair(
+    dir: &Path,
+    prefix: &str,
+    t: i64,
+    header: &str,
+    data: &str,
+    created: &mut Vec<PathBuf>,
+) -> Result<()> {
+    for (k, text) in [(0, header), (1, data)] {
+        let path = dir.join(format!("{prefix}_t={t}_{k}.txt"));
+        std::fs::write(&path, text).map_err(|e| Error::io(&path, &e))?;
+        created.push(path);
+    }
+    Ok(())
 }
 
 /// The file name part of a prefix (ESyS lists data files relative to the header's folder).
@@ -237,12 +249,6 @@ impl RestartCheckpointer {
             );
         }
         d.push_str("Spheres 0\nTriMesh 0\nMesh2D 0\n");
-        let hp = dir.join(format!("{}_t={}_0.txt", self.prefix, v.t));
-        let dp = dir.join(format!("{}_t={}_1.txt", self.prefix, v.t));
-        std::fs::write(&hp, header).map_err(|e| Error::io(&hp, &e))?;
-        created.push(hp);
-        std::fs::write(&dp, d).map_err(|e| Error::io(&dp, &e))?;
-        created.push(dp);
-        Ok(())
+        write_pair(dir, &self.prefix, v.t, &header, &d, created)
     }
 }
