@@ -11,6 +11,7 @@ use crate::input::geo::Geometry;
 use crate::integrate::integrate;
 use crate::interactions::body::Gravity;
 use crate::interactions::damping::Damping;
+use crate::interactions::order::EsysCells;
 use crate::interactions::registry::GroupSpec;
 use crate::interactions::wall::WallGroup;
 use crate::interactions::{PairGroup, TagFilter};
@@ -430,13 +431,7 @@ impl Simulation {
     fn rebuild_neighbours(&mut self) {
         let dom = self.domain.clone().expect("checked in start");
         // wrap periodic axes; drop particles that left the domain (ESyS deletes them silently)
-        // ESyS shifts a wrapped particle's initial position with it ("initpos - circshift" in its
-        // snapshots), so `displacement` stays the unwrapped total (measured in periodic runs).
-        for (x, x0) in self.p.pos.iter_mut().zip(self.p.init_pos.iter_mut()) {
-            let before = *x;
-            dom.wrap(x);
-            *x0 += *x - before;
-        }
+        self.wrap_positions();
         let outside: Vec<usize> = (0..self.p.len())
             .filter(|&i| !dom.contains(&self.p.pos[i]))
             .collect();
@@ -473,6 +468,8 @@ impl Simulation {
         // measured, a touching pair is counted in both groups from the first step on. Only
         // bonded groups exclude, and esys-rs has none yet, so no pair is excluded here.
         let no_exclusion = |_: i64, _: i64| false;
+        let cells = EsysCells::new(&dom, self.grid_spacing);
+        let epoch = self.rebuilds as u32;
         for g in self.pairs.iter_mut() {
             g.rebuild(
                 &cands,
@@ -480,6 +477,8 @@ impl Simulation {
                 &|s| grid.shift_vec(s),
                 old_ids.as_deref(),
                 &no_exclusion,
+                &cells,
+                epoch,
             );
         }
         for g in self.wall_groups.iter_mut() {
@@ -488,6 +487,18 @@ impl Simulation {
         self.ids_at_rebuild = self.p.id.clone();
         self.grid = Some(grid);
         self.rebuilds += 1;
+    }
+
+    /// Move particles that crossed a periodic boundary to the other side. ESyS shifts a wrapped
+    /// particle's initial position with it ("initpos - circshift" in its snapshots), so the
+    /// `displacement` field stays the unwrapped total (measured in periodic runs).
+    fn wrap_positions(&mut self) {
+        let dom = self.domain.clone().expect("checked in start");
+        for (x, x0) in self.p.pos.iter_mut().zip(self.p.init_pos.iter_mut()) {
+            let before = *x;
+            dom.wrap(x);
+            *x0 += *x - before;
+        }
     }
 
     /// Step part 1: `t += 1` (pre-step runnables run after this).
@@ -598,8 +609,12 @@ impl Simulation {
             // the particles are re-binned now (the dump shows old position = position), but the
             // interaction objects are only updated at the next step (measured: a pair that just
             // separated is still dumped as touching), so the rebuild itself happens then.
-            self.p.rebuild_pos.clone_from(&self.p.pos);
-            self.rebuild_pending = true;
+            // (at t = 0 that search is the initial build, which has just happened)
+            if t > 0 {
+                self.wrap_positions();
+                self.p.rebuild_pos.clone_from(&self.p.pos);
+                self.rebuild_pending = true;
+            }
             let view = RestartView {
                 num_steps: self.num_steps,
                 dt: self.dt,

@@ -12,6 +12,7 @@ pub mod damping;
 pub mod dashpot;
 pub mod elastic;
 pub mod friction;
+pub mod order;
 pub mod registry;
 pub mod rot_friction;
 pub mod wall;
@@ -56,6 +57,14 @@ pub struct Contact {
     pub slipping: bool,
     /// Energy dissipated by sliding in the last step.
     pub e_diss: f64,
+    /// Where ESyS stores this interaction, seen from p1 and from p2: the order in which each
+    /// particle sums its contact forces ([`order`]).
+    pub order: [order::OrderKey; 2],
+    /// For a pair across a periodic boundary, p2's own copy of the interaction. ESyS computes such
+    /// a pair on both sides, each with the partner's shifted ghost copy (`(x1 - L) - x2` and
+    /// `x1 - (x2 + L)` round differently) and each with its own shear history; p1 takes its force
+    /// from this contact, p2 from the twin.
+    pub twin: Option<Box<Contact>>,
 }
 
 impl Contact {
@@ -74,6 +83,8 @@ impl Contact {
             touching: false,
             slipping: false,
             e_diss: 0.0,
+            order: [order::OrderKey::default(); 2],
+            twin: None,
         }
     }
 
@@ -256,6 +267,31 @@ impl Law {
     }
 }
 
+/// Evaluate one contact with p1 at `x1` and p2 at `x2` (one of them a periodic image).
+#[inline]
+fn eval_contact(law: &Law, c: &mut Contact, pp: &Particles, x1: Vec3, x2: Vec3, dt: f64) {
+    let (i, j) = (c.i as usize, c.j as usize);
+    let (r1, r2) = (pp.radius[i], pp.radius[j]);
+    // most candidates are apart: decide that before loading velocities (same test as the laws'
+    // own, `dist^2 < r0^2`, so no pair is treated differently)
+    let r0 = r1 + r2;
+    if (x1 - x2).norm_squared() >= r0 * r0 && !law.reaches_apart() {
+        c.clear();
+        return;
+    }
+    let kin = PairKin {
+        x1,
+        x2,
+        v1: pp.vel[i],
+        v2: pp.vel[j],
+        w1: pp.angvel[i],
+        w2: pp.angvel[j],
+        r1,
+        r2,
+    };
+    with_law!(law, l => l.eval(c, &kin, dt));
+}
+
 /// A named group of pair interactions of one law.
 #[derive(Debug, Clone)]
 pub struct PairGroup {
@@ -298,6 +334,8 @@ impl PairGroup {
         shifts: &dyn Fn([i8; 3]) -> Vec3,
         old_ids: Option<&[i64]>,
         excluded: &dyn Fn(i64, i64) -> bool,
+        cells: &order::EsysCells,
+        epoch: u32,
     ) {
         use std::collections::HashMap;
         let mut old: HashMap<(i64, i64), Contact> = HashMap::with_capacity(self.contacts.len());
@@ -337,7 +375,18 @@ impl PairGroup {
                     } else {
                         Vec3::zeros()
                     };
-                    Contact::new(cd.i, cd.j, shift, k, ks, pos)
+                    let mut c = Contact::new(cd.i, cd.j, shift, k, ks, pos);
+                    if shift != Vec3::zeros() {
+                        let mut t = c.clone();
+                        t.pos -= shift;
+                        c.twin = Some(Box::new(t));
+                    }
+                    let (x1, x2i) = (p.pos[i], p.pos[j]);
+                    c.order = [
+                        order::key(cells, epoch, &x1, p.id[i], &(x2i + shift), p.id[j]),
+                        order::key(cells, epoch, &x2i, p.id[j], &(x1 - shift), p.id[i]),
+                    ];
+                    c
                 }
             };
             self.contacts.push(c);
@@ -362,6 +411,11 @@ impl PairGroup {
             adj[fill[c.j as usize] as usize] = ((ci as u32) << 1) | 1;
             fill[c.j as usize] += 1;
         }
+        // each particle sums its contacts in ESyS's storage order
+        for k in 0..n {
+            let slice = &mut adj[start[k] as usize..start[k + 1] as usize];
+            slice.sort_by_key(|&e| self.contacts[(e >> 1) as usize].order[(e & 1) as usize]);
+        }
         self.adj_start = start;
         self.adj = adj;
     }
@@ -370,28 +424,13 @@ impl PairGroup {
     pub fn apply(&mut self, p: &mut Particles, dt: f64) {
         {
             let pp: &Particles = p;
+            let law = &self.law;
             let run = |c: &mut Contact| {
                 let (i, j) = (c.i as usize, c.j as usize);
-                let (x1, x2) = (pp.pos[i], pp.pos[j] + c.shift);
-                let (r1, r2) = (pp.radius[i], pp.radius[j]);
-                // most candidates are apart: decide that before loading velocities (same test as
-                // the laws' own, `dist^2 < r0^2`, so no pair is treated differently)
-                let r0 = r1 + r2;
-                if (x1 - x2).norm_squared() >= r0 * r0 && !self.law.reaches_apart() {
-                    c.clear();
-                    return;
+                eval_contact(law, c, pp, pp.pos[i], pp.pos[j] + c.shift, dt);
+                if let Some(t) = c.twin.as_deref_mut() {
+                    eval_contact(law, t, pp, pp.pos[i] - t.shift, pp.pos[j], dt);
                 }
-                let kin = PairKin {
-                    x1,
-                    x2,
-                    v1: pp.vel[i],
-                    v2: pp.vel[j],
-                    w1: pp.angvel[i],
-                    w2: pp.angvel[j],
-                    r1,
-                    r2,
-                };
-                with_law!(&self.law, l => l.eval(c, &kin, dt));
             };
             if self.contacts.len() >= PAR_MIN {
                 self.contacts.par_iter_mut().with_min_len(256).for_each(run);
@@ -412,6 +451,7 @@ impl PairGroup {
                     *f += c.ft;
                     *m += c.m1;
                 } else {
+                    let c = c.twin.as_deref().unwrap_or(c);
                     *f -= c.fn1;
                     *f -= c.ft;
                     *m += c.m2;
