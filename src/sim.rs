@@ -467,7 +467,6 @@ impl Simulation {
         // `createExclusion(A, B)` with A a dynamic (contact) group has no effect in ESyS 2.3.5:
         // measured, a touching pair is counted in both groups from the first step on. Only
         // bonded groups exclude, and esys-rs has none yet, so no pair is excluded here.
-        let no_exclusion = |_: i64, _: i64| false;
         let cells = EsysCells::new(&dom, self.grid_spacing);
         let epoch = self.rebuilds as u32;
         for g in self.pairs.iter_mut() {
@@ -476,7 +475,6 @@ impl Simulation {
                 &self.p,
                 &|s| grid.shift_vec(s),
                 old_ids.as_deref(),
-                &no_exclusion,
                 &cells,
                 epoch,
             );

@@ -333,7 +333,6 @@ impl PairGroup {
         p: &Particles,
         shifts: &dyn Fn([i8; 3]) -> Vec3,
         old_ids: Option<&[i64]>,
-        excluded: &dyn Fn(i64, i64) -> bool,
         cells: &order::EsysCells,
         epoch: u32,
     ) {
@@ -351,9 +350,6 @@ impl PairGroup {
                 if !f.accepts(p.tag[i], p.tag[j]) {
                     continue;
                 }
-            }
-            if excluded(p.id[i], p.id[j]) {
-                continue;
             }
             let (k, ks) = self.law.stiffness(p.radius[i], p.radius[j]);
             // A new interaction's contact point is ESyS's formula at creation, x2 + (R2/r0)(x1 - x2);
