@@ -99,17 +99,6 @@ const IFS: &[P] = &[
     req("endTimeStep", Int),
     req("timeStepIncr", Int),
 ];
-const TIFS: &[P] = &[
-    req("interactionName", Str),
-    req("fieldName", Str),
-    req("fileName", Str),
-    req("fileFormat", Str),
-    req("beginTimeStep", Int),
-    req("endTimeStep", Int),
-    req("timeStepIncr", Int),
-    req("tag", Int),
-    req("mask", Int),
-];
 const WFS: &[P] = &[
     req("wallName", Names),
     req("fieldName", Str),
@@ -200,13 +189,6 @@ pub const CLASSES: &[(&str, Sig)] = &[
         Sig {
             name: "CheckedInteractionVectorFieldSaverPrms",
             overloads: &[IFS],
-        },
-    ),
-    (
-        "esys.lsm",
-        Sig {
-            name: "TaggedInteractionScalarFieldSaverPrms",
-            overloads: &[TIFS],
         },
     ),
     (
@@ -306,6 +288,39 @@ pub const LSMMPI_METHODS: &[Sig] = &[
     sig!("getParticleType" []),
 ];
 
+/// Classes of ESyS-Particle 2.3.5 that esys-rs does not provide yet: decks that use them get an
+/// error saying so, not "name is not defined".
+pub const NOT_YET: &[(&str, &str)] = &[
+    ("esys.lsm.geometry", "RandomBoxPacker"),
+    ("esys.lsm.geometry", "CubicBoxPacker"),
+    ("esys.lsm.geometry", "RandomSpherePacker"),
+    ("esys.lsm.geometry", "SimpleSphere"),
+    ("esys.lsm", "NRotBondPrms"),
+    ("esys.lsm", "CappedNRotBondPrms"),
+    ("esys.lsm", "NRotShortBondPrms"),
+    ("esys.lsm", "RotBondPrms"),
+    ("esys.lsm", "BrittleBeamPrms"),
+    ("esys.lsm", "BrittleBeamSCPrms"),
+    ("esys.lsm", "BrittleBeamDZCPrms"),
+    ("esys.lsm", "HertzianElasticPrms"),
+    ("esys.lsm", "HertzianViscoElasticPrms"),
+    ("esys.lsm", "HertzianViscoElasticFrictionPrms"),
+    ("esys.lsm", "HertzMindlinPrms"),
+    ("esys.lsm", "HertzMindlinViscoPrms"),
+    ("esys.lsm", "SpringDashpotFrictionPrms"),
+    ("esys.lsm", "VWFrictionPrms"),
+    ("esys.lsm", "BuoyancyPrms"),
+    ("esys.lsm", "ABCDampingPrms"),
+    ("esys.lsm", "NRotSoftBondedWallPrms"),
+    ("esys.lsm", "RotThermalElasticPrms"),
+    ("esys.lsm", "RotThermalFrictionPrms"),
+    ("esys.lsm", "RotThermalBondPrms"),
+    ("esys.lsm", "TriangleScalarFieldSaverPrms"),
+    ("esys.lsm", "TriangleVectorFieldSaverPrms"),
+    ("esys.lsm", "TaggedInteractionScalarFieldSaverPrms"),
+    ("esys.lsm", "MaxTriggerPrms"),
+];
+
 /// A class signature by name (interaction Prms included) and the module that exports it.
 pub fn class(name: &str) -> Option<(&'static str, &'static Sig)> {
     CLASSES
@@ -326,6 +341,7 @@ pub fn module_classes(module: &str) -> Vec<&'static str> {
         .filter(|(m, _)| *m == module)
         .map(|(_, s)| s.name)
         .collect();
+    v.extend(NOT_YET.iter().filter(|(m, _)| *m == module).map(|(_, n)| *n));
     if module == "esys.lsm" {
         v.extend(
             crate::interactions::registry::ROWS

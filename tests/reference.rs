@@ -140,5 +140,6 @@ cases!(
     periodic_x,
     runnable_wall,
     column_small,
-    api_mix
+    api_mix,
+    column_small_30k
 );

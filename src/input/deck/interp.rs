@@ -1353,7 +1353,9 @@ impl Interp {
                 if name == "Runnable" {
                     return Ok(Value::None);
                 }
-                let (_, sig) = api::class(name).expect("api classes come from the table");
+                let Some((_, sig)) = api::class(name) else {
+                    return Err(self.err(sp, format!("{name} is part of ESyS-Particle 2.3.5 but not implemented in esys-rs yet")));
+                };
                 let a = bind(sig, &pos, &kw).map_err(|e| self.err(arg_sp(e.arg), e.msg))?;
                 self.construct(name, a, sp)
             }

@@ -1,0 +1,5 @@
+from esys.lsm import *
+from esys.lsm.util import *
+sim = LsmMpi(numWorkerProcesses=1, mpiDimList=[1, 1, 1])
+sim.initNeighbourSearch(particleType="RotSphere", gridSpacing=2.5, verletDist=0.2)
+sim.createInteractionGroup(HertzMindlinPrms(name="hm", youngsModulus=1.0e8, poissonsRatio=0.25, dynamicMu=0.5))
