@@ -341,7 +341,12 @@ pub fn module_classes(module: &str) -> Vec<&'static str> {
         .filter(|(m, _)| *m == module)
         .map(|(_, s)| s.name)
         .collect();
-    v.extend(NOT_YET.iter().filter(|(m, _)| *m == module).map(|(_, n)| *n));
+    v.extend(
+        NOT_YET
+            .iter()
+            .filter(|(m, _)| *m == module)
+            .map(|(_, n)| *n),
+    );
     if module == "esys.lsm" {
         v.extend(
             crate::interactions::registry::ROWS

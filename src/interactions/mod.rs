@@ -57,9 +57,6 @@ pub struct Contact {
     pub slipping: bool,
     /// Energy dissipated by sliding in the last step.
     pub e_diss: f64,
-    /// Where ESyS stores this interaction, seen from p1 and from p2: the order in which each
-    /// particle sums its contact forces ([`order`]).
-    pub order: [order::OrderKey; 2],
     /// For a pair across a periodic boundary, p2's own copy of the interaction. ESyS computes such
     /// a pair on both sides, each with the partner's shifted ghost copy (`(x1 - L) - x2` and
     /// `x1 - (x2 + L)` round differently) and each with its own shear history; p1 takes its force
@@ -83,7 +80,6 @@ impl Contact {
             touching: false,
             slipping: false,
             e_diss: 0.0,
-            order: [order::OrderKey::default(); 2],
             twin: None,
         }
     }
@@ -301,6 +297,10 @@ pub struct PairGroup {
     pub law: Law,
     pub filter: Option<TagFilter>,
     pub contacts: Vec<Contact>,
+    /// Per contact, its place in ESyS's storage seen from p1 and from p2 ([`order`]): the order in
+    /// which each particle sums its contact forces. Kept apart from the contacts, which the time
+    /// step streams through, because it is only read at rebuilds.
+    order: Vec<[order::OrderKey; 2]>,
     /// CSR: contacts of particle p are `adj[adj_start[p]..adj_start[p+1]]`, each `contact<<1 | side`.
     adj_start: Vec<u32>,
     adj: Vec<u32>,
@@ -317,6 +317,7 @@ impl PairGroup {
             law,
             filter,
             contacts: Vec::new(),
+            order: Vec::new(),
             adj_start: Vec::new(),
             adj: Vec::new(),
         }
@@ -337,13 +338,15 @@ impl PairGroup {
         epoch: u32,
     ) {
         use std::collections::HashMap;
-        let mut old: HashMap<(i64, i64), Contact> = HashMap::with_capacity(self.contacts.len());
+        let mut old: HashMap<(i64, i64), (Contact, [order::OrderKey; 2])> =
+            HashMap::with_capacity(self.contacts.len());
         if let Some(ids) = old_ids {
-            for c in self.contacts.drain(..) {
-                old.insert((ids[c.i as usize], ids[c.j as usize]), c);
+            for (c, o) in self.contacts.drain(..).zip(self.order.drain(..)) {
+                old.insert((ids[c.i as usize], ids[c.j as usize]), (c, o));
             }
         }
         self.contacts.clear();
+        self.order.clear();
         for cd in cands {
             let (i, j) = (cd.i as usize, cd.j as usize);
             if let Some(f) = &self.filter {
@@ -358,13 +361,27 @@ impl PairGroup {
             let x2 = p.pos[j] + shift;
             let d2 = (p.pos[i] - x2).norm_squared();
             let r0 = p.radius[i] + p.radius[j];
-            let c = match old.remove(&(p.id[i], p.id[j])) {
-                Some(prev) if d2 <= r0 * r0 => Contact {
-                    i: cd.i,
-                    j: cd.j,
-                    shift,
-                    ..prev
-                },
+            let (c, keys) = match old.remove(&(p.id[i], p.id[j])) {
+                Some((prev, keys)) if d2 <= r0 * r0 => {
+                    let mut c = Contact {
+                        i: cd.i,
+                        j: cd.j,
+                        shift,
+                        ..prev
+                    };
+                    // a particle wrapped since: the pair may have started or stopped crossing
+                    match (shift != Vec3::zeros(), c.twin.is_some()) {
+                        (true, false) => {
+                            c.twin = Some(Box::new(Contact {
+                                twin: None,
+                                ..c.clone()
+                            }))
+                        }
+                        (false, true) => c.twin = None,
+                        _ => {}
+                    }
+                    (c, keys)
+                }
                 _ => {
                     let pos = if self.law.initial_contact_point() {
                         x2 + (p.pos[i] - x2) * (p.radius[j] / r0)
@@ -378,13 +395,14 @@ impl PairGroup {
                         c.twin = Some(Box::new(t));
                     }
                     let (x1, x2i) = (p.pos[i], p.pos[j]);
-                    c.order = [
+                    let keys = [
                         order::key(cells, epoch, &x1, p.id[i], &(x2i + shift), p.id[j]),
                         order::key(cells, epoch, &x2i, p.id[j], &(x1 - shift), p.id[i]),
                     ];
-                    c
+                    (c, keys)
                 }
             };
+            self.order.push(keys);
             self.contacts.push(c);
         }
         self.build_csr(p.len());
@@ -410,7 +428,7 @@ impl PairGroup {
         // each particle sums its contacts in ESyS's storage order
         for k in 0..n {
             let slice = &mut adj[start[k] as usize..start[k + 1] as usize];
-            slice.sort_by_key(|&e| self.contacts[(e >> 1) as usize].order[(e & 1) as usize]);
+            slice.sort_by_key(|&e| self.order[(e >> 1) as usize][(e & 1) as usize]);
         }
         self.adj_start = start;
         self.adj = adj;
