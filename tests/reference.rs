@@ -23,6 +23,66 @@ fn skip(name: &str) -> bool {
     name == "COMMAND" || name.ends_with(".log") || name.starts_with("snap_t=")
 }
 
+/// Snapshot checkpoints (`CheckPointPrms`): ESyS lists particles in its cell order and writes no
+/// revision number in the header, so data lines are compared sorted by id (their 5th token) and
+/// the header's version line is left out; every number must agree to its 9 printed digits.
+fn check_snapshots(
+    name: &str,
+    a: &std::path::Path,
+    ours: &std::path::Path,
+    failures: &mut Vec<String>,
+) -> usize {
+    let mut n = 0;
+    let mut files: Vec<_> = std::fs::read_dir(a)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .filter(|f| f.starts_with("snap_t="))
+        .collect();
+    files.sort();
+    for f in files {
+        let theirs = std::fs::read_to_string(a.join(&f)).unwrap();
+        let Ok(mine) = std::fs::read_to_string(ours.join(&f)) else {
+            failures.push(format!("{name}: esys-rs wrote no {f}"));
+            continue;
+        };
+        let canon = |t: &str| -> String {
+            let lines: Vec<&str> = t.lines().collect();
+            if f.ends_with("_0.txt") {
+                return lines
+                    .iter()
+                    .enumerate()
+                    .filter(|(k, _)| *k != 4)
+                    .map(|(_, l)| *l)
+                    .collect::<Vec<_>>()
+                    .join("\n");
+            }
+            let n: usize = lines[0].trim().parse().unwrap();
+            let mut body: Vec<&str> = lines[1..=n].to_vec();
+            body.sort_by_key(|l| {
+                l.split_whitespace()
+                    .nth(4)
+                    .and_then(|t| t.parse::<i64>().ok())
+            });
+            let mut out = vec![lines[0]];
+            out.extend(body);
+            out.extend(&lines[n + 1..]);
+            out.join("\n")
+        };
+        let d =
+            esys_compare::diff_text(&canon(&theirs), &canon(&mine), Style { g_digits: 9 }, false);
+        if let Some(m) = d.structure {
+            failures.push(format!("{name}: {f}: shape differs from ESyS: {m}"));
+        } else if let Some(k) = d.first_inexact() {
+            let (c, x, y) = d.rows[k].first.clone().unwrap_or_default();
+            failures.push(format!(
+                "{name}: {f}: line {k} differs from ESyS in column {c}: ESyS {x}, esys-rs {y}"
+            ));
+        }
+        n += 1;
+    }
+    n
+}
+
 #[allow(non_snake_case)]
 fn case(name: &str) {
     let root = common::root();
@@ -111,6 +171,10 @@ fn case(name: &str) {
             ours.max_rel(),
             theirs.max_rel()
         ));
+    }
+    let snaps = check_snapshots(name, &a, dir.path(), &mut failures);
+    if snaps > 0 {
+        report.push(format!("snapshot files (sorted by id, 9 digits): {snaps}"));
     }
     println!("case {name}:\n  {}", report.join("\n  "));
     assert!(

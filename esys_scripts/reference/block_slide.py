@@ -59,4 +59,17 @@ sim.createFieldSaver(InteractionScalarFieldSaverPrms(interactionName="friction",
 sim.createFieldSaver(WallVectorFieldSaverPrms(wallName=["floor", "back"], fieldName="Force", fileName="wall_force.dat", fileFormat="RAW_SERIES", beginTimeStep=0, endTimeStep=N, timeStepIncr=every))
 sim.createFieldSaver(WallVectorFieldSaverPrms(wallName="floor", fieldName="Position", fileName="wall_pos.dat", fileFormat="RAW_SERIES", beginTimeStep=0, endTimeStep=N, timeStepIncr=4000))
 sim.createFieldSaver(ParticleVectorFieldSaverPrms(fieldName="ang_velocity", fileName="angvel", fileFormat="RAW2", beginTimeStep=0, endTimeStep=N, timeStepIncr=4000))
+# more formats: DX, and the interaction RAW variants, MAX and vector savers
+sim.createFieldSaver(ParticleScalarFieldSaverPrms(fieldName="e_kin", fileName="ekin_dx", fileFormat="DX", beginTimeStep=0, endTimeStep=N, timeStepIncr=6000))
+sim.createFieldSaver(ParticleVectorFieldSaverPrms(fieldName="velocity", fileName="vel_dx", fileFormat="DX", beginTimeStep=0, endTimeStep=N, timeStepIncr=6000))
+sim.createFieldSaver(ParticleVectorFieldSaverPrms(fieldName="displacement", fileName="disp_series.dat", fileFormat="RAW_SERIES", beginTimeStep=0, endTimeStep=N, timeStepIncr=3000))
+sim.createFieldSaver(ParticleVectorFieldSaverPrms(fieldName="force", fileName="force_max.dat", fileFormat="MAX", beginTimeStep=0, endTimeStep=N, timeStepIncr=every))
+for fmt in ["RAW", "RAW2", "RAW_WITH_ID"]:
+    sim.createFieldSaver(InteractionScalarFieldSaverPrms(interactionName="friction", fieldName="count", fileName="count_" + fmt, fileFormat=fmt, beginTimeStep=1, endTimeStep=N, timeStepIncr=4000))
+sim.createFieldSaver(InteractionScalarFieldSaverPrms(interactionName="friction", fieldName="sticking", fileName="sticking.dat", fileFormat="SUM", beginTimeStep=0, endTimeStep=N, timeStepIncr=every))
+sim.createFieldSaver(InteractionScalarFieldSaverPrms(interactionName="friction", fieldName="dissipated_energy", fileName="ediss.dat", fileFormat="SUM", beginTimeStep=0, endTimeStep=N, timeStepIncr=every))
+for fmt in ["RAW2", "RAW_WITH_ID"]:
+    sim.createFieldSaver(InteractionVectorFieldSaverPrms(interactionName="friction", fieldName="force", fileName="iforce_" + fmt, fileFormat=fmt, beginTimeStep=1, endTimeStep=N, timeStepIncr=4000))
+for field in ["normal_force", "tangential_force"]:
+    sim.createFieldSaver(InteractionVectorFieldSaverPrms(interactionName="friction", fieldName=field, fileName=field + "_sum.dat", fileFormat="SUM", beginTimeStep=0, endTimeStep=N, timeStepIncr=every))
 sim.run()

@@ -488,6 +488,13 @@ impl PairGroup {
         }
     }
 
+    /// Contact indices in ESyS's storage order (as its single worker lists them in savers).
+    pub fn storage_order(&self) -> Vec<usize> {
+        let mut idx: Vec<usize> = (0..self.contacts.len()).collect();
+        idx.sort_by_key(|&k| self.order[k][0]);
+        idx
+    }
+
     /// Number of touching pairs (ESyS's `count` summed).
     pub fn touching(&self) -> usize {
         self.contacts.iter().filter(|c| c.touching).count()

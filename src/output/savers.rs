@@ -293,8 +293,12 @@ impl Saver {
             }
             Source::InteractionScalar { group, field } => {
                 let g = find_group(v, group)?;
-                let vals: Vec<f64> = g
-                    .contacts
+                let contacts: Vec<&Contact> = g
+                    .storage_order()
+                    .into_iter()
+                    .map(|k| &g.contacts[k])
+                    .collect();
+                let vals: Vec<f64> = contacts
                     .iter()
                     .map(|c| interaction_scalar(g, c, field))
                     .collect();
@@ -307,7 +311,7 @@ impl Saver {
                         let _ = writeln!(s, "{}", g6(if vals.is_empty() { 0.0 } else { m }));
                     }
                     _ => {
-                        for (c, x) in g.contacts.iter().zip(&vals) {
+                        for (c, x) in contacts.iter().zip(&vals) {
                             interaction_prefix(&mut s, v, c, self.format);
                             let _ = writeln!(s, "{}", g6(*x));
                         }
@@ -316,8 +320,12 @@ impl Saver {
             }
             Source::InteractionVector { group, field } => {
                 let g = find_group(v, group)?;
-                let vals: Vec<Vec3> = g
-                    .contacts
+                let contacts: Vec<&Contact> = g
+                    .storage_order()
+                    .into_iter()
+                    .map(|k| &g.contacts[k])
+                    .collect();
+                let vals: Vec<Vec3> = contacts
                     .iter()
                     .map(|c| interaction_vector(g, c, field))
                     .collect();
@@ -327,7 +335,7 @@ impl Saver {
                         let _ = writeln!(s, "{}", vec6(&t));
                     }
                     _ => {
-                        for (c, x) in g.contacts.iter().zip(&vals) {
+                        for (c, x) in contacts.iter().zip(&vals) {
                             interaction_prefix(&mut s, v, c, self.format);
                             let _ = writeln!(s, "{}", vec6(x));
                         }
@@ -432,7 +440,8 @@ pub fn interaction_scalar(g: &PairGroup, c: &Contact, field: &str) -> f64 {
 pub fn interaction_vector(g: &PairGroup, c: &Contact, field: &str) -> Vec3 {
     match field {
         "force" => g.law.force_field(c),
-        "normal_force" => c.fn1,
+        // measured: ESyS saves the normal force on p2 but the tangential force on p1
+        "normal_force" => -c.fn1,
         "tangential_force" | "frictional_force" => c.ft,
         _ => Vec3::zeros(),
     }

@@ -2675,6 +2675,12 @@ impl Interp {
         };
         savers::check_format(&source, format)
             .map_err(|m| format!("fileFormat '{fmt_s}' for field '{field}': {m}"))?;
+        if format == Format::Max && matches!(source, savers::Source::InteractionScalar { .. }) {
+            sim.borrow_mut().warn(format!(
+                "{}: real ESyS-Particle 2.3.5 crashes (segfault) on an interaction-scalar MAX saver (measured); esys-rs writes it",
+                a.string("fileName")
+            ));
+        }
         let (b, e, i) = (
             a.i64("beginTimeStep"),
             a.i64("endTimeStep"),
