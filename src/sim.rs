@@ -11,7 +11,7 @@ use crate::input::geo::Geometry;
 use crate::integrate::integrate;
 use crate::interactions::body::Gravity;
 use crate::interactions::damping::Damping;
-use crate::interactions::order::EsysCells;
+use crate::interactions::order::{CellOrder, EsysCells};
 use crate::interactions::registry::GroupSpec;
 use crate::interactions::wall::WallGroup;
 use crate::interactions::{PairGroup, TagFilter};
@@ -63,6 +63,10 @@ pub struct Simulation {
     /// Ids of all particles, to reject duplicates in O(1).
     ids: HashSet<i64>,
     rebuild_pending: bool,
+    /// Per particle: wrapped across a periodic boundary since the last rebuild.
+    wrapped: Vec<bool>,
+    /// ESyS's per-cell particle order, for its summation order.
+    cell_order: CellOrder,
     pub deleted: u64,
 }
 
@@ -98,6 +102,8 @@ impl Simulation {
             rebuilds: 0,
             ids: HashSet::new(),
             rebuild_pending: false,
+            wrapped: Vec::new(),
+            cell_order: CellOrder::default(),
             deleted: 0,
         }
     }
@@ -454,6 +460,10 @@ impl Simulation {
             }
             let keep: Vec<usize> = (0..self.p.len()).filter(|i| !outside.contains(i)).collect();
             self.p.permute(&keep);
+            self.wrapped = keep
+                .iter()
+                .map(|&i| self.wrapped.get(i).copied().unwrap_or(false))
+                .collect();
         }
         self.p.rebuild_pos.clone_from(&self.p.pos);
         let rmax = self.p.radius.iter().cloned().fold(0.0, f64::max);
@@ -468,6 +478,8 @@ impl Simulation {
         // measured, a touching pair is counted in both groups from the first step on. Only
         // bonded groups exclude, and esys-rs has none yet, so no pair is excluded here.
         let cells = EsysCells::new(&dom, self.grid_spacing);
+        self.cell_order
+            .update(&cells, self.mpi_dims, &self.p.id, &self.p.pos);
         let epoch = self.rebuilds as u32;
         for g in self.pairs.iter_mut() {
             g.rebuild(
@@ -476,6 +488,8 @@ impl Simulation {
                 &|s| grid.shift_vec(s),
                 old_ids.as_deref(),
                 &cells,
+                &self.cell_order,
+                &self.wrapped,
                 epoch,
             );
         }
@@ -483,6 +497,8 @@ impl Simulation {
             g.rebuild(&self.p, &self.walls, self.grid_spacing);
         }
         self.ids_at_rebuild = self.p.id.clone();
+        self.wrapped.clear();
+        self.wrapped.resize(self.p.len(), false);
         self.grid = Some(grid);
         self.rebuilds += 1;
     }
@@ -492,10 +508,20 @@ impl Simulation {
     /// `displacement` field stays the unwrapped total (measured in periodic runs).
     fn wrap_positions(&mut self) {
         let dom = self.domain.clone().expect("checked in start");
-        for (x, x0) in self.p.pos.iter_mut().zip(self.p.init_pos.iter_mut()) {
+        self.wrapped.resize(self.p.len(), false);
+        for ((x, x0), w) in self
+            .p
+            .pos
+            .iter_mut()
+            .zip(self.p.init_pos.iter_mut())
+            .zip(self.wrapped.iter_mut())
+        {
             let before = *x;
             dom.wrap(x);
-            *x0 += *x - before;
+            if *x != before {
+                *x0 += *x - before;
+                *w = true;
+            }
         }
     }
 

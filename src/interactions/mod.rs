@@ -335,6 +335,8 @@ impl PairGroup {
         shifts: &dyn Fn([i8; 3]) -> Vec3,
         old_ids: Option<&[i64]>,
         cells: &order::EsysCells,
+        cell_order: &order::CellOrder,
+        wrapped: &[bool],
         epoch: u32,
     ) {
         use std::collections::HashMap;
@@ -369,16 +371,22 @@ impl PairGroup {
                         shift,
                         ..prev
                     };
-                    // a particle wrapped since: the pair may have started or stopped crossing
-                    match (shift != Vec3::zeros(), c.twin.is_some()) {
-                        (true, false) => {
-                            c.twin = Some(Box::new(Contact {
+                    // A particle wrapped since: the pair may have started or stopped crossing.
+                    // When it stops, the copy that goes on is that of the worker now holding
+                    // both particles: p2's copy (the twin) if p1 is the one that moved.
+                    match (shift != Vec3::zeros(), c.twin.take()) {
+                        (true, None) => c.twin = Some(Box::new(c.clone())),
+                        (true, Some(t)) => c.twin = Some(t),
+                        (false, Some(t)) if wrapped.get(i).copied().unwrap_or(false) => {
+                            c = Contact {
+                                i: cd.i,
+                                j: cd.j,
+                                shift,
                                 twin: None,
-                                ..c.clone()
-                            }))
+                                ..*t
+                            };
                         }
-                        (false, true) => c.twin = None,
-                        _ => {}
+                        (false, _) => {}
                     }
                     (c, keys)
                 }
@@ -396,8 +404,24 @@ impl PairGroup {
                     }
                     let (x1, x2i) = (p.pos[i], p.pos[j]);
                     let keys = [
-                        order::key(cells, epoch, &x1, p.id[i], &(x2i + shift), p.id[j]),
-                        order::key(cells, epoch, &x2i, p.id[j], &(x1 - shift), p.id[i]),
+                        order::key(
+                            cells,
+                            cell_order,
+                            epoch,
+                            &x1,
+                            p.id[i],
+                            &(x2i + shift),
+                            p.id[j],
+                        ),
+                        order::key(
+                            cells,
+                            cell_order,
+                            epoch,
+                            &x2i,
+                            p.id[j],
+                            &(x1 - shift),
+                            p.id[i],
+                        ),
                     ];
                     (c, keys)
                 }

@@ -5,9 +5,11 @@
 //!
 //! - a neighbour search creates pairs cell by cell on ESyS's grid (cell edge `gridSpacing`, origin
 //!   the domain minimum padded symmetrically to whole cells on non-periodic axes), cells in
-//!   lexicographic (x, y, z) order; within a cell particles go by ascending id; first the pairs
-//!   inside the cell (i before j), then with the 13 forward neighbour cells, offsets in
-//!   lexicographic order, home particle outer, neighbour particle inner;
+//!   lexicographic (x, y, z) order; first the pairs inside the cell (i before j), then with the 13
+//!   forward neighbour cells, offsets in lexicographic order, home particle outer, neighbour
+//!   particle inner — each cell's particles in the order of its list ([`CellOrder`]): by id at the
+//!   start, a particle moving to a cell of the same MPI worker inserted by id, one arriving from
+//!   another worker (across a subdomain or a periodic boundary) appended at the end;
 //! - at a rebuild the interactions still "persistent" (`|D|^2 <= r0^2`) keep their places and the
 //!   new ones are appended in creation order.
 //!
@@ -18,12 +20,15 @@
 
 use crate::math::Vec3;
 use crate::model::domain::Domain;
+use std::collections::HashMap;
 
 /// ESyS's neighbour grid, used only for the order keys.
 #[derive(Debug, Clone, Copy)]
 pub struct EsysCells {
     base: Vec3,
     cell: f64,
+    /// number of cells per axis
+    n: [i64; 3],
 }
 
 impl EsysCells {
@@ -38,14 +43,20 @@ impl EsysCells {
             }
         }
         let mut base = d.min;
+        let mut n = [1i64; 3];
         for k in 0..3 {
+            let l = d.max[k] - d.min[k];
+            let cells = if d.periodic[k] {
+                (l / gs).round()
+            } else {
+                (l / gs).ceil()
+            };
             if !d.periodic[k] {
-                let l = d.max[k] - d.min[k];
-                let n = (l / gs).ceil();
-                base[k] -= 0.5 * (n * gs - l);
+                base[k] -= 0.5 * (cells * gs - l);
             }
+            n[k] = (cells as i64).max(1);
         }
-        EsysCells { base, cell: gs }
+        EsysCells { base, cell: gs, n }
     }
 
     fn cell_of(&self, x: &Vec3) -> [i64; 3] {
@@ -54,6 +65,82 @@ impl EsysCells {
             c[k] = ((x[k] - self.base[k]) / self.cell).floor() as i64;
         }
         c
+    }
+}
+
+/// The order of particles in each of ESyS's cells, kept from one neighbour rebuild to the next.
+#[derive(Debug, Clone, Default)]
+pub struct CellOrder {
+    lists: HashMap<[i64; 3], Vec<i64>>,
+    cell_of: HashMap<i64, [i64; 3]>,
+    rank: HashMap<i64, u32>,
+}
+
+impl CellOrder {
+    /// Re-bin the particles (ids with their positions) as ESyS's rebuild does; `workers` is the
+    /// deck's `mpiDimList`, which decides whether a move crosses into another worker's cells.
+    pub fn update(&mut self, cells: &EsysCells, workers: [i64; 3], ids: &[i64], pos: &[Vec3]) {
+        let worker = |c: &[i64; 3]| -> [i64; 3] {
+            let mut w = [0i64; 3];
+            for k in 0..3 {
+                let p = workers[k].max(1);
+                let ck = c[k].clamp(0, cells.n[k] - 1);
+                w[k] = ck * p / cells.n[k];
+            }
+            w
+        };
+        let present: std::collections::HashSet<i64> = ids.iter().copied().collect();
+        // particles that are gone (left the domain)
+        let gone: Vec<i64> = self
+            .cell_of
+            .keys()
+            .filter(|id| !present.contains(id))
+            .copied()
+            .collect();
+        for id in gone {
+            if let Some(c) = self.cell_of.remove(&id) {
+                if let Some(l) = self.lists.get_mut(&c) {
+                    l.retain(|&x| x != id);
+                }
+            }
+        }
+        let mut moves: Vec<(i64, Option<[i64; 3]>, [i64; 3])> = Vec::new();
+        for (&id, x) in ids.iter().zip(pos) {
+            let c = cells.cell_of(x);
+            match self.cell_of.get(&id) {
+                Some(old) if *old == c => {}
+                old => moves.push((id, old.copied(), c)),
+            }
+        }
+        moves.sort_by_key(|m| m.0);
+        for (id, old, _) in &moves {
+            if let Some(o) = old {
+                if let Some(l) = self.lists.get_mut(o) {
+                    l.retain(|x| x != id);
+                }
+            }
+        }
+        for (id, old, new) in moves {
+            let l = self.lists.entry(new).or_default();
+            let foreign = old.is_some_and(|o| worker(&o) != worker(&new));
+            if foreign {
+                l.push(id);
+            } else {
+                let at = l.iter().position(|&x| x > id).unwrap_or(l.len());
+                l.insert(at, id);
+            }
+            self.cell_of.insert(id, new);
+        }
+        self.rank.clear();
+        for l in self.lists.values() {
+            for (k, &id) in l.iter().enumerate() {
+                self.rank.insert(id, k as u32);
+            }
+        }
+    }
+
+    fn rank(&self, id: i64) -> i64 {
+        self.rank.get(&id).map(|&r| r as i64).unwrap_or(id)
     }
 }
 
@@ -78,9 +165,10 @@ fn block(d: [i64; 3]) -> u8 {
 }
 
 /// The key of a pair created at `epoch`, seen from the particle at `x_self` (id `id_self`) with its
-/// partner's image at `x_other`.
+/// partner's image at `x_other`. (`id_home`/`id_other` of the key hold list positions.)
 pub fn key(
     cells: &EsysCells,
+    order: &CellOrder,
     epoch: u32,
     x_self: &Vec3,
     id_self: i64,
@@ -88,6 +176,8 @@ pub fn key(
     id_other: i64,
 ) -> OrderKey {
     let (cs, co) = (cells.cell_of(x_self), cells.cell_of(x_other));
+    // positions in the cells' lists (a ghost image sits at its particle's place in its list)
+    let (id_self, id_other) = (order.rank(id_self), order.rank(id_other));
     let (home, other, id_home, id_other) = if cs == co {
         (cs, co, id_self.min(id_other), id_self.max(id_other))
     } else if cs < co {
