@@ -14,7 +14,7 @@ use crate::interactions::damping::Damping;
 use crate::interactions::order::{CellOrder, EsysCells};
 use crate::interactions::registry::GroupSpec;
 use crate::interactions::wall::WallGroup;
-use crate::interactions::{PairGroup, TagFilter};
+use crate::interactions::{PairGroup, Rebuild, TagFilter};
 use crate::math::{Vec3, ESYS_PI};
 use crate::model::domain::Domain;
 use crate::model::particles::{tag_matches, ParticleData, Particles};
@@ -481,17 +481,18 @@ impl Simulation {
         self.cell_order
             .update(&cells, self.mpi_dims, &self.p.id, &self.p.pos);
         let epoch = self.rebuilds as u32;
+        let shifts = |s: [i8; 3]| grid.shift_vec(s);
+        let r = Rebuild {
+            cands: &cands,
+            shifts: &shifts,
+            old_ids: old_ids.as_deref(),
+            cells: &cells,
+            cell_order: &self.cell_order,
+            wrapped: &self.wrapped,
+            epoch,
+        };
         for g in self.pairs.iter_mut() {
-            g.rebuild(
-                &cands,
-                &self.p,
-                &|s| grid.shift_vec(s),
-                old_ids.as_deref(),
-                &cells,
-                &self.cell_order,
-                &self.wrapped,
-                epoch,
-            );
+            g.rebuild(&r, &self.p);
         }
         for g in self.wall_groups.iter_mut() {
             g.rebuild(&self.p, &self.walls, self.grid_spacing);

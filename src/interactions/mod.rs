@@ -288,6 +288,22 @@ fn eval_contact(law: &Law, c: &mut Contact, pp: &Particles, x1: Vec3, x2: Vec3, 
     with_law!(law, l => l.eval(c, &kin, dt));
 }
 
+/// What a neighbour rebuild hands every pair group.
+pub struct Rebuild<'a> {
+    /// Candidate pairs (within `r1 + r2 + skin`), in (i, j) order.
+    pub cands: &'a [Candidate],
+    /// Image shift vector of a candidate's periodic offset.
+    pub shifts: &'a dyn Fn([i8; 3]) -> Vec3,
+    /// Ids of the particles at the previous rebuild (contacts index particles by position).
+    pub old_ids: Option<&'a [i64]>,
+    pub cells: &'a order::EsysCells,
+    pub cell_order: &'a order::CellOrder,
+    /// Per particle: wrapped across a periodic boundary since the previous rebuild.
+    pub wrapped: &'a [bool],
+    /// Count of rebuilds so far: the creation epoch of new interactions.
+    pub epoch: u32,
+}
+
 /// A named group of pair interactions of one law.
 #[derive(Debug, Clone)]
 pub struct PairGroup {
@@ -328,18 +344,17 @@ impl PairGroup {
     /// new interaction object (zero history, contact point from the creation formula). Measured: a
     /// pair resting at exactly `|D| = r0` keeps its creation-time contact point for the whole run,
     /// while a pair that has separated shows the point of its re-creation.
-    pub fn rebuild(
-        &mut self,
-        cands: &[Candidate],
-        p: &Particles,
-        shifts: &dyn Fn([i8; 3]) -> Vec3,
-        old_ids: Option<&[i64]>,
-        cells: &order::EsysCells,
-        cell_order: &order::CellOrder,
-        wrapped: &[bool],
-        epoch: u32,
-    ) {
+    pub fn rebuild(&mut self, r: &Rebuild, p: &Particles) {
         use std::collections::HashMap;
+        let Rebuild {
+            cands,
+            shifts,
+            old_ids,
+            cells,
+            cell_order,
+            wrapped,
+            epoch,
+        } = *r;
         let mut old: HashMap<(i64, i64), (Contact, [order::OrderKey; 2])> =
             HashMap::with_capacity(self.contacts.len());
         if let Some(ids) = old_ids {
