@@ -8,7 +8,7 @@
 //! `k = K (R1+R2)/2` — ESyS drops its `scaling` flag on the way to the workers (measured: 225 N/m
 //! for K = 3e5, r0 = 1.5 mm with scaling False and True alike).
 
-use super::{linear_normal, spring_energy, Contact, PairKin, PairLaw};
+use super::{linear_contact, spring_energy, Contact, PairKin, PairLaw};
 
 #[derive(Debug, Clone, Copy)]
 pub enum ElasticScaling {
@@ -42,14 +42,7 @@ impl PairLaw for Elastic {
         (k, 0.0)
     }
     fn eval(&self, c: &mut Contact, k: &PairKin, _dt: f64) {
-        match linear_normal(k, c.k) {
-            Some((f_on_2, pos, _, _)) => {
-                c.fn1 = -f_on_2;
-                c.pos = pos;
-                c.touching = true;
-            }
-            None => c.clear(),
-        }
+        linear_contact(c, k);
     }
     fn potential_energy(&self, c: &Contact) -> f64 {
         spring_energy(c)

@@ -7,7 +7,7 @@
 //! scaling (3D) `k = K (R1+R2)/2`, `ks = KS (R1+R2)/2` — twice NRotElastic's scaled value; ESyS's
 //! short constructor leaves scaling off even though its warning says otherwise (measured).
 
-use super::{linear_normal, shear_spring, spring_energy, Contact, PairKin, PairLaw};
+use super::{linear_contact, shear_spring, spring_energy, Contact, PairKin, PairLaw};
 
 #[derive(Debug, Clone)]
 pub struct NRotFriction {
@@ -23,13 +23,9 @@ impl PairLaw for NRotFriction {
         (f * self.normal_k, f * self.shear_k)
     }
     fn eval(&self, c: &mut Contact, k: &PairKin, dt: f64) {
-        let Some((f_on_2, pos, d, dist2)) = linear_normal(k, c.k) else {
-            c.clear();
+        let Some((f_on_2, d, dist2)) = linear_contact(c, k) else {
             return;
         };
-        c.fn1 = -f_on_2;
-        c.pos = pos;
-        c.touching = true;
         shear_spring(
             c,
             (k.v2 - k.v1) * dt,

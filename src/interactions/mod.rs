@@ -188,6 +188,25 @@ pub fn spring_energy(c: &Contact) -> f64 {
     0.5 * c.fn1.norm_squared() / c.k + es
 }
 
+/// The normal part shared by the linear laws: set `c`'s normal force on p1, contact point and
+/// touching flag from [`linear_normal`], or clear `c` when apart. Returns the normal force on p2,
+/// `D` and `|D|^2` for the shear part.
+#[inline]
+pub fn linear_contact(c: &mut Contact, k: &PairKin) -> Option<(Vec3, Vec3, f64)> {
+    match linear_normal(k, c.k) {
+        Some((f_on_2, pos, d, dist2)) => {
+            c.fn1 = -f_on_2;
+            c.pos = pos;
+            c.touching = true;
+            Some((f_on_2, d, dist2))
+        }
+        None => {
+            c.clear();
+            None
+        }
+    }
+}
+
 /// Which pairs a group acts on: all, or ESyS's tagged rule (tags sorted ascending on both sides,
 /// `(t1&m1)==(tag1&m1) && (t2&m2)==(tag2&m2)`, pis/pi_storage_ne_t.hpp, dossier §3.1).
 #[derive(Debug, Clone)]
@@ -527,11 +546,11 @@ impl PairGroup {
         }
     }
 
-    /// Contact indices in ESyS's storage order (as its single worker lists them in savers).
-    pub fn storage_order(&self) -> Vec<usize> {
+    /// The contacts in ESyS's storage order (as its single worker lists them in savers).
+    pub fn stored_contacts(&self) -> Vec<&Contact> {
         let mut idx: Vec<usize> = (0..self.contacts.len()).collect();
         idx.sort_by_key(|&k| self.order[k][0]);
-        idx
+        idx.into_iter().map(|k| &self.contacts[k]).collect()
     }
 
     /// Number of touching pairs (ESyS's `count` summed).

@@ -12,7 +12,7 @@
 //! `min(R1,R2)`, `effA = effR^2`, `effL = R1+R2`; same for ks. `FrictionPrms(E, nu, ...)` is this law
 //! with `K = pi E`, `KS = pi E/(2(1+nu))` and scaling on.
 
-use super::{linear_normal, shear_spring, spring_energy, Contact, PairKin, PairLaw};
+use super::{linear_contact, shear_spring, spring_energy, Contact, PairKin, PairLaw};
 
 #[derive(Debug, Clone)]
 pub struct RotFriction {
@@ -40,13 +40,10 @@ impl PairLaw for RotFriction {
     }
 
     fn eval(&self, c: &mut Contact, k: &PairKin, dt: f64) {
-        let Some((f_on_2, pos, d, dist2)) = linear_normal(k, c.k) else {
-            c.clear();
+        let Some((f_on_2, d, dist2)) = linear_contact(c, k) else {
             return;
         };
-        c.fn1 = -f_on_2;
-        c.pos = pos;
-        c.touching = true;
+        let pos = c.pos;
         let vp1 = k.v1 + k.w1.cross(&(pos - k.x1));
         let vp2 = k.v2 + k.w2.cross(&(pos - k.x2));
         shear_spring(

@@ -293,11 +293,7 @@ impl Saver {
             }
             Source::InteractionScalar { group, field } => {
                 let g = find_group(v, group)?;
-                let contacts: Vec<&Contact> = g
-                    .storage_order()
-                    .into_iter()
-                    .map(|k| &g.contacts[k])
-                    .collect();
+                let contacts = g.stored_contacts();
                 let vals: Vec<f64> = contacts
                     .iter()
                     .map(|c| interaction_scalar(g, c, field))
@@ -320,11 +316,7 @@ impl Saver {
             }
             Source::InteractionVector { group, field } => {
                 let g = find_group(v, group)?;
-                let contacts: Vec<&Contact> = g
-                    .storage_order()
-                    .into_iter()
-                    .map(|k| &g.contacts[k])
-                    .collect();
+                let contacts = g.stored_contacts();
                 let vals: Vec<Vec3> = contacts
                     .iter()
                     .map(|c| interaction_vector(g, c, field))
