@@ -11,7 +11,7 @@ use super::friction::NRotFriction;
 use super::rot_friction::RotFriction;
 use super::wall::WallLaw;
 use super::{Law, PairGroup};
-use crate::api::{opt, req, Def, Sig, Ty::*};
+use crate::api::{opt, req, Def, Sig, Ty::*, P};
 use crate::input::deck::value::Args;
 
 /// What a Prms object becomes when a deck calls `createInteractionGroup`.
@@ -58,15 +58,24 @@ fn damping(a: &Args, prms: &'static str, kind: DampingKind) -> Result<GroupSpec,
     }))
 }
 
+/// Parameter lists several Prms classes share.
+const ELASTIC: &[P] = &[
+    req("name", Str),
+    req("normalK", Float),
+    opt("scaling", Bool, Def::Warn(true)),
+];
+const VISCOUS: &[P] = &[
+    req("name", Str),
+    req("viscosity", Float),
+    opt("maxIterations", Int, Def::Int(100)),
+];
+const LOCAL: &[P] = &[req("name", Str), req("viscosity", Float)];
+
 pub const ROWS: &[Row] = &[
     Row {
         sig: Sig {
             name: "NRotElasticPrms",
-            overloads: &[&[
-                req("name", Str),
-                req("normalK", Float),
-                opt("scaling", Bool, Def::Warn(true)),
-            ]],
+            overloads: &[ELASTIC],
         },
         build: |a| {
             pair(
@@ -87,11 +96,7 @@ pub const ROWS: &[Row] = &[
     Row {
         sig: Sig {
             name: "RotElasticPrms",
-            overloads: &[&[
-                req("name", Str),
-                req("normalK", Float),
-                opt("scaling", Bool, Def::Warn(true)),
-            ]],
+            overloads: &[ELASTIC],
         },
         build: |a| {
             pair(
@@ -227,11 +232,7 @@ pub const ROWS: &[Row] = &[
     Row {
         sig: Sig {
             name: "LinDampingPrms",
-            overloads: &[&[
-                req("name", Str),
-                req("viscosity", Float),
-                opt("maxIterations", Int, Def::Int(100)),
-            ]],
+            overloads: &[VISCOUS],
         },
         build: |a| {
             damping(
@@ -247,11 +248,7 @@ pub const ROWS: &[Row] = &[
     Row {
         sig: Sig {
             name: "RotDampingPrms",
-            overloads: &[&[
-                req("name", Str),
-                req("viscosity", Float),
-                opt("maxIterations", Int, Def::Int(100)),
-            ]],
+            overloads: &[VISCOUS],
         },
         build: |a| {
             damping(
@@ -303,7 +300,7 @@ pub const ROWS: &[Row] = &[
     Row {
         sig: Sig {
             name: "LocalDampingPrms",
-            overloads: &[&[req("name", Str), req("viscosity", Float)]],
+            overloads: &[LOCAL],
         },
         build: |a| {
             damping(
@@ -318,7 +315,7 @@ pub const ROWS: &[Row] = &[
     Row {
         sig: Sig {
             name: "RotLocalDampingPrms",
-            overloads: &[&[req("name", Str), req("viscosity", Float)]],
+            overloads: &[LOCAL],
         },
         build: |a| {
             damping(
