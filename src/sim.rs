@@ -23,6 +23,7 @@ use crate::neighbour::Grid;
 use crate::output::checkpoint::{Checkpointer, RestartCheckpointer, RestartView};
 use crate::output::fmt::fmt_e;
 use crate::output::savers::{Saver, View};
+use rayon::prelude::*;
 use std::collections::HashSet;
 use std::path::PathBuf;
 
@@ -429,8 +430,9 @@ impl Simulation {
         let lim = 0.25 * self.skin * self.skin;
         self.p
             .pos
-            .iter()
+            .par_iter()
             .zip(&self.p.rebuild_pos)
+            .with_min_len(4096)
             .any(|(a, b)| (a - b).norm_squared() > lim)
     }
 
@@ -540,8 +542,14 @@ impl Simulation {
             self.rebuild_neighbours();
         }
         let p = &mut self.p;
-        p.force.iter_mut().for_each(|f| *f = Vec3::zeros());
-        p.moment.iter_mut().for_each(|f| *f = Vec3::zeros());
+        p.force
+            .par_iter_mut()
+            .with_min_len(4096)
+            .for_each(|f| *f = Vec3::zeros());
+        p.moment
+            .par_iter_mut()
+            .with_min_len(4096)
+            .for_each(|f| *f = Vec3::zeros());
         for w in self.walls.iter_mut() {
             w.force = Vec3::zeros();
         }
@@ -565,11 +573,15 @@ impl Simulation {
         // Blow-up guard: a finite DEM step never moves a particle by more than its radius (the
         // contact would be crossed in one step), nor yields NaN.
         let dt = self.dt;
-        let bad = (0..p.len()).find(|&i| {
-            let v = p.vel[i];
-            !(v.iter().all(|x| x.is_finite()) && p.pos[i].iter().all(|x| x.is_finite()))
-                || (p.dynamic[i] && v.norm() * dt > p.radius[i])
-        });
+        // (position_first: the lowest such index whatever the thread count)
+        let bad = (0..p.len())
+            .into_par_iter()
+            .with_min_len(4096)
+            .position_first(|i| {
+                let v = p.vel[i];
+                !(v.iter().all(|x| x.is_finite()) && p.pos[i].iter().all(|x| x.is_finite()))
+                    || (p.dynamic[i] && v.norm() * dt > p.radius[i])
+            });
         if let Some(i) = bad {
             let v = p.vel[i];
             let why = if v.iter().all(|x| x.is_finite()) && p.pos[i].iter().all(|x| x.is_finite()) {

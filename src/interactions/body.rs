@@ -3,6 +3,7 @@
 
 use crate::math::Vec3;
 use crate::model::particles::Particles;
+use rayon::prelude::*;
 
 #[derive(Debug, Clone)]
 pub struct Gravity {
@@ -12,8 +13,10 @@ pub struct Gravity {
 
 impl Gravity {
     pub fn apply(&self, p: &mut Particles) {
-        for (f, m) in p.force.iter_mut().zip(&p.mass) {
-            *f += self.g * *m;
-        }
+        p.force
+            .par_iter_mut()
+            .zip(&p.mass)
+            .with_min_len(4096)
+            .for_each(|(f, m)| *f += self.g * *m);
     }
 }

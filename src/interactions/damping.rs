@@ -12,6 +12,7 @@
 
 use crate::math::Vec3;
 use crate::model::particles::Particles;
+use rayon::prelude::*;
 
 #[derive(Debug, Clone)]
 pub enum DampingKind {
@@ -82,44 +83,50 @@ fn local(v: Vec3, f: Vec3, alpha: f64) -> Vec3 {
 
 impl Damping {
     pub fn apply(&self, p: &mut Particles, dt: f64) {
-        let n = p.len();
+        // per particle and independent: parallel without changing any result
+        const MIN: usize = 4096;
         match self.kind {
             DampingKind::Linear {
                 viscosity,
                 max_iter,
             } => {
-                for i in 0..n {
-                    let fd = viscous(p.vel[i], p.force[i], p.mass[i], viscosity, dt, max_iter);
-                    p.force[i] += fd;
-                }
+                let (vel, mass) = (&p.vel, &p.mass);
+                p.force
+                    .par_iter_mut()
+                    .enumerate()
+                    .with_min_len(MIN)
+                    .for_each(|(i, f)| {
+                        *f += viscous(vel[i], *f, mass[i], viscosity, dt, max_iter);
+                    });
             }
             DampingKind::Rotational {
                 viscosity,
                 max_iter,
             } => {
-                for i in 0..n {
-                    let md = viscous(
-                        p.angvel[i],
-                        p.moment[i],
-                        p.inertia[i],
-                        viscosity,
-                        dt,
-                        max_iter,
-                    );
-                    p.moment[i] += md;
-                }
+                let (w, inertia) = (&p.angvel, &p.inertia);
+                p.moment
+                    .par_iter_mut()
+                    .enumerate()
+                    .with_min_len(MIN)
+                    .for_each(|(i, m)| {
+                        *m += viscous(w[i], *m, inertia[i], viscosity, dt, max_iter);
+                    });
             }
             DampingKind::Local { alpha } => {
-                for i in 0..n {
-                    let fd = local(p.vel[i], p.force[i], alpha);
-                    p.force[i] += fd;
-                }
+                let vel = &p.vel;
+                p.force
+                    .par_iter_mut()
+                    .enumerate()
+                    .with_min_len(MIN)
+                    .for_each(|(i, f)| *f += local(vel[i], *f, alpha));
             }
             DampingKind::RotLocal { alpha } => {
-                for i in 0..n {
-                    let md = local(p.angvel[i], p.moment[i], alpha);
-                    p.moment[i] += md;
-                }
+                let w = &p.angvel;
+                p.moment
+                    .par_iter_mut()
+                    .enumerate()
+                    .with_min_len(MIN)
+                    .for_each(|(i, m)| *m += local(w[i], *m, alpha));
             }
         }
     }
