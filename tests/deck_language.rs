@@ -59,3 +59,27 @@ fn check_validates_without_running() {
     let expected = std::fs::read_to_string(bad.path().join("expected.txt")).unwrap();
     assert_eq!(String::from_utf8_lossy(&out.stderr), expected);
 }
+
+#[test]
+fn check_warns_where_real_esys_would_misbehave() {
+    let dir = common::stage(&common::root().join("esys_scripts/reference"));
+    // periodic x with one worker: real ESyS drops crossing particles
+    let out = Command::new(env!("CARGO_BIN_EXE_esys-rs"))
+        .current_dir(dir.path())
+        .args(["check", "periodic_x.py", "1"])
+        .output()
+        .unwrap();
+    common::check_ok(&out, "check periodic_x.py 1");
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("periodic x with 1 worker(s) along x: real ESyS needs at least 2"),
+        "{err}"
+    );
+    // the same deck with two workers along x draws no such warning
+    let out = Command::new(env!("CARGO_BIN_EXE_esys-rs"))
+        .current_dir(dir.path())
+        .args(["check", "periodic_x.py", "2"])
+        .output()
+        .unwrap();
+    assert!(!String::from_utf8_lossy(&out.stderr).contains("periodic x with"));
+}
