@@ -336,6 +336,8 @@ pub struct PairGroup {
     /// which each particle sums its contact forces. Kept apart from the contacts, which the time
     /// step streams through, because it is only read at rebuilds.
     order: Vec<[order::OrderKey; 2]>,
+    /// Per contact, written by pass 1: bit 0 = touching on p1's side, bit 1 = on p2's side.
+    touch: Vec<u8>,
     /// CSR: contacts of particle p are `adj[adj_start[p]..adj_start[p+1]]`, each `contact<<1 | side`.
     adj_start: Vec<u32>,
     adj: Vec<u32>,
@@ -353,6 +355,7 @@ impl PairGroup {
             filter,
             contacts: Vec::new(),
             order: Vec::new(),
+            touch: Vec::new(),
             adj_start: Vec::new(),
             adj: Vec::new(),
         }
@@ -497,24 +500,41 @@ impl PairGroup {
         {
             let pp: &Particles = p;
             let law = &self.law;
-            let run = |c: &mut Contact| {
+            let run = |(c, touch): (&mut Contact, &mut u8)| {
                 let (i, j) = (c.i as usize, c.j as usize);
                 eval_contact(law, c, pp, pp.pos[i], pp.pos[j] + c.shift, dt);
+                let mut t1 = c.touching;
                 if let Some(t) = c.twin.as_deref_mut() {
                     eval_contact(law, t, pp, pp.pos[i] - t.shift, pp.pos[j], dt);
+                    t1 = t.touching;
                 }
+                *touch = c.touching as u8 | (t1 as u8) << 1;
             };
+            self.touch.resize(self.contacts.len(), 0);
             if self.contacts.len() >= PAR_MIN {
-                self.contacts.par_iter_mut().with_min_len(256).for_each(run);
+                self.contacts
+                    .par_iter_mut()
+                    .zip(self.touch.par_iter_mut())
+                    .with_min_len(256)
+                    .for_each(run);
             } else {
-                self.contacts.iter_mut().for_each(run);
+                self.contacts
+                    .iter_mut()
+                    .zip(self.touch.iter_mut())
+                    .for_each(run);
             }
         }
         let contacts = &self.contacts;
+        let touch = &self.touch;
         let adj_start = &self.adj_start;
         let adj = &self.adj;
         let gather = |(idx, (f, m)): (usize, (&mut Vec3, &mut Vec3))| {
             for &e in &adj[adj_start[idx] as usize..adj_start[idx + 1] as usize] {
+                // like ESyS, only a touching interaction applies forces (and the bytes of `touch`
+                // are cheaper to read than the contact)
+                if touch[(e >> 1) as usize] & (1 << (e & 1)) == 0 {
+                    continue;
+                }
                 let c = &contacts[(e >> 1) as usize];
                 // ESyS applies the normal and the tangential force as two separate additions
                 // (Fn first), which rounds differently from adding their sum.
