@@ -35,10 +35,14 @@ pub struct PairKin {
 }
 
 /// One pair interaction object: ESyS keeps one per candidate pair in the group, touching or not.
+/// Laid out hot-first (`repr(C)`): deciding that a pair is apart reads only the first cache line.
 #[derive(Debug, Clone)]
+#[repr(C)]
 pub struct Contact {
     pub i: u32,
     pub j: u32,
+    pub touching: bool,
+    pub slipping: bool,
     /// Periodic image offset added to `x_j` (zero unless the pair crosses a periodic boundary).
     pub shift: Vec3,
     /// Normal and shear stiffness of this pair after the law's radius scaling.
@@ -53,8 +57,6 @@ pub struct Contact {
     pub m2: Vec3,
     /// Contact point (ESyS: on the centre line, at R2 from p2).
     pub pos: Vec3,
-    pub touching: bool,
-    pub slipping: bool,
     /// Energy dissipated by sliding in the last step.
     pub e_diss: f64,
     /// For a pair across a periodic boundary, p2's own copy of the interaction. ESyS computes such
