@@ -45,7 +45,10 @@ pub struct Simulation {
     pub wall_groups: Vec<WallGroup>,
     pub gravity: Vec<Gravity>,
     pub damping: Vec<Damping>,
+    /// `createExclusion` calls: no effect between contact groups (as in ESyS); kept for the bonded
+    /// groups to come, which ESyS does exclude.
     pub exclusions: Vec<(String, String)>,
+    /// `BeginConnect` bonds of the .geo (id1, id2, tag), for the bonded groups to come.
     pub bonds: Vec<(i64, i64, i64)>,
     pub savers: Vec<Saver>,
     pub checkpoints: Vec<Checkpointer>,

@@ -574,9 +574,4 @@ impl PairGroup {
         idx.sort_by_key(|&k| self.order[k][0]);
         idx.into_iter().map(|k| &self.contacts[k]).collect()
     }
-
-    /// Number of touching pairs (ESyS's `count` summed).
-    pub fn touching(&self) -> usize {
-        self.contacts.iter().filter(|c| c.touching).count()
-    }
 }
