@@ -41,6 +41,14 @@ fn nonneg(a: &Args, k: &str) -> Result<f64, String> {
     Ok(v)
 }
 
+/// `rigid=True` (Wang's rigid-body friction update) is not implemented yet.
+fn no_rigid(a: &Args) -> Result<(), String> {
+    if a.bool("rigid") {
+        return Err("rigid=True (Wang's rigid-body friction update) is not implemented in esys-rs yet; use rigid=False".into());
+    }
+    Ok(())
+}
+
 fn pair(a: &Args, prms: &'static str, law: Law) -> Result<GroupSpec, String> {
     Ok(GroupSpec::Pair(PairGroup::new(
         a.string("name"),
@@ -149,9 +157,7 @@ pub const ROWS: &[Row] = &[
             ]],
         },
         build: |a| {
-            if a.bool("rigid") {
-                return Err("rigid=True (Wang's rigid-body friction update) is not implemented in esys-rs yet; use rigid=False".into());
-            }
+            no_rigid(a)?;
             pair(
                 a,
                 "RotFrictionPrms",
@@ -180,9 +186,7 @@ pub const ROWS: &[Row] = &[
             ]],
         },
         build: |a| {
-            if a.bool("rigid") {
-                return Err("rigid=True (Wang's rigid-body friction update) is not implemented in esys-rs yet; use rigid=False".into());
-            }
+            no_rigid(a)?;
             // ESyS: K = pi E, KS = pi E / (2 (1 + nu)), always scaled (RotFricInteraction.cpp:55-75).
             let e = nonneg(a, "youngsModulus")?;
             let nu = a.f64("poissonsRatio");
