@@ -205,6 +205,15 @@ pub const CLASSES: &[(&str, Sig)] = &[
             overloads: &[WFS],
         },
     ),
+    // esys-rs extensions (not in ESyS 2.3.5): the energy budget and the measurement planes
+    (
+        "esys.lsm",
+        sig!("EnergyBudgetSaverPrms" [req("fileName", Str), req("beginTimeStep", Int), req("endTimeStep", Int), req("timeStepIncr", Int)]),
+    ),
+    (
+        "esys.lsm",
+        sig!("FluxPlaneSaverPrms" [req("fileName", Str), req("positions", Seq), req("beginTimeStep", Int), req("endTimeStep", Int), req("timeStepIncr", Int), opt("normal", Vec3, Def::Absent), opt("up", Vec3, Def::Absent), opt("base", Float, Def::Float(0.0)), opt("layers", Int, Def::Int(5)), opt("band", Float, Def::Float(0.0)), opt("tag", Int, Def::Absent), opt("mask", Int, Def::Int(-1))]),
+    ),
     (
         "esys.lsm",
         sig!("CheckPointPrms" [req("fileNamePrefix", Str), req("beginTimeStep", Int), req("endTimeStep", Int), req("timeStepIncr", Int)]),

@@ -21,6 +21,8 @@ use crate::model::particles::{tag_matches, ParticleData, Particles};
 use crate::model::walls::Wall;
 use crate::neighbour::Grid;
 use crate::output::checkpoint::{Checkpointer, RestartCheckpointer, RestartView};
+use crate::output::energy::{det_sum, work_on, Booked, Evaluated, Ledger};
+use crate::output::flux::FluxPlanes;
 use crate::output::fmt::fmt_e;
 use crate::output::savers::{Saver, View};
 use rayon::prelude::*;
@@ -72,6 +74,17 @@ pub struct Simulation {
     /// ESyS's per-cell particle order, for its summation order.
     cell_order: CellOrder,
     pub deleted: u64,
+    /// The energy budget, when the deck asked for it (`EnergyBudgetSaverPrms`).
+    pub ledger: Option<Ledger>,
+    /// Measurement planes (`FluxPlaneSaverPrms`).
+    pub flux: Vec<FluxPlanes>,
+    /// The forces of the next step were already evaluated (at the end of a run, to close the
+    /// energy budget of the last state).
+    forces_ready: bool,
+    /// Force and moment before global damping, when the budget needs the damping's work.
+    pre_damping: Vec<(Vec3, Vec3)>,
+    /// Positions before integration, for the measurement planes' crossing test.
+    prev_pos: Vec<Vec3>,
 }
 
 impl Simulation {
@@ -109,6 +122,11 @@ impl Simulation {
             wrapped: Vec::new(),
             cell_order: CellOrder::default(),
             deleted: 0,
+            ledger: None,
+            flux: Vec::new(),
+            forces_ready: false,
+            pre_damping: Vec::new(),
+            prev_pos: Vec::new(),
         }
     }
 
@@ -315,6 +333,13 @@ impl Simulation {
 
     pub fn remove_group(&mut self, name: &str) -> bool {
         let n = self.group_names().len();
+        if let Some(l) = self.ledger.as_mut() {
+            // a removed wall takes its springs' energy with it: work done on the system by
+            // whoever removes it (the gate of a column collapse)
+            for g in self.wall_groups.iter().filter(|g| g.name == name) {
+                l.wall_removed(g.energy);
+            }
+        }
         self.pairs.retain(|g| g.name != name);
         self.wall_groups.retain(|g| g.name != name);
         self.gravity.retain(|g| g.name != name);
@@ -460,6 +485,21 @@ impl Simulation {
                 if outside.len() > 5 { ", ..." } else { "" }
             ));
             self.deleted += outside.len() as u64;
+            if let Some(l) = self.ledger.as_mut() {
+                let g = self.gravity.iter().fold(Vec3::zeros(), |a, b| a + b.g);
+                let p = &self.p;
+                let e: f64 = outside
+                    .iter()
+                    .filter(|&&i| p.dynamic[i])
+                    .map(|&i| {
+                        let m = p.mass[i];
+                        -m * g.dot(&p.pos[i])
+                            + 0.5 * m * p.vel[i].norm_squared()
+                            + 0.5 * p.inertia[i] * p.angvel[i].norm_squared()
+                    })
+                    .sum();
+                l.removed(e);
+            }
             for &i in &outside {
                 self.ids.remove(&self.p.id[i]);
             }
@@ -538,12 +578,19 @@ impl Simulation {
         Ok(())
     }
 
-    /// Step part 2: neighbours, forces, integration, outputs.
-    pub fn advance(&mut self) -> Result<()> {
+    /// Total body-force acceleration (for the potential energy).
+    pub fn gravity_vector(&self) -> Vec3 {
+        self.gravity.iter().fold(Vec3::zeros(), |a, g| a + g.g)
+    }
+
+    /// Neighbours and forces on the current state; with an energy budget, then closes the budget
+    /// of that state (`state` = the number of steps done).
+    fn compute_forces(&mut self, state: i64) {
         if self.rebuild_pending || self.needs_rebuild() {
             self.rebuild_pending = false;
             self.rebuild_neighbours();
         }
+        let track = self.ledger.is_some();
         let p = &mut self.p;
         p.force
             .par_iter_mut()
@@ -556,7 +603,8 @@ impl Simulation {
         for w in self.walls.iter_mut() {
             w.force = Vec3::zeros();
         }
-        for g in &self.wall_groups {
+        for g in self.wall_groups.iter_mut() {
+            g.track = track;
             g.apply(p, &mut self.walls);
         }
         for g in &self.gravity {
@@ -565,14 +613,95 @@ impl Simulation {
         for g in self.pairs.iter_mut() {
             g.apply(p, self.dt);
         }
+        if track && !self.damping.is_empty() {
+            self.pre_damping.clear();
+            self.pre_damping
+                .extend(p.force.iter().zip(&p.moment).map(|(f, m)| (*f, *m)));
+        }
         for d in &self.damping {
             d.apply(p, self.dt);
         }
+        if track {
+            let mut ev = Evaluated::default();
+            for g in &self.pairs {
+                let t = g.tally(&self.p, self.dt);
+                for k in 0..3 {
+                    ev.el[k] += t[2 + k];
+                    ev.d[k] += t[5 + k];
+                }
+            }
+            ev.el[3] = self.wall_groups.iter().map(|g| g.energy).sum();
+            let g = self.gravity_vector();
+            if let Some(l) = self.ledger.as_mut() {
+                l.evaluate(state, &self.p, g, ev);
+            }
+        }
+    }
+
+    /// After integration: book the work every force did on the step's displacement and the
+    /// integrator's own loss (see [`crate::output::energy`]).
+    fn book_energy(&mut self, rot: bool) {
+        let Some(ledger) = self.ledger.as_mut() else {
+            return;
+        };
+        let (p, dt) = (&self.p, self.dt);
+        let mut b = Booked::default();
+        for g in &self.pairs {
+            let t = g.tally(p, dt);
+            b.w_contacts += t[0];
+            b.w_driven += t[1];
+        }
+        for g in &self.wall_groups {
+            let dw = self.walls[g.wall].vel * dt;
+            for (i, f) in &g.last {
+                let (a, d) = work_on(p, *i as usize, f, &Vec3::zeros(), dt);
+                b.w_contacts += a;
+                b.w_driven += d;
+                b.w_on_walls -= f.dot(&dw);
+            }
+        }
+        let damped = !self.pre_damping.is_empty() && !self.damping.is_empty();
+        let pre = &self.pre_damping;
+        let [wd, loss] = det_sum(p.len(), |i| {
+            let mut wd = 0.0;
+            if damped {
+                let (f0, m0) = pre[i];
+                wd = work_on(p, i, &(p.force[i] - f0), &(p.moment[i] - m0), dt).0;
+            }
+            let mut loss = 0.0;
+            if p.dynamic[i] && p.translational[i] {
+                loss += 0.5 * p.force[i].norm_squared() * dt * dt / p.mass[i];
+            }
+            if rot && p.dynamic[i] && p.rotational[i] {
+                loss += 0.5 * p.moment[i].norm_squared() * dt * dt / p.inertia[i];
+            }
+            [wd, loss]
+        });
+        b.w_damping = wd;
+        b.integration_loss = loss;
+        ledger.book(b);
+    }
+
+    /// Step part 2: neighbours, forces, integration, outputs.
+    pub fn advance(&mut self) -> Result<()> {
+        if !self.forces_ready {
+            self.compute_forces(self.t - 1);
+        }
+        self.forces_ready = false;
         let rot = self.particle_type.as_deref() != Some("NRotSphere");
+        if !self.flux.is_empty() {
+            self.prev_pos.clone_from(&self.p.pos);
+        }
+        let p = &mut self.p;
         integrate(p, self.dt, rot);
         for w in self.walls.iter_mut() {
             w.pos += w.vel * self.dt;
         }
+        self.book_energy(rot);
+        for f in self.flux.iter_mut() {
+            f.step(self.t, &self.prev_pos, &self.p);
+        }
+        let p = &self.p;
         // Blow-up guard: a finite DEM step never moves a particle by more than its radius (the
         // contact would be crossed in one step), nor yields NaN.
         let dt = self.dt;
@@ -677,6 +806,18 @@ impl Simulation {
     pub fn finish(&mut self) -> Result<()> {
         for s in self.savers.iter_mut() {
             s.flush()?;
+        }
+        if self.ledger.is_some() && self.started && !self.forces_ready {
+            // close the budget of the last state: evaluate its forces now (the next step, if the
+            // deck runs on, uses them instead of evaluating again)
+            self.compute_forces(self.t);
+            self.forces_ready = true;
+        }
+        if let Some(l) = &self.ledger {
+            l.write(&self.out_dir, self.dt, &mut self.created)?;
+        }
+        for f in &self.flux {
+            f.write(&self.out_dir, self.dt, &mut self.created)?;
         }
         Ok(())
     }

@@ -15,15 +15,18 @@ impl PairLaw for LinearDashpot {
     fn stiffness(&self, _r1: f64, _r2: f64) -> (f64, f64) {
         (0.0, 0.0)
     }
-    fn eval(&self, c: &mut Contact, k: &PairKin, _dt: f64) {
+    fn eval(&self, c: &mut Contact, k: &PairKin, dt: f64) {
         let d = k.x1 - k.x2;
         let dist = d.norm();
         let r0 = k.r1 + k.r2;
         if dist < self.cutoff * r0 && dist > 0.0 {
             let rbar = 0.5 * r0;
             let area = std::f64::consts::PI * rbar * rbar;
-            let f_on_2 = (k.v1 - k.v2) * (self.damp * area / dist);
+            let coef = self.damp * area / dist;
+            let f_on_2 = (k.v1 - k.v2) * coef;
             c.fn1 = -f_on_2;
+            // power of the dashpot, `F_on_2 . (v2 - v1)`, for the energy budget
+            c.en.damping = coef * (k.v1 - k.v2).norm_squared() * dt;
             c.pos = k.x2 + d * (k.r2 / r0);
             c.touching = true;
         } else {

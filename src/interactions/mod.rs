@@ -14,6 +14,7 @@ pub mod elastic;
 pub mod friction;
 pub mod order;
 pub mod registry;
+pub mod rolling;
 pub mod rot_friction;
 pub mod wall;
 
@@ -32,6 +33,23 @@ pub struct PairKin {
     pub w2: Vec3,
     pub r1: f64,
     pub r2: f64,
+    /// Inverse masses (0 for a non-dynamic particle), filled only for laws that ask
+    /// ([`PairLaw::needs_mass`]); 0 otherwise.
+    pub im1: f64,
+    pub im2: f64,
+}
+
+/// One contact's energy terms from its last evaluation (the engine's energy budget,
+/// [`crate::energy`]): elastic energy stored in the normal, shear and rolling springs, and what
+/// this step dissipated by sliding, by rolling plasticity and in contact dashpots.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct ContactEnergy {
+    pub normal: f64,
+    pub shear: f64,
+    pub rolling: f64,
+    pub slip: f64,
+    pub roll_plastic: f64,
+    pub damping: f64,
 }
 
 /// One pair interaction object: ESyS keeps one per candidate pair in the group, touching or not.
@@ -57,8 +75,12 @@ pub struct Contact {
     pub m2: Vec3,
     /// Contact point (ESyS: on the centre line, at R2 from p2).
     pub pos: Vec3,
-    /// Energy dissipated by sliding in the last step.
+    /// Energy dissipated by sliding in the last step, as ESyS's `dissipated_energy` field defines
+    /// it (`|Ft . ds|`).
     pub e_diss: f64,
+    /// Rolling-resistance moment on p1 (history of the rolling spring; p2 gets the opposite).
+    pub mr: Vec3,
+    pub en: ContactEnergy,
     /// For a pair across a periodic boundary, p2's own copy of the interaction. ESyS computes such
     /// a pair on both sides, each with the partner's shifted ghost copy (`(x1 - L) - x2` and
     /// `x1 - (x2 + L)` round differently) and each with its own shear history; p1 takes its force
@@ -82,6 +104,8 @@ impl Contact {
             touching: false,
             slipping: false,
             e_diss: 0.0,
+            mr: Vec3::zeros(),
+            en: ContactEnergy::default(),
             twin: None,
         }
     }
@@ -103,6 +127,8 @@ impl Contact {
         self.touching = false;
         self.slipping = false;
         self.e_diss = 0.0;
+        self.mr = Vec3::zeros();
+        self.en = ContactEnergy::default();
     }
 }
 
@@ -129,6 +155,28 @@ pub trait PairLaw: Send + Sync {
     /// dashpot laws the force on p2 (measured: opposite signs in RAW_WITH_ID files).
     fn force_field(&self, c: &Contact) -> Vec3 {
         c.force_on_1()
+    }
+    /// Elastic energy in the (normal, shear, rolling) springs after the last evaluation. The
+    /// default fits the laws whose `fn1` and `ft` are pure spring forces.
+    fn energies(&self, c: &Contact) -> [f64; 3] {
+        if !c.touching {
+            return [0.0; 3];
+        }
+        let es = if c.ks > 0.0 {
+            0.5 * c.ft.norm_squared() / c.ks
+        } else {
+            0.0
+        };
+        let en = if c.k > 0.0 {
+            0.5 * c.fn1.norm_squared() / c.k
+        } else {
+            0.0
+        };
+        [en, es, 0.0]
+    }
+    /// Whether `eval` reads the inverse masses of [`PairKin`] (contact damping).
+    fn needs_mass(&self) -> bool {
+        false
     }
 }
 
@@ -167,12 +215,17 @@ pub fn shear_spring(
     c.ft += ds * c.ks;
     let ft_abs = c.ft.norm();
     if ft_abs > mu_test * fn_abs {
-        c.ft *= mu_cap * fn_abs / ft_abs;
+        let cap = mu_cap * fn_abs;
+        c.ft *= cap / ft_abs;
         c.slipping = true;
         c.e_diss = c.ft.dot(&ds).abs();
+        // Coulomb work for the energy budget: the capped force times the slip length
+        // (|Ft_trial| - |Ft|)/ks, i.e. the part of this step's displacement the spring did not take
+        c.en.slip = cap * (ft_abs - cap) / c.ks;
     } else {
         c.slipping = false;
         c.e_diss = 0.0;
+        c.en.slip = 0.0;
     }
 }
 
@@ -249,6 +302,7 @@ pub enum Law {
     Elastic(elastic::Elastic),
     NRotFriction(friction::NRotFriction),
     RotFriction(rot_friction::RotFriction),
+    RollingFriction(rolling::RollingFriction),
     LinearDashpot(dashpot::LinearDashpot),
 }
 
@@ -258,6 +312,7 @@ macro_rules! with_law {
             Law::Elastic($l) => $body,
             Law::NRotFriction($l) => $body,
             Law::RotFriction($l) => $body,
+            Law::RollingFriction($l) => $body,
             Law::LinearDashpot($l) => $body,
         }
     };
@@ -282,6 +337,12 @@ impl Law {
     pub fn reaches_apart(&self) -> bool {
         with_law!(self, l => l.reaches_apart())
     }
+    pub fn energies(&self, c: &Contact) -> [f64; 3] {
+        with_law!(self, l => l.energies(c))
+    }
+    pub fn needs_mass(&self) -> bool {
+        with_law!(self, l => l.needs_mass())
+    }
 }
 
 /// Evaluate one contact with p1 at `x1` and p2 at `x2` (one of them a periodic image).
@@ -296,6 +357,18 @@ fn eval_contact(law: &Law, c: &mut Contact, pp: &Particles, x1: Vec3, x2: Vec3, 
         c.clear();
         return;
     }
+    let inv_mass = |k: usize| {
+        if pp.dynamic[k] {
+            1.0 / pp.mass[k]
+        } else {
+            0.0
+        }
+    };
+    let (im1, im2) = if law.needs_mass() {
+        (inv_mass(i), inv_mass(j))
+    } else {
+        (0.0, 0.0)
+    };
     let kin = PairKin {
         x1,
         x2,
@@ -305,6 +378,8 @@ fn eval_contact(law: &Law, c: &mut Contact, pp: &Particles, x1: Vec3, x2: Vec3, 
         w2: pp.angvel[j],
         r1,
         r2,
+        im1,
+        im2,
     };
     with_law!(law, l => l.eval(c, &kin, dt));
 }
@@ -566,6 +641,54 @@ impl PairGroup {
                 .enumerate()
                 .for_each(gather);
         }
+    }
+
+    /// The energy budget's view of this step (after integration): the work of the contact forces
+    /// and moments on the step's displacement (on dynamic, on non-dynamic particles), the spring
+    /// energies (normal, shear, rolling) and what the evaluation dissipated (slip, rolling
+    /// plasticity, dashpots). A periodic pair's two copies each count half of its energies.
+    pub fn tally(&self, p: &Particles, dt: f64) -> [f64; 8] {
+        let law = &self.law;
+        crate::output::energy::det_sum(self.contacts.len(), |e| {
+            let c = &self.contacts[e];
+            let t = c.twin.as_deref().unwrap_or(c);
+            if !c.touching && !t.touching {
+                return [0.0; 8];
+            }
+            let mut out = [0.0; 8];
+            let mut add = |(a, b): (f64, f64)| {
+                out[0] += a;
+                out[1] += b;
+            };
+            if c.touching {
+                add(crate::output::energy::work_on(
+                    p,
+                    c.i as usize,
+                    &c.force_on_1(),
+                    &c.m1,
+                    dt,
+                ));
+            }
+            if t.touching {
+                add(crate::output::energy::work_on(
+                    p,
+                    t.j as usize,
+                    &(-t.force_on_1()),
+                    &t.m2,
+                    dt,
+                ));
+            }
+            let share = if c.twin.is_some() { 0.5 } else { 1.0 };
+            for x in [c, t].iter().take(if c.twin.is_some() { 2 } else { 1 }) {
+                let el = law.energies(x);
+                let d = [x.en.slip, x.en.roll_plastic, x.en.damping];
+                for k in 0..3 {
+                    out[2 + k] += share * el[k];
+                    out[5 + k] += share * d[k];
+                }
+            }
+            out
+        })
     }
 
     /// The contacts in ESyS's storage order (as its single worker lists them in savers).

@@ -8,6 +8,7 @@ use super::damping::{Damping, DampingKind};
 use super::dashpot::LinearDashpot;
 use super::elastic::{Elastic, ElasticScaling};
 use super::friction::NRotFriction;
+use super::rolling::{RollingFriction, RollingRadius};
 use super::rot_friction::RotFriction;
 use super::wall::WallLaw;
 use super::{Law, PairGroup};
@@ -168,6 +169,51 @@ pub const ROWS: &[Row] = &[
                     shear_k: nonneg(a, "shearK")?,
                     scaling: a.bool("scaling"),
                     mean_r_scaling: a.bool("meanR_scaling"),
+                }),
+            )
+        },
+    },
+    Row {
+        // esys-rs extension (ESyS 2.3.5 has no rolling law): the seed paper's contact law
+        sig: Sig {
+            name: "RollingFrictionPrms",
+            overloads: &[&[
+                req("name", Str),
+                req("normalK", Float),
+                req("dynamicMu", Float),
+                req("staticMu", Float),
+                req("shearK", Float),
+                req("beta", Float),
+                req("eta", Float),
+                opt("normalDampingRatio", Float, Def::Float(0.0)),
+                opt("shearDampingRatio", Float, Def::Float(0.0)),
+                opt("scaling", Bool, Def::Bool(false)),
+                opt("meanR_scaling", Bool, Def::Bool(true)),
+                opt("rollingRadius", Str, Def::Str("mean")),
+            ]],
+        },
+        build: |a| {
+            let rr = a.string("rollingRadius");
+            let radius = RollingRadius::parse(&rr).ok_or_else(|| {
+                format!("rollingRadius must be 'mean', 'harmonic' or 'yade', found '{rr}'")
+            })?;
+            pair(
+                a,
+                "RollingFrictionPrms",
+                Law::RollingFriction(RollingFriction {
+                    friction: RotFriction {
+                        normal_k: nonneg(a, "normalK")?,
+                        dynamic_mu: nonneg(a, "dynamicMu")?,
+                        static_mu: nonneg(a, "staticMu")?,
+                        shear_k: nonneg(a, "shearK")?,
+                        scaling: a.bool("scaling"),
+                        mean_r_scaling: a.bool("meanR_scaling"),
+                    },
+                    beta: nonneg(a, "beta")?,
+                    eta: nonneg(a, "eta")?,
+                    normal_damping: nonneg(a, "normalDampingRatio")?,
+                    shear_damping: nonneg(a, "shearDampingRatio")?,
+                    radius,
                 }),
             )
         },

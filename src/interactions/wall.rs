@@ -37,6 +37,12 @@ pub struct WallGroup {
     tied: Vec<bool>,
     /// Bonded wall: the ids of the tied particles, as of the last neighbour rebuild.
     bonded_ids: Option<std::collections::HashSet<i64>>,
+    /// Energy budget ([`crate::output::energy`]): record this step's forces and spring energy.
+    pub track: bool,
+    /// (particle index, force on it) of this step, when tracking.
+    pub last: Vec<(u32, Vec3)>,
+    /// Elastic energy of the wall springs after this step's evaluation, when tracking.
+    pub energy: f64,
 }
 
 impl WallGroup {
@@ -57,6 +63,9 @@ impl WallGroup {
             candidates: Vec::new(),
             tied: Vec::new(),
             bonded_ids: None,
+            track: false,
+            last: Vec::new(),
+            energy: 0.0,
         }
     }
 
@@ -84,27 +93,36 @@ impl WallGroup {
         self.tied = self.candidates.iter().map(|&i| tied(i as usize)).collect();
     }
 
-    pub fn apply(&self, p: &mut Particles, walls: &mut [Wall]) {
+    pub fn apply(&mut self, p: &mut Particles, walls: &mut [Wall]) {
         let w = &mut walls[self.wall];
         let dw = w.pos - w.init_pos;
         let mut total = Vec3::zeros();
+        self.last.clear();
+        self.energy = 0.0;
         for (&i, &tied) in self.candidates.iter().zip(&self.tied) {
             let i = i as usize;
             let r = p.radius[i];
-            let f = match tied {
+            let (f, u) = match tied {
                 true => {
-                    -((p.pos[i] - p.init_pos[i]) - dw) * (ESYS_PI_BONDED_WALL * r * self.normal_k)
+                    let k = ESYS_PI_BONDED_WALL * r * self.normal_k;
+                    let dx = (p.pos[i] - p.init_pos[i]) - dw;
+                    (-dx * k, 0.5 * k * dx.norm_squared())
                 }
                 false => {
                     let dist = (p.pos[i] - w.pos).dot(&w.normal);
                     if dist >= r {
                         continue;
                     }
-                    w.normal * (ESYS_PI * r * self.normal_k * (r - dist))
+                    let k = ESYS_PI * r * self.normal_k;
+                    (w.normal * (k * (r - dist)), 0.5 * k * (r - dist) * (r - dist))
                 }
             };
             p.force[i] += f;
             total += f;
+            if self.track {
+                self.last.push((i as u32, f));
+                self.energy += u;
+            }
         }
         w.force += total;
     }

@@ -1,5 +1,8 @@
-//! Outputs in ESyS's formats: field savers and checkpoints, with ESyS's number formatting.
+//! Outputs: field savers and checkpoints in ESyS's formats (with ESyS's number formatting), and
+//! the esys-rs extensions: the energy budget and the measurement planes.
 
 pub mod checkpoint;
+pub mod energy;
+pub mod flux;
 pub mod fmt;
 pub mod savers;

@@ -2008,6 +2008,13 @@ impl Interp {
             "dict" => Ok(Value::Dict(Rc::new(RefCell::new(
                 kw.into_iter().map(|(k, v)| (Value::str(&k), v)).collect(),
             )))),
+            // hasattr(obj, name): lets one deck use esys-rs extensions and still run in ESyS
+            // (`hasattr(esys.lsm, "RollingFrictionPrms")` is False there)
+            "hasattr" => {
+                let o = one(self)?;
+                let n = pos.get(1).map(|v| self.to_str(v)).unwrap_or_default();
+                Ok(Value::Bool(self.getattr(o, &n, sp).is_ok()))
+            }
             "isinstance" => Ok(Value::Bool(match (pos.first(), pos.get(1)) {
                 (Some(Value::Instance(i)), Some(Value::Class(c))) => {
                     Rc::ptr_eq(&i.class, c) || i.class.lookup("__never__").is_some()
@@ -2469,6 +2476,67 @@ impl Interp {
                         format!("expected a *FieldSaverPrms, found {}", pv.type_name()),
                     ));
                 };
+                let a = &p.args;
+                match p.class {
+                    "EnergyBudgetSaverPrms" => {
+                        let l = crate::output::energy::Ledger::new(
+                            a.string("fileName"),
+                            a.i64("beginTimeStep"),
+                            a.i64("endTimeStep"),
+                            a.i64("timeStepIncr"),
+                        );
+                        let mut s = sim.borrow_mut();
+                        if s.ledger.is_some() {
+                            return Err(self.err(
+                                arg_sp(Some(0)),
+                                "EnergyBudgetSaverPrms: a run keeps one energy budget; this deck creates a second",
+                            ));
+                        }
+                        s.ledger = Some(l);
+                        return Ok(Value::None);
+                    }
+                    "FluxPlaneSaverPrms" => {
+                        let bad = |m: String| self.err(arg_sp(Some(0)), format!("FluxPlaneSaverPrms: {m}"));
+                        let mut positions = Vec::new();
+                        for v in a.get("positions").seq().unwrap_or_default() {
+                            positions.push(v.as_f64().ok_or_else(|| {
+                                bad(format!("positions must be numbers, found {}", v.type_name()))
+                            })?);
+                        }
+                        let vec_or = |k: &str, d: crate::math::Vec3| {
+                            if a.omitted(k) {
+                                d
+                            } else {
+                                a.vec3(k)
+                            }
+                        };
+                        let normal = vec_or("normal", crate::math::Vec3::new(0.0, 0.0, 1.0));
+                        let up = vec_or("up", crate::math::Vec3::new(0.0, 1.0, 0.0));
+                        if normal.norm() == 0.0 || up.norm() == 0.0 {
+                            return Err(bad("normal and up must be non-zero vectors".into()));
+                        }
+                        if a.i64("layers") < 1 || a.i64("timeStepIncr") < 1 {
+                            return Err(bad("layers and timeStepIncr must be >= 1".into()));
+                        }
+                        let band = a.f64("band");
+                        let f = crate::output::flux::FluxPlanes::new(
+                            a.string("fileName"),
+                            positions,
+                            normal,
+                            up,
+                            a.f64("base"),
+                            a.i64("layers") as usize,
+                            (band > 0.0).then_some(band),
+                            (!a.omitted("tag")).then(|| (a.i64("tag"), a.i64("mask"))),
+                            a.i64("beginTimeStep"),
+                            a.i64("endTimeStep"),
+                            a.i64("timeStepIncr"),
+                        );
+                        sim.borrow_mut().flux.push(f);
+                        return Ok(Value::None);
+                    }
+                    _ => {}
+                }
                 let saver = self
                     .make_saver(&sim, &p)
                     .map_err(|m| self.err(arg_sp(Some(0)), format!("{}: {m}", p.class)))?;
@@ -2811,6 +2879,7 @@ const BUILTINS: &[&str] = &[
     "zip",
     "dict",
     "isinstance",
+    "hasattr",
     "pow",
     "divmod",
     "open",
