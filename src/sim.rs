@@ -85,6 +85,8 @@ pub struct Simulation {
     pre_damping: Vec<(Vec3, Vec3)>,
     /// Positions before integration, for the measurement planes' crossing test.
     prev_pos: Vec<Vec3>,
+    /// The energy budget's view of the last force evaluation: (state, Ep/Ek, wall springs).
+    evaluated: Option<(i64, [f64; 3], f64)>,
 }
 
 impl Simulation {
@@ -127,6 +129,7 @@ impl Simulation {
             forces_ready: false,
             pre_damping: Vec::new(),
             prev_pos: Vec::new(),
+            evaluated: None,
         }
     }
 
@@ -622,35 +625,55 @@ impl Simulation {
             d.apply(p, self.dt);
         }
         if track {
-            let mut ev = Evaluated::default();
-            for g in &self.pairs {
-                let t = g.tally(&self.p, self.dt);
-                for k in 0..3 {
-                    ev.el[k] += t[2 + k];
-                    ev.d[k] += t[5 + k];
-                }
-            }
-            ev.el[3] = self.wall_groups.iter().map(|g| g.energy).sum();
             let g = self.gravity_vector();
-            if let Some(l) = self.ledger.as_mut() {
-                l.evaluate(state, &self.p, g, ev);
+            let wall_el = self.wall_groups.iter().map(|g| g.energy).sum();
+            self.evaluated = Some((state, Ledger::mechanical(&self.p, g), wall_el));
+        }
+    }
+
+    /// One pass over the contacts for the energy budget: this evaluation's spring energies and
+    /// dissipation, and the work of its forces on the displacement just integrated (if any).
+    fn contact_tally(&self) -> ([f64; 2], Evaluated) {
+        let mut w = [0.0; 2];
+        let mut ev = Evaluated::default();
+        for g in &self.pairs {
+            let t = g.tally(&self.p, self.dt);
+            w[0] += t[0];
+            w[1] += t[1];
+            for k in 0..3 {
+                ev.el[k] += t[2 + k];
+                ev.d[k] += t[5 + k];
             }
+        }
+        (w, ev)
+    }
+
+    /// Close the budget of the state whose forces were evaluated last.
+    fn close_budget(&mut self, ev: Evaluated) {
+        if let (Some((state, mech, wall_el)), Some(l)) = (self.evaluated.take(), self.ledger.as_mut()) {
+            let mut ev = ev;
+            ev.el[3] = wall_el;
+            l.evaluate(state, mech, ev);
         }
     }
 
     /// After integration: book the work every force did on the step's displacement and the
     /// integrator's own loss (see [`crate::output::energy`]).
     fn book_energy(&mut self, rot: bool) {
+        if self.ledger.is_none() {
+            return;
+        }
+        let (w, ev) = self.contact_tally();
+        self.close_budget(ev);
         let Some(ledger) = self.ledger.as_mut() else {
             return;
         };
         let (p, dt) = (&self.p, self.dt);
-        let mut b = Booked::default();
-        for g in &self.pairs {
-            let t = g.tally(p, dt);
-            b.w_contacts += t[0];
-            b.w_driven += t[1];
-        }
+        let mut b = Booked {
+            w_contacts: w[0],
+            w_driven: w[1],
+            ..Booked::default()
+        };
         for g in &self.wall_groups {
             let dw = self.walls[g.wall].vel * dt;
             for (i, f) in &g.last {
@@ -812,8 +835,11 @@ impl Simulation {
             // deck runs on, uses them instead of evaluating again)
             self.compute_forces(self.t);
             self.forces_ready = true;
+            let (_, ev) = self.contact_tally();
+            self.close_budget(ev);
         }
-        if let Some(l) = &self.ledger {
+        if let Some(l) = self.ledger.as_mut() {
+            l.keep_last();
             l.write(&self.out_dir, self.dt, &mut self.created)?;
         }
         for f in &self.flux {

@@ -18,6 +18,8 @@ fn kin() -> PairKin {
         w2: Vec3::zeros(),
         r1: 1e-3,
         r2: 0.5e-3,
+        im1: 0.0,
+        im2: 0.0,
     }
 }
 

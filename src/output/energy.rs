@@ -37,19 +37,23 @@ use std::path::{Path, PathBuf};
 /// chunk sums then added in order, so any thread count gives the same bits.
 pub fn det_sum<const K: usize>(n: usize, f: impl Fn(usize) -> [f64; K] + Sync) -> [f64; K] {
     const CHUNK: usize = 2048;
-    let parts: Vec<[f64; K]> = (0..n.div_ceil(CHUNK))
-        .into_par_iter()
-        .map(|c| {
-            let mut acc = [0.0; K];
-            for i in c * CHUNK..((c + 1) * CHUNK).min(n) {
-                let v = f(i);
-                for k in 0..K {
-                    acc[k] += v[k];
-                }
+    let chunk = |c: usize| {
+        let mut acc = [0.0; K];
+        for i in c * CHUNK..((c + 1) * CHUNK).min(n) {
+            let v = f(i);
+            for k in 0..K {
+                acc[k] += v[k];
             }
-            acc
-        })
-        .collect();
+        }
+        acc
+    };
+    let nc = n.div_ceil(CHUNK);
+    // the same chunks in the same order either way; waking threads costs more than a few chunks
+    let parts: Vec<[f64; K]> = if nc <= 8 {
+        (0..nc).map(chunk).collect()
+    } else {
+        (0..nc).into_par_iter().map(chunk).collect()
+    };
     let mut acc = [0.0; K];
     for v in parts {
         for k in 0..K {
@@ -189,9 +193,9 @@ impl Ledger {
         self.cur.e_removed += e;
     }
 
-    /// Close the budget of the state after step `s` (called after the force evaluation on it).
-    pub fn evaluate(&mut self, s: i64, p: &Particles, g: Vec3, ev: Evaluated) {
-        let [ep, ekt, ekr] = det_sum(p.len(), |i| {
+    /// Potential and kinetic energy (translational, rotational) of the dynamic particles.
+    pub fn mechanical(p: &Particles, g: Vec3) -> [f64; 3] {
+        det_sum(p.len(), |i| {
             if !p.dynamic[i] {
                 return [0.0; 3];
             }
@@ -201,7 +205,14 @@ impl Ledger {
                 0.5 * m * p.vel[i].norm_squared(),
                 0.5 * p.inertia[i] * p.angvel[i].norm_squared(),
             ]
-        });
+        })
+    }
+
+    /// Close the budget of the state after step `s`: `mech` from [`Ledger::mechanical`] on that
+    /// state, `ev` from the force evaluation on it (call before booking the work of the step that
+    /// starts from it).
+    pub fn evaluate(&mut self, s: i64, mech: [f64; 3], ev: Evaluated) {
+        let [ep, ekt, ekr] = mech;
         let el: f64 = ev.el.iter().sum();
         let d: f64 = ev.d.iter().sum();
         let b = std::mem::take(&mut self.pending);
@@ -238,6 +249,13 @@ impl Ledger {
         let row = *c;
         if self.due(s) {
             self.rows.push(row);
+        }
+    }
+
+    /// At the end of the run: keep the last state's row even when it is not on the saving grid.
+    pub fn keep_last(&mut self) {
+        if self.started && self.rows.last().is_none_or(|r| r.step != self.cur.step) {
+            self.rows.push(self.cur);
         }
     }
 

@@ -15,7 +15,6 @@
 use crate::error::{Error, Result};
 use crate::math::Vec3;
 use crate::model::particles::{tag_matches, Particles};
-use rayon::prelude::*;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
@@ -128,26 +127,28 @@ impl FluxPlanes {
             self.measure_heights(p);
             self.started = true;
         }
-        let (n, pos) = (self.normal, &self.positions);
-        // find the crossings in parallel (in index order, so the sums below are deterministic)
-        let crossings: Vec<(usize, usize, f64)> = (0..p.len())
-            .into_par_iter()
-            .with_min_len(1024)
-            .filter(|&i| self.selected(p, i))
-            .flat_map_iter(|i| {
-                let (a0, b0) = (prev[i].dot(&n), p.pos[i].dot(&n));
-                pos.iter().enumerate().filter_map(move |(k, s)| {
-                    let (a, b) = (a0 - s, b0 - s);
-                    if a < 0.0 && b >= 0.0 {
-                        Some((i, k, 1.0))
-                    } else if a >= 0.0 && b < 0.0 {
-                        Some((i, k, -1.0))
-                    } else {
-                        None
-                    }
-                })
-            })
-            .collect();
+        let n = self.normal;
+        let (lo, hi) = self
+            .positions
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &s| (a.min(s), b.max(s)));
+        // one pass, in index order; a step moves a particle far less than the planes' spacing, so
+        // the quick range test rejects almost every particle
+        let mut crossings: Vec<(usize, usize, f64)> = Vec::new();
+        for i in 0..p.len() {
+            let (a0, b0) = (prev[i].dot(&n), p.pos[i].dot(&n));
+            if a0.max(b0) < lo || a0.min(b0) >= hi || !self.selected(p, i) {
+                continue;
+            }
+            for (k, s) in self.positions.iter().enumerate() {
+                let (a, b) = (a0 - s, b0 - s);
+                if a < 0.0 && b >= 0.0 {
+                    crossings.push((i, k, 1.0));
+                } else if a >= 0.0 && b < 0.0 {
+                    crossings.push((i, k, -1.0));
+                }
+            }
+        }
         for (i, k, sign) in crossings {
             let m = p.mass[i];
             let ekt = 0.5 * m * p.vel[i].norm_squared();
