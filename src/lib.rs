@@ -2,8 +2,10 @@
 //!
 //! Data flow: deck/.geo (`input`) -> `LsmMpi` calls bound through the `api` table -> `sim`
 //! (the world: `model`, `neighbour`, `interactions`, `integrate`) -> time loop -> `output`
-//! (ESyS savers and checkpoints) -> comparison (`esys-compare` crate).
+//! (ESyS savers and checkpoints, the energy budget, measurement planes) -> `analysis` (the
+//! paper's measurements, the study) -> comparison (`esys-compare` crate).
 
+pub mod analysis;
 pub mod api;
 pub mod error;
 pub mod input;

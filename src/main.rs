@@ -1,4 +1,5 @@
-//! The `esys-rs` command: `run DECK [ARGS]`, `check DECK`.
+//! The `esys-rs` command: `run DECK [ARGS]`, `check DECK`, `pack-column`, `analyze RUN_DIR`,
+//! `study`.
 
 use clap::{Parser, Subcommand};
 use std::path::PathBuf;
@@ -36,11 +37,169 @@ enum Cmd {
         #[arg(trailing_var_arg = true, allow_hyphen_values = true)]
         args: Vec<String>,
     },
+    /// Write a column packing (fixed rough floor, tag 1; loose column, tag 2) as a .geo in ESyS's
+    /// frame (X' periodic width, Y' up, Z' run-out), for collapse.py to settle.
+    PackColumn {
+        /// Column length Li and wanted settled height Hi (m).
+        #[arg(long)]
+        li: f64,
+        #[arg(long)]
+        hi: f64,
+        /// Out-of-plane periodic width (m).
+        #[arg(long, default_value_t = 0.01)]
+        width: f64,
+        /// Floor length along the run-out (m).
+        #[arg(long)]
+        floor_length: f64,
+        #[arg(long, default_value_t = 0.5e-3)]
+        r_min: f64,
+        #[arg(long, default_value_t = 1.0e-3)]
+        r_max: f64,
+        #[arg(long, default_value_t = 2015)]
+        seed: u64,
+        #[arg(short, long)]
+        out: PathBuf,
+    },
+    /// Analyse a collapse.py run directory: CSVs, SVG plots and summary.{md,html,json} in
+    /// RUN_DIR/analysis.
+    Analyze { run_dir: PathBuf },
+    /// The paper's parametric study (series T1/T2/T3 over aspect ratios): runs, analyses,
+    /// Fig. 8 and Fig. 11, and a JSON array with one object per run.
+    Study {
+        /// quick (T1, T2 at a = 0.93, 3.26, 5.91, 9.27; ~10 min on 2 cores) or paper.
+        #[arg(long, default_value = "quick")]
+        preset: String,
+        /// Write the summaries here as a JSON array.
+        #[arg(long)]
+        json: Option<PathBuf>,
+        /// Folder for the runs and figures.
+        #[arg(long, default_value = "study")]
+        out: PathBuf,
+        /// The collapse deck.
+        #[arg(long, default_value = "esys_scripts/column_collapse/collapse.py")]
+        deck: PathBuf,
+        /// Aspect ratios (comma-separated), replacing the preset's.
+        #[arg(long, value_delimiter = ',')]
+        aspect_ratios: Option<Vec<f64>>,
+        /// Series (comma-separated: T1, T2, T3), replacing the preset's.
+        #[arg(long, value_delimiter = ',')]
+        series: Option<Vec<String>>,
+        /// Runs at a time (each on one thread).
+        #[arg(long)]
+        jobs: Option<usize>,
+        /// Column area Li*Hi in m^2, replacing the preset's (scales the particle count).
+        #[arg(long)]
+        area: Option<f64>,
+        #[arg(long)]
+        quiet: bool,
+    },
+}
+
+fn fail(e: impl std::fmt::Display) -> ExitCode {
+    eprintln!("{e}");
+    ExitCode::from(1)
 }
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let (deck, args, check, threads, quiet) = match cli.cmd {
+        Cmd::PackColumn {
+            li,
+            hi,
+            width,
+            floor_length,
+            r_min,
+            r_max,
+            seed,
+            out,
+        } => {
+            let spec = esys_rs::input::pack::ColumnSpec {
+                li,
+                hi,
+                width,
+                floor_length,
+                r_min,
+                r_max,
+                phi_settled: 0.55,
+                max_fails: 4000,
+                seed,
+            };
+            return match esys_rs::input::pack::column(&spec) {
+                Ok((g, phi)) => {
+                    if let Err(e) = std::fs::write(&out, esys_rs::input::geo::write_geo(&g)) {
+                        return fail(format!("esys-rs: error: cannot write {}: {e}", out.display()));
+                    }
+                    let nc = g.particles.iter().filter(|p| p.tag == 2).count();
+                    eprintln!(
+                        "{}: {} particles ({} floor, {nc} column, solid fraction {phi:.3} before settling)",
+                        out.display(),
+                        g.particles.len(),
+                        g.particles.len() - nc
+                    );
+                    ExitCode::SUCCESS
+                }
+                Err(m) => fail(format!("esys-rs: error: {m}")),
+            };
+        }
+        Cmd::Analyze { run_dir } => {
+            return match esys_rs::analysis::column::analyze(&run_dir) {
+                Ok(s) => {
+                    println!(
+                        "{}: a = {:.3}, (Lf-Li)/Li = {:.3}, Hf/Li = {:.3}, E_diss/E0 = {:.4}; report in {}",
+                        run_dir.display(),
+                        s.aspect_ratio,
+                        s.runout_normalised,
+                        s.height_normalised,
+                        s.ediss_fraction,
+                        run_dir.join("analysis/summary.md").display()
+                    );
+                    ExitCode::SUCCESS
+                }
+                Err(e) => fail(e),
+            };
+        }
+        Cmd::Study {
+            preset,
+            json,
+            out,
+            deck,
+            aspect_ratios,
+            series,
+            jobs,
+            area,
+            quiet,
+        } => {
+            let Some(mut spec) = esys_rs::analysis::study::StudySpec::preset(&preset) else {
+                return fail(format!(
+                    "esys-rs: error: unknown preset '{preset}': expected quick or paper"
+                ));
+            };
+            if let Some(a) = aspect_ratios {
+                spec.aspect_ratios = a;
+            }
+            if let Some(s) = series {
+                spec.series = s;
+            }
+            if let Some(j) = jobs {
+                spec.jobs = j;
+            }
+            if let Some(a) = area {
+                spec.area = a;
+            }
+            return match esys_rs::analysis::study::run_study(&spec, &deck, &out, quiet) {
+                Ok(sums) => {
+                    if let Some(j) = json {
+                        let text = serde_json::to_string_pretty(&sums).expect("plain data");
+                        if let Err(e) = std::fs::write(&j, text + "\n") {
+                            return fail(format!("esys-rs: error: cannot write {}: {e}", j.display()));
+                        }
+                    }
+                    println!("study: {} runs; table in {}", sums.len(), out.join("study.md").display());
+                    ExitCode::SUCCESS
+                }
+                Err(e) => fail(e),
+            };
+        }
         Cmd::Run {
             deck,
             threads,
@@ -49,16 +208,21 @@ fn main() -> ExitCode {
         } => (deck, args, false, threads, quiet),
         Cmd::Check { deck, args } => (deck, args, true, None, true),
     };
+    // The whole run executes inside the pool: the deck's thread is then one of its workers, so a
+    // parallel loop never hands work to another thread and blocks waiting for it (with one
+    // thread that handoff, several times per step, cost a third of the run time).
+    let mut builder = rayon::ThreadPoolBuilder::new();
     if let Some(n) = threads {
-        if let Err(e) = rayon::ThreadPoolBuilder::new()
-            .num_threads(n.max(1))
-            .build_global()
-        {
-            eprintln!("esys-rs: error: cannot start {n} threads: {e}");
+        builder = builder.num_threads(n.max(1));
+    }
+    let pool = match builder.build() {
+        Ok(p) => p,
+        Err(e) => {
+            eprintln!("esys-rs: error: cannot start the worker threads: {e}");
             return ExitCode::from(2);
         }
-    }
-    match esys_rs::run_deck(&deck, args, check, !quiet) {
+    };
+    match pool.install(|| esys_rs::run_deck(&deck, args, check, !quiet)) {
         Ok(0) => ExitCode::SUCCESS,
         Ok(c) => ExitCode::from(c.clamp(1, 255) as u8),
         Err(e) => {

@@ -27,6 +27,7 @@ P = {
     "dt": 1.5e-6, "settleT": 0.0, "settleViscosity": 20.0, "settleDamping": 0.5,
     "runT": 7.05, "snapT": 0.25, "sampleT": 0.05, "sections": "1.5,2,2.5,3,3.5", "layers": 5,
     "rMax": 1.0e-3, "rMean": 0.608e-3, "series": "", "layout": "2",
+    "settleBeta": -1.0, "settleEta": -1.0,
 }
 INTS = ["layers"]
 STRS = ["geo", "rollingRadius", "sections", "series", "layout"]
@@ -62,9 +63,11 @@ ESYS_RS = hasattr(lsm, "RollingFrictionPrms")
 W, Li, Hi, g, dt, rho = P["W"], P["Li"], P["Hi"], P["g"], P["dt"], P["rho"]
 floor_top = 2.0 * P["rMax"]
 tscale = math.sqrt(Hi / g)
-n_settle = int(round(P["settleT"] * tscale / dt))
-snap_incr = max(1, int(round(P["snapT"] * tscale / dt)))
+# sampling grids: snapshots every snapT on the grid of the samples (sampleT), settling a whole
+# number of samples, so every output of the collapse lines up with its start
 sample_incr = max(1, int(round(P["sampleT"] * tscale / dt)))
+snap_incr = sample_incr * max(1, int(round(P["snapT"] / P["sampleT"])))
+n_settle = sample_incr * int(round(P["settleT"] * tscale / dt / sample_incr))
 n_run = int(math.ceil(P["runT"] * tscale / dt / snap_incr)) * snap_incr
 nsteps = n_settle + n_run
 sections = [float(s) * Li for s in P["sections"].split(",")]
@@ -90,9 +93,9 @@ mu = P["mu"]
 rolling = P["beta"] > 0.0 or P["eta"] > 0.0 or P["alpha"] > 0.0
 
 
-def contact_law(name, damping):
+def contact_law(name, damping, beta, eta):
     if ESYS_RS:
-        return RollingFrictionPrms(name=name, normalK=Kn, dynamicMu=mu, staticMu=mu, shearK=Ks, beta=P["beta"], eta=P["eta"],
+        return RollingFrictionPrms(name=name, normalK=Kn, dynamicMu=mu, staticMu=mu, shearK=Ks, beta=beta, eta=eta,
                                    normalDampingRatio=damping, shearDampingRatio=damping, scaling=False, rollingRadius=P["rollingRadius"])
     return RotFrictionPrms(name=name, normalK=Kn, dynamicMu=mu, staticMu=mu, shearK=Ks, scaling=False, rigid=False, meanR_scaling=True)
 
@@ -111,10 +114,14 @@ sim.createInteractionGroup(NRotElasticWallPrms(name="bottom_int", wallName="bott
 if n_settle > 0:
     sim.createWall(name="gateB", posn=Vec3(0.0, 0.0, Li), normal=Vec3(0.0, 0.0, -1.0))
     sim.createInteractionGroup(NRotElasticWallPrms(name="gateB_int", wallName="gateB", normalK=kw))
-    sim.createInteractionGroup(contact_law("settle_contacts", P["settleDamping"] if ESYS_RS else 0.0))
+    # settling law: the run's unless settleBeta/settleEta say otherwise (a study settles every
+    # series with the same law, so all start from the same kind of packing)
+    sb = P["beta"] if P["settleBeta"] < 0.0 else P["settleBeta"]
+    se = P["eta"] if P["settleEta"] < 0.0 else P["settleEta"]
+    sim.createInteractionGroup(contact_law("settle_contacts", P["settleDamping"] if ESYS_RS else 0.0, sb, se))
     sim.createInteractionGroup(LinDampingPrms(name="settle_damping", viscosity=P["settleViscosity"], maxIterations=100))
 else:
-    sim.createInteractionGroup(contact_law("contacts", P["alpha"]))
+    sim.createInteractionGroup(contact_law("contacts", P["alpha"], P["beta"], P["eta"]))
 
 # ---- outputs ----
 sim.createFieldSaver(TaggedParticleVectorFieldSaverPrms(fieldName="velocity", fileName="snap", fileFormat="RAW_WITH_ID", beginTimeStep=n_settle, endTimeStep=nsteps, timeStepIncr=snap_incr, tag=2, mask=-1))
@@ -150,7 +157,7 @@ class Collapse(Runnable):
             self.sim.removeInteractionGroup("gateB_int")
             self.sim.removeInteractionGroup("settle_damping")
             self.sim.removeInteractionGroup("settle_contacts")
-            self.sim.createInteractionGroup(contact_law("contacts", P["alpha"]))
+            self.sim.createInteractionGroup(contact_law("contacts", P["alpha"], P["beta"], P["eta"]))
 
 
 phases = Collapse(sim)

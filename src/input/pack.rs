@@ -8,8 +8,9 @@
 //!   grain scale, like the paper's floor of fixed particles of the same size distribution.
 //! - Column: random sequential addition (uniform random centres, a sphere is kept when it
 //!   overlaps nothing, the X' direction periodic) in `[0, W] x [2 r_max, 2 r_max + h0] x [0, li]`,
-//!   until `max_fails` consecutive attempts fail. RSA jams near a solid fraction of 0.3, so `h0`
-//!   is chosen from the wanted settled height and solid fraction: `h0 = hi phi_settled / phi_rsa`.
+//!   until `max_fails` consecutive attempts fail, in a box tall enough for the loose RSA fraction
+//!   (which jams near 0.3); then only the spheres below `hi phi_settled / phi_rsa` are kept, with
+//!   `phi_rsa` the fraction reached, so the column settles to about `hi`.
 //!
 //! A SplitMix64 generator keeps the packing a pure function of the seed.
 
@@ -49,7 +50,8 @@ pub struct ColumnSpec {
     pub floor_length: f64,
     pub r_min: f64,
     pub r_max: f64,
-    /// Solid fraction expected after settling (1 - porosity; the paper's n = 0.43 gives 0.57).
+    /// Solid fraction expected after settling (1 - porosity; 0.55 measured with collapse.py's
+    /// settling, the paper's n = 0.43 would be 0.57).
     pub phi_settled: f64,
     pub max_fails: usize,
     pub seed: u64,
@@ -174,7 +176,7 @@ pub fn column(spec: &ColumnSpec) -> Result<(Geometry, f64), String> {
     }
     let n_floor = parts.len();
     // column: RSA above the floor top, against a loose target height
-    let phi_rsa_guess = 0.30;
+    let phi_rsa_guess = 0.25;
     let h0 = s.hi * s.phi_settled / phi_rsa_guess;
     let y0 = s.floor_top();
     let lo = Vec3::new(0.0, y0, 0.0);
@@ -205,10 +207,15 @@ pub fn column(spec: &ColumnSpec) -> Result<(Geometry, f64), String> {
         });
     }
     let phi = vol / (s.width * h0 * s.li);
+    let keep = y0 + (s.hi * s.phi_settled / phi).min(h0);
+    parts.retain(|p| p.tag == 1 || p.pos.y + p.radius <= keep);
+    for (k, p) in parts.iter_mut().enumerate() {
+        p.id = k as i64;
+    }
     let geo = Geometry {
         version: "1.2".into(),
         bbox_min: Vec3::new(0.0, 0.0, 0.0),
-        bbox_max: Vec3::new(s.width, y0 + h0, s.floor_length),
+        bbox_max: Vec3::new(s.width, keep, s.floor_length),
         periodic: [true, false, false],
         is_2d: false,
         gengeo_version: None,

@@ -490,7 +490,13 @@ impl PairGroup {
                     // both particles: p2's copy (the twin) if p1 is the one that moved.
                     match (shift != Vec3::zeros(), c.twin.take()) {
                         (true, None) => c.twin = Some(Box::new(c.clone())),
-                        (true, Some(t)) => c.twin = Some(t),
+                        (true, Some(mut t)) => {
+                            // indices move when particles are deleted or re-sorted: the twin
+                            // must follow (it is evaluated and booked with its own i, j)
+                            t.i = cd.i;
+                            t.j = cd.j;
+                            c.twin = Some(t)
+                        }
                         (false, Some(t)) if wrapped.get(i).copied().unwrap_or(false) => {
                             c = Contact {
                                 i: cd.i,

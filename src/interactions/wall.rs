@@ -119,7 +119,10 @@ impl WallGroup {
             };
             p.force[i] += f;
             total += f;
-            if self.track {
+            // the budget follows dynamic particles only: a spring on a particle that does not move
+            // stores no changing energy and does no work (unless the wall moves, which a fixed
+            // particle's drive then absorbs as well)
+            if self.track && p.dynamic[i] {
                 self.last.push((i as u32, f));
                 self.energy += u;
             }
