@@ -3,10 +3,13 @@
 //! Data flow: deck/.geo (`input`) -> `LsmMpi` calls bound through the `api` table -> `sim`
 //! (the world: `model`, `neighbour`, `interactions`, `integrate`) -> time loop -> `output`
 //! (ESyS savers and checkpoints, the energy budget, measurement planes) -> `analysis` (the
-//! paper's measurements, the study) -> comparison (`esys-compare` crate).
+//! paper's measurements, the study) -> `crosscheck` (the same case in esys-rs, ESyS-Particle,
+//! LIGGGHTS and YADE, and the comparison report; number-by-number diffs in the `esys-compare`
+//! crate).
 
 pub mod analysis;
 pub mod api;
+pub mod crosscheck;
 pub mod error;
 pub mod input;
 pub mod integrate;

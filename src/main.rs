@@ -63,6 +63,20 @@ enum Cmd {
     /// Analyse a collapse.py run directory: CSVs, SVG plots and summary.{md,html,json} in
     /// RUN_DIR/analysis.
     Analyze { run_dir: PathBuf },
+    /// Run one case in esys-rs, ESyS-Particle, LIGGGHTS and YADE and compare them (and against the
+    /// stored reference outputs): DIR/report.html, report.md, summary.json. Exit status 0 only
+    /// when every check passes.
+    Compare {
+        case: PathBuf,
+        #[arg(long)]
+        out: PathBuf,
+        /// The repository root holding reference_data/ (default: the current folder).
+        #[arg(long, default_value = ".")]
+        root: PathBuf,
+        /// Write this run's outputs as the stored references (reference_data/<code>/<case>/).
+        #[arg(long)]
+        store_reference: bool,
+    },
     /// The paper's parametric study (series T1/T2/T3 over aspect ratios): runs, analyses,
     /// Fig. 8 and Fig. 11, and a JSON array with one object per run.
     Study {
@@ -127,7 +141,10 @@ fn main() -> ExitCode {
             return match esys_rs::input::pack::column(&spec) {
                 Ok((g, phi)) => {
                     if let Err(e) = std::fs::write(&out, esys_rs::input::geo::write_geo(&g)) {
-                        return fail(format!("esys-rs: error: cannot write {}: {e}", out.display()));
+                        return fail(format!(
+                            "esys-rs: error: cannot write {}: {e}",
+                            out.display()
+                        ));
                     }
                     let nc = g.particles.iter().filter(|p| p.tag == 2).count();
                     eprintln!(
@@ -139,6 +156,40 @@ fn main() -> ExitCode {
                     ExitCode::SUCCESS
                 }
                 Err(m) => fail(format!("esys-rs: error: {m}")),
+            };
+        }
+        Cmd::Compare {
+            case,
+            out,
+            root,
+            store_reference,
+        } => {
+            let exe = std::env::current_exe().unwrap_or_else(|_| "esys-rs".into());
+            return match esys_rs::crosscheck::run_case(&case, &out, &exe, &root, store_reference) {
+                Ok(s) => {
+                    let failed: Vec<String> = s
+                        .checks
+                        .iter()
+                        .filter(|c| !c.pass)
+                        .map(|c| format!("{} ({}): {:.3e} > {:.1e}", c.metric, c.codes.join(" vs "), c.value, c.tolerance))
+                        .collect();
+                    println!(
+                        "compare {}: {} of {} checks pass; report in {}",
+                        s.case,
+                        s.checks.len() - failed.len(),
+                        s.checks.len(),
+                        out.join("report.html").display()
+                    );
+                    for f in &failed {
+                        println!("  FAIL {f}");
+                    }
+                    if failed.is_empty() {
+                        ExitCode::SUCCESS
+                    } else {
+                        ExitCode::from(1)
+                    }
+                }
+                Err(e) => fail(format!("esys-rs compare: error: {e}")),
             };
         }
         Cmd::Analyze { run_dir } => {
@@ -191,10 +242,17 @@ fn main() -> ExitCode {
                     if let Some(j) = json {
                         let text = serde_json::to_string_pretty(&sums).expect("plain data");
                         if let Err(e) = std::fs::write(&j, text + "\n") {
-                            return fail(format!("esys-rs: error: cannot write {}: {e}", j.display()));
+                            return fail(format!(
+                                "esys-rs: error: cannot write {}: {e}",
+                                j.display()
+                            ));
                         }
                     }
-                    println!("study: {} runs; table in {}", sums.len(), out.join("study.md").display());
+                    println!(
+                        "study: {} runs; table in {}",
+                        sums.len(),
+                        out.join("study.md").display()
+                    );
                     ExitCode::SUCCESS
                 }
                 Err(e) => fail(e),

@@ -650,7 +650,9 @@ impl Simulation {
 
     /// Close the budget of the state whose forces were evaluated last.
     fn close_budget(&mut self, ev: Evaluated) {
-        if let (Some((state, mech, wall_el)), Some(l)) = (self.evaluated.take(), self.ledger.as_mut()) {
+        if let (Some((state, mech, wall_el)), Some(l)) =
+            (self.evaluated.take(), self.ledger.as_mut())
+        {
             let mut ev = ev;
             ev.el[3] = wall_el;
             l.evaluate(state, mech, ev);

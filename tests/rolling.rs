@@ -74,13 +74,21 @@ fn elastic_ramp_then_plastic_cap_then_unloading() {
     // plastic: capped at eta r Fn = 0.1 * 1e-3 * 3 N
     assert!(close(-c.mr.z, 3e-4, 1e-9), "{:e}", c.mr.z);
     // dissipated per capped step: M_max times the relative rotation, 3e-4 * 2e-6
-    assert!(close(c.en.roll_plastic, 6e-10, 1e-6), "{:e}", c.en.roll_plastic);
+    assert!(
+        close(c.en.roll_plastic, 6e-10, 1e-6),
+        "{:e}",
+        c.en.roll_plastic
+    );
     // unloading: reversing the spin unloads elastically along the same stiffness
     let back = rolling_kin(-1.0);
     for _ in 0..100 {
         l.eval(&mut c, &back, DT);
     }
-    assert!(close(-c.mr.z, 3e-4 - 0.27 * 100.0 * 2e-6, 1e-9), "{:e}", c.mr.z);
+    assert!(
+        close(-c.mr.z, 3e-4 - 0.27 * 100.0 * 2e-6, 1e-9),
+        "{:e}",
+        c.mr.z
+    );
     assert_eq!(c.en.roll_plastic, 0.0);
 }
 
@@ -95,7 +103,11 @@ fn moments_equal_and_opposite() {
     // the rolling moments on the two spheres cancel; what remains is the shear force's couple,
     // which vanishes without slip
     assert!(c.mr.norm() > 1e-5);
-    assert!((c.m1 + c.m2).norm() <= 1e-12 * c.mr.norm(), "{:?}", c.m1 + c.m2);
+    assert!(
+        (c.m1 + c.m2).norm() <= 1e-12 * c.mr.norm(),
+        "{:?}",
+        c.m1 + c.m2
+    );
     assert!(close(c.m1.z, c.mr.z, 1e-9));
 }
 
@@ -135,7 +147,11 @@ fn rolling_radius_options() {
     };
     for (radius, r2k, rcap) in [
         (RollingRadius::Mean, 0.75e-3f64.powi(2), 0.75e-3),
-        (RollingRadius::Harmonic, (2.0 * r1 * r2 / (r1 + r2)).powi(2), 2.0 * r1 * r2 / (r1 + r2)),
+        (
+            RollingRadius::Harmonic,
+            (2.0 * r1 * r2 / (r1 + r2)).powi(2),
+            2.0 * r1 * r2 / (r1 + r2),
+        ),
         (RollingRadius::Yade, r1 * r2, r2),
     ] {
         let l = RollingFriction {
@@ -145,11 +161,19 @@ fn rolling_radius_options() {
         let mut c = contact(&l, r1, r2);
         l.eval(&mut c, &kin, DT);
         // relative rotation 3 rad/s * dt
-        assert!(close(-c.mr.z, 2.7e5 * r2k * 3e-6, 1e-9), "{radius:?}: {:e}", c.mr.z);
+        assert!(
+            close(-c.mr.z, 2.7e5 * r2k * 3e-6, 1e-9),
+            "{radius:?}: {:e}",
+            c.mr.z
+        );
         for _ in 0..20000 {
             l.eval(&mut c, &kin, DT);
         }
-        assert!(close(-c.mr.z, 0.1 * rcap * 3.0, 1e-9), "{radius:?}: {:e}", c.mr.z);
+        assert!(
+            close(-c.mr.z, 0.1 * rcap * 3.0, 1e-9),
+            "{radius:?}: {:e}",
+            c.mr.z
+        );
     }
 }
 
@@ -186,7 +210,13 @@ fn zero_rolling_equals_rot_friction_bitwise() {
         touched += a.touching as u32;
         slid += a.slipping as u32;
         parted += (was && !a.touching) as u32;
-        for (x, y) in [(a.fn1, b.fn1), (a.ft, b.ft), (a.m1, b.m1), (a.m2, b.m2), (a.pos, b.pos)] {
+        for (x, y) in [
+            (a.fn1, b.fn1),
+            (a.ft, b.ft),
+            (a.m1, b.m1),
+            (a.m2, b.m2),
+            (a.pos, b.pos),
+        ] {
             for d in 0..3 {
                 assert_eq!(x[d].to_bits(), y[d].to_bits(), "step {s}");
             }
@@ -194,7 +224,10 @@ fn zero_rolling_equals_rot_friction_bitwise() {
         assert_eq!(a.slipping, b.slipping);
     }
     // the sequence covered sticking, sliding and separation
-    assert!(touched > 1000 && slid > 100 && parted > 2, "{touched} {slid} {parted}");
+    assert!(
+        touched > 1000 && slid > 100 && parted > 2,
+        "{touched} {slid} {parted}"
+    );
 }
 
 #[test]

@@ -1,17 +1,21 @@
 #!/usr/bin/env bash
-# Runs the column-collapse deck with esys-rs in a fresh folder runs/column_<variant>_<time>/ and
-# prints its report. usage: esys_scripts/column_collapse/run.sh [small|bench] [NSTEPS]
+# The main job: the paper's column collapse (collapse.py, with rolling resistance) on the CASE.md
+# "physics" column (5058 particles, the shared settled packing, ~300k steps), run by esys-rs in a
+# fresh folder runs/collapse_<time>/, then analysed (esys-rs analyze) and its summary printed.
+# usage: esys_scripts/column_collapse/run.sh [key=value ...]   (collapse.py parameters, e.g. eta=0)
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
-variant=${1:-small}
 cargo build --release --quiet --manifest-path "$root/Cargo.toml"
-out="$root/runs/column_${variant}_$(date +%Y%m%d-%H%M%S)"
+out="$root/runs/collapse_$(date +%Y%m%d-%H%M%S)"
 mkdir -p "$out"
-cp "$here"/*.py "$here"/*.geo "$out"/
+cp "$here"/collapse.py "$here"/small_settled.geo "$out"/
 cd "$out"
-time "$root/target/release/esys-rs" run column.py "$variant" ${2:+"$2"}
+start=$(date +%s.%N)
+"$root/target/release/esys-rs" run collapse.py "$@"
+awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN { printf "%.2f\n", b - a }' > wall_s.txt
+"$root/target/release/esys-rs" analyze .
 echo
-cat report.md
+cat analysis/summary.md
 echo
-echo "outputs in $out"
+echo "outputs in $out (report: analysis/summary.html)"

@@ -104,12 +104,24 @@ fn read_csv(path: &Path) -> Result<(Vec<String>, Vec<Vec<f64>>, String)> {
                 let vals: std::result::Result<Vec<f64>, _> =
                     line.split(',').map(|s| s.trim().parse::<f64>()).collect();
                 let vals = vals.map_err(|_| {
-                    bad(path, format!("line {}: expected {} numbers, found '{line}'", ln + 1, h.len()))
+                    bad(
+                        path,
+                        format!(
+                            "line {}: expected {} numbers, found '{line}'",
+                            ln + 1,
+                            h.len()
+                        ),
+                    )
                 })?;
                 if vals.len() != h.len() {
                     return Err(bad(
                         path,
-                        format!("line {}: expected {} columns, found {}", ln + 1, h.len(), vals.len()),
+                        format!(
+                            "line {}: expected {} columns, found {}",
+                            ln + 1,
+                            h.len(),
+                            vals.len()
+                        ),
                     ));
                 }
                 rows.push(vals);
@@ -123,8 +135,8 @@ impl Run {
     pub fn load(dir: &Path) -> Result<Run> {
         let mpath = dir.join("run.json");
         let text = std::fs::read_to_string(&mpath).map_err(|e| Error::io(&mpath, &e))?;
-        let meta: serde_json::Value = serde_json::from_str(&text)
-            .map_err(|e| bad(&mpath, format!("not valid JSON: {e}")))?;
+        let meta: serde_json::Value =
+            serde_json::from_str(&text).map_err(|e| bad(&mpath, format!("not valid JSON: {e}")))?;
         if meta.get("frame").and_then(|v| v.as_str()) != Some("esys") {
             return Err(bad(&mpath, "expected \"frame\": \"esys\""));
         }
@@ -168,13 +180,29 @@ impl Run {
                     .split_whitespace()
                     .map(|s| s.parse::<f64>())
                     .collect::<std::result::Result<_, _>>()
-                    .map_err(|_| bad(&sp, format!("line {}: expected 'id x y z vx vy vz'", ln + 1)))?;
+                    .map_err(|_| {
+                        bad(
+                            &sp,
+                            format!("line {}: expected 'id x y z vx vy vz'", ln + 1),
+                        )
+                    })?;
                 if v.len() != 7 {
-                    return Err(bad(&sp, format!("line {}: expected 7 numbers, found {}", ln + 1, v.len())));
+                    return Err(bad(
+                        &sp,
+                        format!("line {}: expected 7 numbers, found {}", ln + 1, v.len()),
+                    ));
                 }
-                let r = *radius
-                    .get(&(v[0] as i64))
-                    .ok_or_else(|| bad(&sp, format!("line {}: particle {} is not in {}", ln + 1, v[0], gpath.display())))?;
+                let r = *radius.get(&(v[0] as i64)).ok_or_else(|| {
+                    bad(
+                        &sp,
+                        format!(
+                            "line {}: particle {} is not in {}",
+                            ln + 1,
+                            v[0],
+                            gpath.display()
+                        ),
+                    )
+                })?;
                 // ESyS frame (X' periodic, Y' up, Z' run-out) -> case frame (x run-out, y, z up)
                 grains.push(Grain {
                     id: v[0] as i64,
@@ -354,7 +382,9 @@ pub fn analyze(dir: &Path) -> Result<Summary> {
     std::fs::create_dir_all(&out).map_err(|e| Error::io(&out, &e))?;
     let mut files = Vec::new();
     let (li, hi) = (run.li, run.hi);
-    let e0_of = |row: &HashMap<String, f64>| row["Ep"] - run.mass * run.g * run.floor_top + row["Ek_trans"] + row["Ek_rot"];
+    let e0_of = |row: &HashMap<String, f64>| {
+        row["Ep"] - run.mass * run.g * run.floor_top + row["Ek_trans"] + row["Ek_rot"]
+    };
     let last = run.snaps.last().expect("checked in load");
     let t_end = run.big_t(last.t);
     let bin = 2.0 * run.r_max;
@@ -369,7 +399,11 @@ pub fn analyze(dir: &Path) -> Result<Summary> {
         fpts.push((run.big_t(s.t), (f - li) / li));
     }
     write(&out.join("front.csv"), &csv, &mut files)?;
-    let mut p = Plot::new("Front position (99 % mass)", "T = t / sqrt(Hi/g)", "(x_front - Li) / Li");
+    let mut p = Plot::new(
+        "Front position (99 % mass)",
+        "T = t / sqrt(Hi/g)",
+        "(x_front - Li) / Li",
+    );
     p.series.push(Series::line("esys-rs", fpts));
     write(&out.join("front.svg"), &p.render(), &mut files)?;
     let lf = front(&last.grains, 0.99);
@@ -402,8 +436,10 @@ pub fn analyze(dir: &Path) -> Result<Summary> {
     }
     write(&out.join("final_profile.csv"), &csv, &mut files)?;
     let mut p = Plot::new("Final deposit (normalised)", "x / Li", "h / Hi");
-    p.series
-        .push(Series::line("esys-rs", fin.iter().map(|(x, h)| (x / li, h / hi)).collect()));
+    p.series.push(Series::line(
+        "esys-rs",
+        fin.iter().map(|(x, h)| (x / li, h / hi)).collect(),
+    ));
     write(&out.join("final_profile.svg"), &p.render(), &mut files)?;
 
     // ---- failure plane (Fig. 7): mean speed over T in [1, 2] ----
@@ -411,7 +447,11 @@ pub fn analyze(dir: &Path) -> Result<Summary> {
     let near = |tt: f64| {
         run.snaps
             .iter()
-            .min_by(|a, b| (run.big_t(a.t) - tt).abs().total_cmp(&(run.big_t(b.t) - tt).abs()))
+            .min_by(|a, b| {
+                (run.big_t(a.t) - tt)
+                    .abs()
+                    .total_cmp(&(run.big_t(b.t) - tt).abs())
+            })
             .expect("non-empty")
     };
     let (fs, fe) = (near(1.0), near(2.0));
@@ -463,7 +503,11 @@ pub fn analyze(dir: &Path) -> Result<Summary> {
     }
     write(&out.join("failure.csv"), &csv, &mut files)?;
     let mut p = Plot::new(
-        &format!("Grains moving over T = {:.1}-{:.1} (mean speed > 1 % sqrt(g Hi))", run.big_t(fs.t), run.big_t(fe.t)),
+        &format!(
+            "Grains moving over T = {:.1}-{:.1} (mean speed > 1 % sqrt(g Hi))",
+            run.big_t(fs.t),
+            run.big_t(fe.t)
+        ),
         "x / Li",
         "z / Hi",
     );
@@ -475,13 +519,17 @@ pub fn analyze(dir: &Path) -> Result<Summary> {
             st.push(g)
         }
     }
-    let sc = |v: &[&Grain]| v.iter().map(|g| (g.x / li, (g.z - run.floor_top) / hi)).collect();
+    let sc = |v: &[&Grain]| {
+        v.iter()
+            .map(|g| (g.x / li, (g.z - run.floor_top) / hi))
+            .collect()
+    };
     p.series.push(Series::scatter("static", sc(&st)));
     p.series.push(Series::scatter("moving", sc(&mv)));
     if let Some((c, s)) = fit_line(&bpts) {
         p.series.push(Series::line(
             format!("fit {:.1} deg", failure_angle.unwrap_or(f64::NAN)),
-            vec![(0.0, c / hi), (li / li, (c + s * li) / hi)],
+            vec![(0.0, c / hi), (1.0, (c + s * li) / hi)],
         ));
     }
     let rk = (45.0f64 + 15.0).to_radians().tan();
@@ -549,9 +597,14 @@ pub fn analyze(dir: &Path) -> Result<Summary> {
         }
         write(&out.join("energy.svg"), &p.render(), &mut files)?;
         let mut p = Plot::new("Dissipation by mechanism", "T = t / sqrt(Hi/g)", "E / E0");
-        for (k, n) in ["sliding", "rolling plasticity", "damping", "numerical (-E_num)"]
-            .iter()
-            .enumerate()
+        for (k, n) in [
+            "sliding",
+            "rolling plasticity",
+            "damping",
+            "numerical (-E_num)",
+        ]
+        .iter()
+        .enumerate()
         {
             p.series.push(Series::line(*n, cols[4 + k].clone()));
         }
@@ -561,13 +614,19 @@ pub fn analyze(dir: &Path) -> Result<Summary> {
         ediss_split = (
             fr("D_slip"),
             fr("D_rolling"),
-            Some((lastr["D_contact_damping"] - base("D_contact_damping") + lastr["D_global_damping"] - base("D_global_damping")) / e0),
+            Some(
+                (lastr["D_contact_damping"] - base("D_contact_damping")
+                    + lastr["D_global_damping"]
+                    - base("D_global_damping"))
+                    / e0,
+            ),
             fr("E_numerical"),
         );
-        let (ip, peak) = ek_series
-            .iter()
-            .enumerate()
-            .fold((0, 0.0), |a, (i, e)| if e.1 > a.1 { (i, e.1) } else { a });
+        let (ip, peak) =
+            ek_series
+                .iter()
+                .enumerate()
+                .fold((0, 0.0), |a, (i, e)| if e.1 > a.1 { (i, e.1) } else { a });
         if peak > 0.0 {
             t_peak = Some(ek_series[ip].0);
             ek_peak_frac = Some(peak / e0);
@@ -603,8 +662,8 @@ pub fn analyze(dir: &Path) -> Result<Summary> {
     for s in &run.snaps {
         let mut pv = [0.0f64; 3];
         for g in &s.grains {
-            for k in 0..3 {
-                pv[k] += g.m * g.v[k];
+            for (p, v) in pv.iter_mut().zip(g.v) {
+                *p += g.m * v;
             }
         }
         let p2 = pv[0] * pv[0] + pv[1] * pv[1] + pv[2] * pv[2];
@@ -614,13 +673,21 @@ pub fn analyze(dir: &Path) -> Result<Summary> {
         } else {
             (f64::NAN, f64::NAN)
         };
-        let _ = writeln!(csv, "{bt:.4},{:.6e},{:.6e},{:.6e},{sx:.5},{sz:.5}", pv[0], pv[1], pv[2]);
+        let _ = writeln!(
+            csv,
+            "{bt:.4},{:.6e},{:.6e},{:.6e},{sx:.5},{sz:.5}",
+            pv[0], pv[1], pv[2]
+        );
         shp.push((bt, sx));
         pxs.push((bt, pv[0] / p0));
         shares.push((bt, sx));
     }
     write(&out.join("momentum.csv"), &csv, &mut files)?;
-    let mut p = Plot::new("Linear momentum", "T = t / sqrt(Hi/g)", "p_x / (M sqrt(g Hi)),  px^2/p^2");
+    let mut p = Plot::new(
+        "Linear momentum",
+        "T = t / sqrt(Hi/g)",
+        "p_x / (M sqrt(g Hi)),  px^2/p^2",
+    );
     p.series.push(Series::line("p_x / (M sqrt(g Hi))", pxs));
     p.series.push(Series::line("px^2 / p^2", shp));
     write(&out.join("momentum.svg"), &p.render(), &mut files)?;
@@ -634,7 +701,12 @@ pub fn analyze(dir: &Path) -> Result<Summary> {
         let t_end10 = run
             .energy
             .iter()
-            .map(|r| (run.big_t((r["step"] - run.t0 as f64) * run.dt), r["Ek_trans"] + r["Ek_rot"]))
+            .map(|r| {
+                (
+                    run.big_t((r["step"] - run.t0 as f64) * run.dt),
+                    r["Ek_trans"] + r["Ek_rot"],
+                )
+            })
             .find(|(t, e)| *t > tp && *e < 0.1 * peak)
             .map(|x| x.0)
             .unwrap_or(t_end);
@@ -656,7 +728,12 @@ pub fn analyze(dir: &Path) -> Result<Summary> {
         let dtn = run.flux_interval / run.tscale;
         let mg = run.mass * run.g;
         let mut csv = String::from("T,section,position_over_li,height_over_hi,P,Fx,Fz,mass_rate\n");
-        let nsec = run.flux.iter().map(|r| r[1] as usize + 1).max().unwrap_or(0);
+        let nsec = run
+            .flux
+            .iter()
+            .map(|r| r[1] as usize + 1)
+            .max()
+            .unwrap_or(0);
         let mut pser = vec![Vec::new(); nsec];
         let mut hser = vec![Vec::new(); nsec];
         let mut best = (0usize, f64::NEG_INFINITY);
@@ -694,12 +771,20 @@ pub fn analyze(dir: &Path) -> Result<Summary> {
                 secs.get(k).and_then(|v| v.as_f64()).unwrap_or(f64::NAN) / li
             )
         };
-        let mut p = Plot::new("Flux of kinetic energy through sections (eq. 13)", "T = t / sqrt(Hi/g)", "P");
+        let mut p = Plot::new(
+            "Flux of kinetic energy through sections (eq. 13)",
+            "T = t / sqrt(Hi/g)",
+            "P",
+        );
         for (k, s) in pser.into_iter().enumerate() {
             p.series.push(Series::line(label(k), s));
         }
         write(&out.join("flux.svg"), &p.render(), &mut files)?;
-        let mut p = Plot::new("Flow height at the sections", "T = t / sqrt(Hi/g)", "h / Hi");
+        let mut p = Plot::new(
+            "Flow height at the sections",
+            "T = t / sqrt(Hi/g)",
+            "h / Hi",
+        );
         for (k, s) in hser.into_iter().enumerate() {
             p.series.push(Series::line(label(k), s));
         }
@@ -714,7 +799,11 @@ pub fn analyze(dir: &Path) -> Result<Summary> {
             let pl = (r[7] + r[8]) / e0 / dtn;
             let fx = r[11] / run.flux_interval / mg;
             let mr = r[6] / run.mass / dtn;
-            let _ = writeln!(csv, "{bt:.4},{l},{:.3},{pl:.6e},{fx:.6e},{mr:.6e}", (l as f64 + 0.5) / nl as f64);
+            let _ = writeln!(
+                csv,
+                "{bt:.4},{l},{:.3},{pl:.6e},{fx:.6e},{mr:.6e}",
+                (l as f64 + 0.5) / nl as f64
+            );
             rows_b.push((bt, l, pl, fx, mr));
         }
         write(&out.join("flux_B_layers.csv"), &csv, &mut files)?;
@@ -724,7 +813,11 @@ pub fn analyze(dir: &Path) -> Result<Summary> {
             ts.dedup();
             ts
         };
-        let mut p = Plot::new("Section B: flux of kinetic energy over the flow depth", "P (per layer)", "z / h");
+        let mut p = Plot::new(
+            "Section B: flux of kinetic energy over the flow depth",
+            "P (per layer)",
+            "z / h",
+        );
         if !active.is_empty() {
             for q in [0.1, 0.35, 0.6, 0.85] {
                 let t = active[((active.len() - 1) as f64 * q) as usize];
@@ -785,7 +878,18 @@ pub fn analyze(dir: &Path) -> Result<Summary> {
     let mut html = String::from("<!DOCTYPE html><html><head><meta charset=\"utf-8\"><title>Column collapse</title><style>body{font-family:sans-serif;max-width:1320px;margin:auto} table{border-collapse:collapse} td,th{border:1px solid #ccc;padding:3px 8px} .plots svg{margin:4px}</style></head><body>");
     html.push_str(&md_table_html(&s));
     html.push_str("<div class=\"plots\">");
-    for f in ["profiles", "final_profile", "failure", "front", "energy", "dissipation", "momentum", "flux", "flow_height", "layers_B"] {
+    for f in [
+        "profiles",
+        "final_profile",
+        "failure",
+        "front",
+        "energy",
+        "dissipation",
+        "momentum",
+        "flux",
+        "flow_height",
+        "layers_B",
+    ] {
         if let Ok(svg) = std::fs::read_to_string(out.join(format!("{f}.svg"))) {
             html.push_str(&svg);
         }
@@ -801,24 +905,96 @@ fn opt(v: Option<f64>, d: usize) -> String {
 
 fn rows(s: &Summary) -> Vec<(&'static str, String)> {
     vec![
-        ("series / beta / eta / alpha", format!("{} / {} / {} / {}", if s.series.is_empty() { "-" } else { &s.series }, s.beta, s.eta, s.alpha)),
+        (
+            "series / beta / eta / alpha",
+            format!(
+                "{} / {} / {} / {}",
+                if s.series.is_empty() { "-" } else { &s.series },
+                s.beta,
+                s.eta,
+                s.alpha
+            ),
+        ),
         ("particles (floor + column)", s.n_particles.to_string()),
-        ("Li, Hi (m); aspect ratio a = Hi/Li", format!("{:.4}, {:.4}; {:.3}", s.li, s.hi, s.aspect_ratio)),
+        (
+            "Li, Hi (m); aspect ratio a = Hi/Li",
+            format!("{:.4}, {:.4}; {:.3}", s.li, s.hi, s.aspect_ratio),
+        ),
         ("run-out Lf (99 % mass front)", format!("{:.4} m", s.lf)),
-        ("(Lf - Li)/Li", format!("{:.3}  (Lube {:.2}, Lajeunesse {:.2}; band [{:.2}, {:.2}])", s.runout_normalised, s.lube_runout, s.lajeunesse_runout, 0.8 * s.lube_runout, 1.2 * s.lajeunesse_runout)),
-        ("Hf/Li (Hf/Hi)", format!("{:.3} ({:.3}); Lube {:.2}, Lajeunesse {:.2}", s.height_normalised, s.height_over_hi, laws::lube_height(s.aspect_ratio), laws::lajeunesse_height(s.aspect_ratio))),
-        ("E0 = Ep above the floor + Ek at the start", format!("{:.4e} J", s.e0)),
-        ("E_diss/E0 = 1 - (Ep + Ek)/E0 at the end", format!("{:.4}", s.ediss_fraction)),
-        ("  by sliding / rolling / damping", format!("{} / {} / {}", opt(s.ediss_slip_fraction, 4), opt(s.ediss_rolling_fraction, 4), opt(s.ediss_damping_fraction, 4))),
-        ("  numerical energy error E_num/E0", opt(s.e_numerical_fraction, 5)),
-        ("energy budget closure, max |error|/E0", s.energy_closure_max_rel_error.map_or("n/a".into(), |x| format!("{x:.2e}"))),
-        ("T of peak Ek (Ek_max/E0)", format!("{} ({})", opt(s.t_peak_ek, 2), opt(s.ek_peak_fraction, 3))),
-        ("T at rest (Ek < 1 % of peak); end of run", format!("{}; {:.2}", opt(s.t_rest, 2), s.t_end)),
+        (
+            "(Lf - Li)/Li",
+            format!(
+                "{:.3}  (Lube {:.2}, Lajeunesse {:.2}; band [{:.2}, {:.2}])",
+                s.runout_normalised,
+                s.lube_runout,
+                s.lajeunesse_runout,
+                0.8 * s.lube_runout,
+                1.2 * s.lajeunesse_runout
+            ),
+        ),
+        (
+            "Hf/Li (Hf/Hi)",
+            format!(
+                "{:.3} ({:.3}); Lube {:.2}, Lajeunesse {:.2}",
+                s.height_normalised,
+                s.height_over_hi,
+                laws::lube_height(s.aspect_ratio),
+                laws::lajeunesse_height(s.aspect_ratio)
+            ),
+        ),
+        (
+            "E0 = Ep above the floor + Ek at the start",
+            format!("{:.4e} J", s.e0),
+        ),
+        (
+            "E_diss/E0 = 1 - (Ep + Ek)/E0 at the end",
+            format!("{:.4}", s.ediss_fraction),
+        ),
+        (
+            "  by sliding / rolling / damping",
+            format!(
+                "{} / {} / {}",
+                opt(s.ediss_slip_fraction, 4),
+                opt(s.ediss_rolling_fraction, 4),
+                opt(s.ediss_damping_fraction, 4)
+            ),
+        ),
+        (
+            "  numerical energy error E_num/E0",
+            opt(s.e_numerical_fraction, 5),
+        ),
+        (
+            "energy budget closure, max |error|/E0",
+            s.energy_closure_max_rel_error
+                .map_or("n/a".into(), |x| format!("{x:.2e}")),
+        ),
+        (
+            "T of peak Ek (Ek_max/E0)",
+            format!("{} ({})", opt(s.t_peak_ek, 2), opt(s.ek_peak_fraction, 3)),
+        ),
+        (
+            "T at rest (Ek < 1 % of peak); end of run",
+            format!("{}; {:.2}", opt(s.t_rest, 2), s.t_end),
+        ),
         ("max Ek_rot/Ek", opt(s.ek_rot_max_fraction, 3)),
         ("px^2/p^2 plateau", opt(s.px2_share_plateau, 3)),
-        ("failure plane angle (Rankine 45 + phi/2 = 60)", s.failure_angle_deg.map_or("n/a".into(), |x| format!("{x:.1} deg"))),
-        ("section of peak KE flux (P)", format!("{} ({})", s.peak_flux_section.clone().unwrap_or("n/a".into()), opt(s.peak_flux, 4))),
-        ("wall time", s.wall_s.map_or("n/a".into(), |x| format!("{x:.1} s"))),
+        (
+            "failure plane angle (Rankine 45 + phi/2 = 60)",
+            s.failure_angle_deg
+                .map_or("n/a".into(), |x| format!("{x:.1} deg")),
+        ),
+        (
+            "section of peak KE flux (P)",
+            format!(
+                "{} ({})",
+                s.peak_flux_section.clone().unwrap_or("n/a".into()),
+                opt(s.peak_flux, 4)
+            ),
+        ),
+        (
+            "wall time",
+            s.wall_s.map_or("n/a".into(), |x| format!("{x:.1} s")),
+        ),
     ]
 }
 
@@ -832,9 +1008,15 @@ fn summary_md(s: &Summary) -> String {
 }
 
 fn md_table_html(s: &Summary) -> String {
-    let mut h = String::from("<h1>Column collapse: summary</h1><table><tr><th>quantity</th><th>value</th></tr>");
+    let mut h = String::from(
+        "<h1>Column collapse: summary</h1><table><tr><th>quantity</th><th>value</th></tr>",
+    );
     for (k, v) in rows(s) {
-        let _ = write!(h, "<tr><td>{k}</td><td>{}</td></tr>", v.replace('<', "&lt;"));
+        let _ = write!(
+            h,
+            "<tr><td>{k}</td><td>{}</td></tr>",
+            v.replace('<', "&lt;")
+        );
     }
     h.push_str("</table>");
     h

@@ -30,6 +30,8 @@ pub struct StudySpec {
     pub run_t: f64,
     pub seed: u64,
     pub jobs: usize,
+    /// The esys-rs binary that runs the decks (default: this one).
+    pub exe: Option<PathBuf>,
 }
 
 impl StudySpec {
@@ -49,6 +51,7 @@ impl StudySpec {
             run_t: 8.0,
             seed: 2015,
             jobs: 2,
+            exe: None,
         };
         match name {
             "quick" => Some(quick),
@@ -84,7 +87,10 @@ fn io(path: &Path) -> impl Fn(std::io::Error) -> Error + '_ {
 pub fn run_study(spec: &StudySpec, deck: &Path, out: &Path, quiet: bool) -> Result<Vec<Summary>> {
     std::fs::create_dir_all(out).map_err(io(out))?;
     let deck = deck.canonicalize().map_err(io(deck))?;
-    let exe = std::env::current_exe().map_err(|e| Error::io(Path::new("esys-rs"), &e))?;
+    let exe = match &spec.exe {
+        Some(e) => e.clone(),
+        None => std::env::current_exe().map_err(|e| Error::io(Path::new("esys-rs"), &e))?,
+    };
     // one job per (series, a), in a fixed order
     let mut jobs: Vec<(String, f64, PathBuf, Vec<String>)> = Vec::new();
     for &a in &spec.aspect_ratios {
@@ -169,12 +175,16 @@ pub fn run_study(spec: &StudySpec, deck: &Path, out: &Path, quiet: bool) -> Resu
                 let wall = t0.elapsed().as_secs_f64();
                 let (s, a, dir, _) = &jobs[idx];
                 let r = if status.success() {
-                    std::fs::write(dir.join("wall_s.txt"), format!("{wall:.2}\n")).map_err(io(dir))?;
+                    std::fs::write(dir.join("wall_s.txt"), format!("{wall:.2}\n"))
+                        .map_err(io(dir))?;
                     analyze(dir)
                 } else {
                     Err(Error::Run {
                         step: 0,
-                        msg: format!("the {s} run at a = {a} failed ({status}); see {}", dir.join("run.log").display()),
+                        msg: format!(
+                            "the {s} run at a = {a} failed ({status}); see {}",
+                            dir.join("run.log").display()
+                        ),
                     })
                 };
                 if !quiet {
@@ -209,8 +219,16 @@ pub fn figures(sums: &[Summary], out: &Path) -> Result<()> {
     series.dedup();
     let amax = sums.iter().map(|s| s.aspect_ratio).fold(1.0, f64::max) * 1.1;
     let grid: Vec<f64> = (1..=100).map(|k| amax * k as f64 / 100.0).collect();
-    let mut p = Plot::new("Normalised run-out (Fig. 8a)", "a = Hi / Li", "(Lf - Li) / Li");
-    let mut h = Plot::new("Normalised deposit height (Fig. 8b)", "a = Hi / Li", "Hf / Li");
+    let mut p = Plot::new(
+        "Normalised run-out (Fig. 8a)",
+        "a = Hi / Li",
+        "(Lf - Li) / Li",
+    );
+    let mut h = Plot::new(
+        "Normalised deposit height (Fig. 8b)",
+        "a = Hi / Li",
+        "Hf / Li",
+    );
     let mut e = Plot::new("Dissipated energy (Fig. 11)", "a = Hi / Li", "E_diss / E0");
     for s in &series {
         let pick = |f: &dyn Fn(&Summary) -> f64| -> Vec<(f64, f64)> {
@@ -222,15 +240,38 @@ pub fn figures(sums: &[Summary], out: &Path) -> Result<()> {
             v.sort_by(|a, b| a.0.total_cmp(&b.0));
             v
         };
-        p.series.push(Series::scatter(s.clone(), pick(&|x| x.runout_normalised)));
-        h.series.push(Series::scatter(s.clone(), pick(&|x| x.height_normalised)));
-        e.series.push(Series::scatter(s.clone(), pick(&|x| x.ediss_fraction)));
+        p.series
+            .push(Series::scatter(s.clone(), pick(&|x| x.runout_normalised)));
+        h.series
+            .push(Series::scatter(s.clone(), pick(&|x| x.height_normalised)));
+        e.series
+            .push(Series::scatter(s.clone(), pick(&|x| x.ediss_fraction)));
     }
-    p.series.push(Series::line("Lube et al. 2005", grid.iter().map(|&a| (a, laws::lube_runout(a))).collect()));
-    p.series.push(Series::dashed("Lajeunesse et al. 2005", grid.iter().map(|&a| (a, laws::lajeunesse_runout(a))).collect()));
-    h.series.push(Series::line("Lube et al. 2005", grid.iter().map(|&a| (a, laws::lube_height(a))).collect()));
-    h.series.push(Series::dashed("Lajeunesse et al. 2005", grid.iter().map(|&a| (a, laws::lajeunesse_height(a))).collect()));
-    for (name, plot) in [("fig8_runout.svg", &p), ("fig8_height.svg", &h), ("fig11_dissipation.svg", &e)] {
+    p.series.push(Series::line(
+        "Lube et al. 2005",
+        grid.iter().map(|&a| (a, laws::lube_runout(a))).collect(),
+    ));
+    p.series.push(Series::dashed(
+        "Lajeunesse et al. 2005",
+        grid.iter()
+            .map(|&a| (a, laws::lajeunesse_runout(a)))
+            .collect(),
+    ));
+    h.series.push(Series::line(
+        "Lube et al. 2005",
+        grid.iter().map(|&a| (a, laws::lube_height(a))).collect(),
+    ));
+    h.series.push(Series::dashed(
+        "Lajeunesse et al. 2005",
+        grid.iter()
+            .map(|&a| (a, laws::lajeunesse_height(a)))
+            .collect(),
+    ));
+    for (name, plot) in [
+        ("fig8_runout.svg", &p),
+        ("fig8_height.svg", &h),
+        ("fig11_dissipation.svg", &e),
+    ] {
         let path = out.join(name);
         std::fs::write(&path, plot.render()).map_err(io(&path))?;
     }
@@ -252,7 +293,8 @@ pub fn figures(sums: &[Summary], out: &Path) -> Result<()> {
             f(s.ek_rot_max_fraction, 3),
             f(s.px2_share_plateau, 3),
             s.peak_flux_section.clone().unwrap_or("n/a".into()),
-            s.energy_closure_max_rel_error.map_or("n/a".into(), |x| format!("{x:.1e}")),
+            s.energy_closure_max_rel_error
+                .map_or("n/a".into(), |x| format!("{x:.1e}")),
             f(s.wall_s, 0)
         );
     }

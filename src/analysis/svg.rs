@@ -199,7 +199,11 @@ impl Plot {
         for (k, se) in self.series.iter().enumerate() {
             let c = COLOURS[k % COLOURS.len()];
             if se.markers {
-                for p in se.points.iter().filter(|p| p.0.is_finite() && p.1.is_finite()) {
+                for p in se
+                    .points
+                    .iter()
+                    .filter(|p| p.0.is_finite() && p.1.is_finite())
+                {
                     let _ = write!(
                         s,
                         r#"<circle cx="{:.1}" cy="{:.1}" r="3" fill="{c}"/>"#,

@@ -114,7 +114,10 @@ impl WallGroup {
                         continue;
                     }
                     let k = ESYS_PI * r * self.normal_k;
-                    (w.normal * (k * (r - dist)), 0.5 * k * (r - dist) * (r - dist))
+                    (
+                        w.normal * (k * (r - dist)),
+                        0.5 * k * (r - dist) * (r - dist),
+                    )
                 }
             };
             p.force[i] += f;

@@ -131,12 +131,14 @@ impl FluxPlanes {
         let (lo, hi) = self
             .positions
             .iter()
-            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &s| (a.min(s), b.max(s)));
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &s| {
+                (a.min(s), b.max(s))
+            });
         // one pass, in index order; a step moves a particle far less than the planes' spacing, so
         // the quick range test rejects almost every particle
         let mut crossings: Vec<(usize, usize, f64)> = Vec::new();
-        for i in 0..p.len() {
-            let (a0, b0) = (prev[i].dot(&n), p.pos[i].dot(&n));
+        for (i, x0) in prev.iter().enumerate().take(p.len()) {
+            let (a0, b0) = (x0.dot(&n), p.pos[i].dot(&n));
             if a0.max(b0) < lo || a0.min(b0) >= hi || !self.selected(p, i) {
                 continue;
             }

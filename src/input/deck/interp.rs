@@ -2496,11 +2496,16 @@ impl Interp {
                         return Ok(Value::None);
                     }
                     "FluxPlaneSaverPrms" => {
-                        let bad = |m: String| self.err(arg_sp(Some(0)), format!("FluxPlaneSaverPrms: {m}"));
+                        let bad = |m: String| {
+                            self.err(arg_sp(Some(0)), format!("FluxPlaneSaverPrms: {m}"))
+                        };
                         let mut positions = Vec::new();
                         for v in a.get("positions").seq().unwrap_or_default() {
                             positions.push(v.as_f64().ok_or_else(|| {
-                                bad(format!("positions must be numbers, found {}", v.type_name()))
+                                bad(format!(
+                                    "positions must be numbers, found {}",
+                                    v.type_name()
+                                ))
                             })?);
                         }
                         let vec_or = |k: &str, d: crate::math::Vec3| {

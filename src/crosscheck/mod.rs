@@ -1,0 +1,428 @@
+//! The cross-checker (`esys-rs compare CASE.toml --out DIR`): one case run in esys-rs,
+//! ESyS-Particle, LIGGGHTS and YADE ([`codes`]), every code's outputs read into one table type and
+//! measured the same way (the analysis module's front and profile), compared with each other, with
+//! the analytic solution of two-particle cases and with the stored reference outputs in
+//! `reference_data/<code>/<case>/`, and reported (`report.html`, `report.md`, `summary.json`).
+//!
+//! Checks: scalars by relative error, time-aligned curves by relative L2 error over the common
+//! output steps. Codes whose law differs from the case's (ESyS without rolling resistance) are
+//! reported but left out of the cross-code checks of the quantities the difference affects, and
+//! the report names every such difference.
+
+pub mod case;
+pub mod codes;
+mod report;
+
+use crate::analysis::column::{front, profile, Grain};
+use case::Case;
+use codes::{Frames, RunResult};
+use serde::{Deserialize, Serialize};
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+
+pub const CODES: &[&str] = &["esys-rs", "esys-particle", "liggghts", "yade"];
+
+/// One code's measurements: scalars and time series (x = T or t, y = value).
+#[derive(Debug, Clone, Default, Serialize, Deserialize)]
+pub struct Metrics {
+    pub scalars: BTreeMap<String, f64>,
+    pub series: BTreeMap<String, Vec<(f64, f64)>>,
+}
+
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct CodeSummary {
+    pub version: String,
+    pub command: String,
+    pub wall_s: f64,
+    pub particle_steps_per_s: f64,
+    /// "run" (this invocation) or "stored" (reference_data, the code is not installed here).
+    pub source: String,
+    pub metrics: BTreeMap<String, f64>,
+    #[serde(skip)]
+    pub full: Metrics,
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct Check {
+    pub metric: String,
+    pub codes: Vec<String>,
+    pub value: f64,
+    pub tolerance: f64,
+    pub pass: bool,
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct Summary {
+    pub case: String,
+    pub codes: BTreeMap<String, CodeSummary>,
+    pub checks: Vec<Check>,
+    #[serde(skip)]
+    pub notes: Vec<String>,
+    #[serde(skip)]
+    pub description: String,
+    #[serde(skip)]
+    pub kind: String,
+}
+
+fn to_grains(f: &codes::Frame) -> Vec<Grain> {
+    f.rows
+        .iter()
+        .filter(|r| !r.fixed)
+        .map(|r| Grain {
+            id: r.id,
+            x: r.pos[0],
+            y: r.pos[1],
+            z: r.pos[2],
+            v: r.v,
+            r: r.r,
+            m: r.m,
+        })
+        .collect()
+}
+
+/// The measurements of one code's frames.
+pub fn measure(case: &Case, fr: &Frames) -> Metrics {
+    let mut m = Metrics::default();
+    let ph = &case.physics;
+    let energies = |f: &codes::Frame| {
+        let (mut ep, mut ekt, mut ekr) = (0.0, 0.0, 0.0);
+        for r in f.rows.iter().filter(|r| !r.fixed) {
+            ep += r.m * ph.g * (r.pos[2] - case.floor_top);
+            ekt += 0.5 * r.m * (r.v[0] * r.v[0] + r.v[1] * r.v[1] + r.v[2] * r.v[2]);
+            ekr += 0.5 * 0.4 * r.m * r.r * r.r * (r.w[0] * r.w[0] + r.w[1] * r.w[1] + r.w[2] * r.w[2]);
+        }
+        (ep, ekt, ekr)
+    };
+    let first = &fr.frames[0];
+    let last = fr.frames.last().expect("non-empty");
+    if case.kind == "column" {
+        let g0 = to_grains(first);
+        let hi = g0.iter().map(|g| g.z + g.r).fold(0.0, f64::max) - case.floor_top;
+        let ts = (hi / ph.g).sqrt();
+        let (ep0, ekt0, ekr0) = energies(first);
+        let e0 = ep0 + ekt0 + ekr0;
+        let li = case.li;
+        let mut peak = (0.0, 0.0);
+        let mut eks = Vec::new();
+        for f in &fr.frames {
+            let t = f.step as f64 * ph.dt / ts;
+            let (ep, ekt, ekr) = energies(f);
+            let g = to_grains(f);
+            let push = |m: &mut Metrics, k: &str, v: f64| m.series.entry(k.into()).or_default().push((t, v));
+            push(&mut m, "Ep/E0", ep / e0);
+            push(&mut m, "Ek_trans/E0", ekt / e0);
+            push(&mut m, "Ek_rot/E0", ekr / e0);
+            push(&mut m, "E_diss/E0", (e0 - ep - ekt - ekr) / e0);
+            push(&mut m, "front (x-Li)/Li", (front(&g, 0.99) - li) / li);
+            if ekt + ekr > peak.1 {
+                peak = (t, ekt + ekr);
+            }
+            eks.push((t, ekt + ekr));
+        }
+        let gl = to_grains(last);
+        let lf = front(&gl, 0.99);
+        let pr = profile(&gl, case.floor_top, 2.0e-3, ph.domain[1]);
+        let hf = pr.iter().map(|p| p.1).fold(0.0, f64::max);
+        m.series.insert("final profile h (m) vs x (m)".into(), pr);
+        let (ep, ekt, ekr) = energies(last);
+        let s = &mut m.scalars;
+        s.insert("runout_normalised".into(), (lf - li) / li);
+        s.insert("aspect_ratio".into(), hi / li);
+        s.insert("hf".into(), hf);
+        s.insert("hf_over_li".into(), hf / li);
+        s.insert("ediss_fraction".into(), (e0 - ep - ekt - ekr) / e0);
+        s.insert("e0".into(), e0);
+        s.insert("t_peak_ek".into(), peak.0);
+        s.insert("ek_peak_fraction".into(), peak.1 / e0);
+        let mut rest = f64::NAN;
+        for &(t, e) in eks.iter().rev() {
+            if e >= 0.01 * peak.1 {
+                break;
+            }
+            rest = t;
+        }
+        s.insert("t_rest".into(), rest);
+        s.insert("t_end".into(), last.step as f64 * ph.dt / ts);
+    } else {
+        // pair: particle trajectories and the collision's outcome
+        for f in &fr.frames {
+            let t = f.step as f64 * ph.dt;
+            let (a, b) = (&f.rows[0], &f.rows[1]);
+            let d = ((a.pos[0] - b.pos[0]).powi(2) + (a.pos[1] - b.pos[1]).powi(2) + (a.pos[2] - b.pos[2]).powi(2)).sqrt();
+            let push = |m: &mut Metrics, k: &str, v: f64| m.series.entry(k.into()).or_default().push((t, v));
+            push(&mut m, "vx of particle 0 (m/s)", a.v[0]);
+            push(&mut m, "vz of particle 0 (m/s)", a.v[2]);
+            push(&mut m, "wy of particle 0 (rad/s)", a.w[1]);
+            push(&mut m, "overlap (m)", a.r + b.r - d);
+        }
+        let (a, b) = (&last.rows[0], &last.rows[1]);
+        let s = &mut m.scalars;
+        for (k, v) in [
+            ("final_vx0", a.v[0]),
+            ("final_vz0", a.v[2]),
+            ("final_wy0", a.w[1]),
+            ("final_vx1", b.v[0]),
+            ("final_wy1", b.w[1]),
+        ] {
+            s.insert(k.into(), v);
+        }
+        let ov = &m.series["overlap (m)"];
+        let maxov = ov.iter().map(|p| p.1).fold(f64::NEG_INFINITY, f64::max);
+        m.scalars.insert("max_overlap".into(), maxov);
+        let touching: Vec<f64> = ov.iter().filter(|p| p.1 > 0.0).map(|p| p.0).collect();
+        if let (Some(t0), Some(t1)) = (touching.first(), touching.last()) {
+            m.scalars.insert("contact_time_span".into(), t1 - t0 + case.physics.every as f64 * ph.dt);
+        }
+    }
+    m
+}
+
+/// Analytic solutions of pair cases (the metrics they predict).
+fn analytic(case: &Case, p: &codes::Particles) -> Option<(String, BTreeMap<String, f64>)> {
+    let kind = case.analytic.as_deref()?;
+    match kind {
+        "head_on" => {
+            // equal linear springs, no damping: e = 1, the velocities along the line of centres are
+            // exchanged; max overlap v_rel sqrt(m_eff/Kn); contact time pi sqrt(m_eff/Kn)
+            let (r0, r1) = (p.list[0].2, p.list[1].2);
+            let m0 = case.physics.rho * 4.0 / 3.0 * std::f64::consts::PI * r0.powi(3);
+            let m1 = case.physics.rho * 4.0 / 3.0 * std::f64::consts::PI * r1.powi(3);
+            let meff = m0 * m1 / (m0 + m1);
+            let v = |id: i64| {
+                case.initial
+                    .velocities
+                    .iter()
+                    .find(|v| v[0] as i64 == id)
+                    .map_or(0.0, |v| v[1])
+            };
+            let (u0, u1) = (v(p.list[0].0), v(p.list[1].0));
+            let mut s = BTreeMap::new();
+            s.insert("final_vx0".into(), (m0 * u0 + m1 * u1 - m1 * (u0 - u1)) / (m0 + m1));
+            s.insert("final_vx1".into(), (m0 * u0 + m1 * u1 + m0 * (u0 - u1)) / (m0 + m1));
+            s.insert("max_overlap".into(), (u0 - u1).abs() * (meff / case.physics.kn).sqrt());
+            Some(("analytic: linear elastic head-on collision".into(), s))
+        }
+        _ => None,
+    }
+}
+
+fn rel_err(a: f64, b: f64) -> f64 {
+    let s = b.abs().max(1e-300);
+    (a - b).abs() / s
+}
+
+/// Relative L2 difference of two curves on their common abscissae.
+pub fn curve_l2(a: &[(f64, f64)], b: &[(f64, f64)]) -> Option<(f64, f64)> {
+    let mut num = 0.0;
+    let mut den = 0.0;
+    let mut maxd: f64 = 0.0;
+    let mut n = 0;
+    for (x, y) in a {
+        // the same output step; the abscissae can differ in the last printed digits (T uses each
+        // code's printed initial height)
+        if let Some((_, yb)) = b.iter().find(|(xb, _)| (xb - x).abs() <= 1e-5 * x.abs().max(1e-12)) {
+            num += (y - yb).powi(2);
+            den += yb * yb;
+            maxd = maxd.max((y - yb).abs());
+            n += 1;
+        }
+    }
+    (n > 1 && den > 0.0).then(|| ((num / den).sqrt(), maxd))
+}
+
+/// The scalars compared across codes and the default relative tolerance of each.
+fn compared(case: &Case) -> Vec<(&'static str, f64, bool)> {
+    // (metric, default tolerance, affected by the law ESyS lacks)
+    if case.kind == "column" {
+        vec![
+            ("runout_normalised", 0.05, true),
+            ("hf", 0.05, true),
+            ("ediss_fraction", 0.05, true),
+            ("t_peak_ek", 0.10, true),
+        ]
+    } else {
+        vec![
+            ("final_vx0", 1e-3, false),
+            ("final_vx1", 1e-3, false),
+            ("max_overlap", 1e-2, false),
+            ("final_wy0", 0.05, true),
+        ]
+    }
+}
+
+fn reference_dir(root: &Path, code: &str, case: &str) -> PathBuf {
+    root.join("reference_data").join(code).join(case)
+}
+
+/// Run a case; returns the summary (the report files are written to `out`).
+pub fn run_case(
+    case_path: &Path,
+    out: &Path,
+    esys_rs_exe: &Path,
+    repo_root: &Path,
+    store_reference: bool,
+) -> Result<Summary, String> {
+    let (case, dir) = Case::load(case_path)?;
+    let parts = codes::particles(&case, &dir)?;
+    std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
+    let mut notes = Vec::new();
+    if case.rolling() && case.codes.iter().any(|c| c == "esys-particle") {
+        notes.push("ESyS-Particle 2.3.5 has no rolling resistance: it runs RotFrictionPrms (beta = eta = 0) and is left out of the cross-code checks of quantities rolling affects.".to_string());
+    }
+    if case.physics.back_wall || case.physics.floor_wall {
+        notes.push("ESyS-Particle (and esys-rs, which reproduces it) scale wall stiffness with the radius, k = pi R normalK; with normalK = Kn/(pi r_mean) a wall has Kn only for the mean radius, LIGGGHTS and YADE use Kn for every sphere.".to_string());
+    }
+    if case.rolling() {
+        notes.push("Rolling radius: esys-rs uses the pair's mean radius, LIGGGHTS epsd3 (rmu = 2 eta) the harmonic mean 2 r1 r2/(r1+r2), YADE r1 r2 in kr and min(r1, r2) in the cap; they agree for equal spheres. LIGGGHTS does not rotate the stored rolling moment with the contact; YADE and esys-rs keep it in the tangent plane.".to_string());
+    }
+    notes.push("Integrators: ESyS and esys-rs first-order symplectic Euler (v then x), LIGGGHTS velocity Verlet, YADE leapfrog; the shear spring kinematics also differ slightly (LIGGGHTS uses contact radii r - delta/2, YADE rotates the shear vector). Differences of order (omega dt)^2 are expected.".to_string());
+    let mut results: BTreeMap<String, CodeSummary> = BTreeMap::new();
+    for code in &case.codes {
+        let cdir = out.join(code);
+        if let Some(why) = codes::missing(code) {
+            // use the stored reference when there is one
+            let rd = reference_dir(repo_root, code, &case.name);
+            match std::fs::read_to_string(rd.join("metrics.json")) {
+                Ok(t) => {
+                    let mut s: CodeSummary = serde_json::from_str(&t).map_err(|e| format!("{}: {e}", rd.display()))?;
+                    s.full = serde_json::from_str(
+                        &std::fs::read_to_string(rd.join("series.json")).unwrap_or_else(|_| "{}".into()),
+                    )
+                    .unwrap_or_default();
+                    s.source = "stored".into();
+                    notes.push(format!("{why}; using its stored reference outputs ({})", rd.display()));
+                    results.insert(code.clone(), s);
+                }
+                Err(_) => notes.push(format!("{why}; it is left out of this report")),
+            }
+            continue;
+        }
+        eprintln!("compare: running {code} ...");
+        let r: RunResult = codes::run_code(code, &case, &parts, &cdir, esys_rs_exe)?;
+        let m = measure(&case, &r.frames);
+        let pts = r.n_particles as f64 * case.physics.nsteps as f64 / r.wall_s.max(1e-9);
+        let s = CodeSummary {
+            version: r.version,
+            command: r.command,
+            wall_s: r.wall_s,
+            particle_steps_per_s: pts,
+            source: "run".into(),
+            metrics: m.scalars.clone(),
+            full: m,
+        };
+        if store_reference {
+            let rd = reference_dir(repo_root, code, &case.name);
+            std::fs::create_dir_all(&rd).map_err(|e| format!("{}: {e}", rd.display()))?;
+            let js = serde_json::to_string_pretty(&s).expect("plain data");
+            std::fs::write(rd.join("metrics.json"), js + "\n").map_err(|e| e.to_string())?;
+            std::fs::write(rd.join("series.json"), serde_json::to_string(&s.full).expect("plain data"))
+                .map_err(|e| e.to_string())?;
+            let prov = format!(
+                "# {code}, cross-checker case `{}`\n\n{}\n\nMade by `esys-rs compare {} --out DIR --store-reference` on {} with {code} {} (`{}`, {:.1} s).\nmetrics.json: the scalar metrics (and the run's version, command and timing); series.json: the time series the report overlays.\nRegenerate: `compare/store_references.sh`.\n",
+                case.name,
+                case.description,
+                case_path.display(),
+                chrono_like_now(),
+                s.version,
+                s.command,
+                s.wall_s
+            );
+            std::fs::write(rd.join("PROVENANCE.md"), prov).map_err(|e| e.to_string())?;
+        }
+        results.insert(code.clone(), s);
+    }
+    // ---- checks ----
+    let mut checks = Vec::new();
+    let names: Vec<String> = results.keys().cloned().collect();
+    let law_differs = |c: &str| c == "esys-particle" && case.rolling();
+    for (metric, deft, rolling_sensitive) in compared(&case) {
+        let tol = case.tol(metric, deft);
+        for i in 0..names.len() {
+            for j in i + 1..names.len() {
+                let (a, b) = (&names[i], &names[j]);
+                if rolling_sensitive && (law_differs(a) || law_differs(b)) {
+                    continue;
+                }
+                if let (Some(x), Some(y)) = (results[a].metrics.get(metric), results[b].metrics.get(metric)) {
+                    if !(x.is_finite() && y.is_finite()) {
+                        continue;
+                    }
+                    let v = rel_err(*x, *y);
+                    checks.push(Check { metric: metric.into(), codes: vec![a.clone(), b.clone()], value: v, tolerance: tol, pass: v <= tol });
+                }
+            }
+        }
+    }
+    if let Some((label, an)) = analytic(&case, &parts) {
+        notes.push(format!("{label}: {}", an.iter().map(|(k, v)| format!("{k} = {v:.6e}")).collect::<Vec<_>>().join(", ")));
+        for (metric, want) in &an {
+            let tol = case.tol(&format!("analytic_{metric}"), case.tol(metric, 1e-2));
+            for n in &names {
+                if let Some(x) = results[n].metrics.get(metric) {
+                    let v = rel_err(*x, *want);
+                    checks.push(Check { metric: format!("{metric} vs analytic"), codes: vec![n.clone()], value: v, tolerance: tol, pass: v <= tol });
+                }
+            }
+        }
+    }
+    // curves: each code against esys-rs
+    if let Some(base) = results.get("esys-rs") {
+        let ctol = case.tol("curves", if case.kind == "column" { 0.1 } else { 0.05 });
+        for n in names.iter().filter(|n| *n != "esys-rs") {
+            if law_differs(n) {
+                continue;
+            }
+            for (k, a) in &results[n].full.series {
+                if k.starts_with("final profile") {
+                    continue;
+                }
+                if let Some(b) = base.full.series.get(k) {
+                    if let Some((l2, _)) = curve_l2(a, b) {
+                        checks.push(Check { metric: format!("{k} (relative L2)"), codes: vec![n.clone(), "esys-rs".into()], value: l2, tolerance: ctol, pass: l2 <= ctol });
+                    }
+                }
+            }
+        }
+    }
+    // stored references: each code that ran against its own stored outputs
+    if !store_reference {
+        for (n, s) in results.iter().filter(|(_, s)| s.source == "run") {
+            let rd = reference_dir(repo_root, n, &case.name);
+            if let Ok(t) = std::fs::read_to_string(rd.join("metrics.json")) {
+                if let Ok(r) = serde_json::from_str::<CodeSummary>(&t) {
+                    let tol = case.tol("reference", 1e-6);
+                    for (k, v) in &s.metrics {
+                        if let Some(w) = r.metrics.get(k) {
+                            if v.is_finite() && w.is_finite() {
+                                let e = rel_err(*v, *w);
+                                checks.push(Check { metric: format!("{k} vs stored reference"), codes: vec![n.clone()], value: e, tolerance: tol, pass: e <= tol });
+                            }
+                        }
+                    }
+                }
+            } else {
+                notes.push(format!("{n}: no stored reference in {} (make one with --store-reference)", rd.display()));
+            }
+        }
+    }
+    let summary = Summary {
+        case: case.name.clone(),
+        codes: results,
+        checks,
+        notes,
+        description: case.description.clone(),
+        kind: case.kind.clone(),
+    };
+    report::write(&summary, out)?;
+    Ok(summary)
+}
+
+/// UTC date and time, without a date crate: from `date -u` when available.
+fn chrono_like_now() -> String {
+    std::process::Command::new("date")
+        .args(["-u", "+%Y-%m-%d %H:%M UTC"])
+        .output()
+        .ok()
+        .map(|o| String::from_utf8_lossy(&o.stdout).trim().to_string())
+        .unwrap_or_else(|| "?".into())
+}
