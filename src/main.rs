@@ -171,7 +171,15 @@ fn main() -> ExitCode {
                         .checks
                         .iter()
                         .filter(|c| !c.pass)
-                        .map(|c| format!("{} ({}): {:.3e} > {:.1e}", c.metric, c.codes.join(" vs "), c.value, c.tolerance))
+                        .map(|c| {
+                            format!(
+                                "{} ({}): {:.3e} > {:.1e}",
+                                c.metric,
+                                c.codes.join(" vs "),
+                                c.value,
+                                c.tolerance
+                            )
+                        })
                         .collect();
                     println!(
                         "compare {}: {} of {} checks pass; report in {}",
@@ -189,6 +197,7 @@ fn main() -> ExitCode {
                         ExitCode::from(1)
                     }
                 }
+                Err(e) if e.contains(": error: ") => fail(e),
                 Err(e) => fail(format!("esys-rs compare: error: {e}")),
             };
         }

@@ -150,23 +150,42 @@ pub fn esys_deck(case: &Case, p: &Particles) -> String {
     let (y0, y1) = if periodic {
         (0.0, ph.width)
     } else {
-        let lo = p.list.iter().map(|x| x.1[1] - x.2).fold(f64::INFINITY, f64::min);
-        let hi = p.list.iter().map(|x| x.1[1] + x.2).fold(f64::NEG_INFINITY, f64::max);
+        let lo = p
+            .list
+            .iter()
+            .map(|x| x.1[1] - x.2)
+            .fold(f64::INFINITY, f64::min);
+        let hi = p
+            .list
+            .iter()
+            .map(|x| x.1[1] + x.2)
+            .fold(f64::NEG_INFINITY, f64::max);
         (lo - 4.0 * rmax, hi + 4.0 * rmax)
     };
     let [x0, x1, z0, z1] = ph.domain;
     let workers = if periodic { 2 } else { 1 };
     let mut d = String::new();
-    let _ = writeln!(d, "# written by esys-rs compare for case '{}' (ESyS frame: X' = y, Y' = z, Z' = x)", case.name);
+    let _ = writeln!(
+        d,
+        "# written by esys-rs compare for case '{}' (ESyS frame: X' = y, Y' = z, Z' = x)",
+        case.name
+    );
     d.push_str("from esys.lsm import *\nfrom esys.lsm.util import *\nimport esys.lsm as lsm\n");
-    let _ = writeln!(d, "sim = LsmMpi(numWorkerProcesses={workers}, mpiDimList=[{workers}, 1, 1])");
+    let _ = writeln!(
+        d,
+        "sim = LsmMpi(numWorkerProcesses={workers}, mpiDimList=[{workers}, 1, 1])"
+    );
     let _ = writeln!(
         d,
         "sim.initNeighbourSearch(particleType=\"RotSphere\", gridSpacing={}, verletDist={})",
         2.0 * rmax + 2.0e-4,
         1.0e-4
     );
-    let _ = writeln!(d, "sim.setTimeStepSize({:e})\nsim.setNumTimeSteps({})", ph.dt, ph.nsteps);
+    let _ = writeln!(
+        d,
+        "sim.setTimeStepSize({:e})\nsim.setNumTimeSteps({})",
+        ph.dt, ph.nsteps
+    );
     let _ = writeln!(
         d,
         "sim.setSpatialDomain(bBox=BoundingBox(Vec3({y0:e}, {z0:e}, {x0:e}), Vec3({y1:e}, {z1:e}, {x1:e})), circDimList=[{}, False, False])",
@@ -198,10 +217,18 @@ pub fn esys_deck(case: &Case, p: &Particles) -> String {
         let _ = writeln!(d, "sim.createWall(name=\"floor\", posn=Vec3(0.0, 0.0, 0.0), normal=Vec3(0.0, 1.0, 0.0))\nsim.createInteractionGroup(NRotElasticWallPrms(name=\"floor_int\", wallName=\"floor\", normalK={kw:e}))");
     }
     for v in &case.initial.velocities {
-        let _ = writeln!(d, "sim.setParticleVelocity({}, Vec3({:e}, {:e}, {:e}))", v[0] as i64, v[2], v[3], v[1]);
+        let _ = writeln!(
+            d,
+            "sim.setParticleVelocity({}, Vec3({:e}, {:e}, {:e}))",
+            v[0] as i64, v[2], v[3], v[1]
+        );
     }
     for w in &case.initial.spins {
-        let _ = writeln!(d, "sim.setParticleAngularVelocity({}, Vec3({:e}, {:e}, {:e}))", w[0] as i64, w[2], w[3], w[1]);
+        let _ = writeln!(
+            d,
+            "sim.setParticleAngularVelocity({}, Vec3({:e}, {:e}, {:e}))",
+            w[0] as i64, w[2], w[3], w[1]
+        );
     }
     for (f, file) in [("velocity", "vel"), ("ang_velocity", "angvel")] {
         let _ = writeln!(
@@ -219,7 +246,10 @@ fn read_esys_frames(case: &Case, p: &Particles, dir: &Path) -> Result<Frames, St
         p.list.iter().map(|x| (x.0, (x.2, x.3))).collect();
     let mut frames = Vec::new();
     for k in 0.. {
-        let (fv, fw) = (dir.join(format!("vel.{k}.dat")), dir.join(format!("angvel.{k}.dat")));
+        let (fv, fw) = (
+            dir.join(format!("vel.{k}.dat")),
+            dir.join(format!("angvel.{k}.dat")),
+        );
         if !fv.exists() {
             break;
         }
@@ -228,7 +258,10 @@ fn read_esys_frames(case: &Case, p: &Particles, dir: &Path) -> Result<Frames, St
             t.lines()
                 .map(|l| {
                     l.split_whitespace()
-                        .map(|s| s.parse::<f64>().map_err(|_| format!("{}: not a number: {s}", f.display())))
+                        .map(|s| {
+                            s.parse::<f64>()
+                                .map_err(|_| format!("{}: not a number: {s}", f.display()))
+                        })
                         .collect()
                 })
                 .collect()
@@ -267,8 +300,16 @@ pub fn liggghts_input(case: &Case, p: &Particles) -> (String, String) {
     let (y0, y1) = if periodic {
         (0.0, ph.width)
     } else {
-        let lo = p.list.iter().map(|x| x.1[1] - x.2).fold(f64::INFINITY, f64::min);
-        let hi = p.list.iter().map(|x| x.1[1] + x.2).fold(f64::NEG_INFINITY, f64::max);
+        let lo = p
+            .list
+            .iter()
+            .map(|x| x.1[1] - x.2)
+            .fold(f64::INFINITY, f64::min);
+        let hi = p
+            .list
+            .iter()
+            .map(|x| x.1[1] + x.2)
+            .fold(f64::NEG_INFINITY, f64::max);
         (lo - 4.0 * rmax, hi + 4.0 * rmax)
     };
     let mut data = format!(
@@ -293,9 +334,23 @@ pub fn liggghts_input(case: &Case, p: &Particles) -> (String, String) {
     // initial velocities and spins: the data file's Velocities section (id vx vy vz wx wy wz)
     data.push_str("\nVelocities\n\n");
     for (id, _, _, _) in &p.list {
-        let find = |l: &[[f64; 4]]| l.iter().find(|v| v[0] as i64 == *id).map_or([0.0; 3], |v| [v[1], v[2], v[3]]);
+        let find = |l: &[[f64; 4]]| {
+            l.iter()
+                .find(|v| v[0] as i64 == *id)
+                .map_or([0.0; 3], |v| [v[1], v[2], v[3]])
+        };
         let (v, w) = (find(&case.initial.velocities), find(&case.initial.spins));
-        let _ = writeln!(data, "{} {:e} {:e} {:e} {:e} {:e} {:e}", id + 1, v[0], v[1], v[2], w[0], w[1], w[2]);
+        let _ = writeln!(
+            data,
+            "{} {:e} {:e} {:e} {:e} {:e} {:e}",
+            id + 1,
+            v[0],
+            v[1],
+            v[2],
+            w[0],
+            w[1],
+            w[2]
+        );
     }
     let (kn, ks, mu) = (ph.kn, case.ks(), ph.mu);
     let rolling = case.rolling();
@@ -308,34 +363,71 @@ pub fn liggghts_input(case: &Case, p: &Particles) -> (String, String) {
         2.0e-4,
         if p.list.iter().any(|x| x.3) { " exclude type 2 2" } else { "" }
     );
-    let nine = |v: f64| std::iter::repeat_n(format!("{v:e}"), 9).collect::<Vec<_>>().join(" ");
-    let _ = writeln!(s, "fix m1 all property/global kn peratomtypepair 3 {}", nine(kn));
-    let _ = writeln!(s, "fix m2 all property/global kt peratomtypepair 3 {}", nine(ks));
-    let _ = writeln!(s, "fix m3 all property/global gamman peratomtypepair 3 {}", nine(0.0));
-    let _ = writeln!(s, "fix m4 all property/global gammat peratomtypepair 3 {}", nine(0.0));
+    let nine = |v: f64| {
+        std::iter::repeat_n(format!("{v:e}"), 9)
+            .collect::<Vec<_>>()
+            .join(" ")
+    };
+    let _ = writeln!(
+        s,
+        "fix m1 all property/global kn peratomtypepair 3 {}",
+        nine(kn)
+    );
+    let _ = writeln!(
+        s,
+        "fix m2 all property/global kt peratomtypepair 3 {}",
+        nine(ks)
+    );
+    let _ = writeln!(
+        s,
+        "fix m3 all property/global gamman peratomtypepair 3 {}",
+        nine(0.0)
+    );
+    let _ = writeln!(
+        s,
+        "fix m4 all property/global gammat peratomtypepair 3 {}",
+        nine(0.0)
+    );
     let _ = writeln!(s, "fix m5 all property/global coefficientFriction peratomtypepair 3 {mu} {mu} 0 {mu} {mu} 0 0 0 0");
     let model = if rolling {
         // epsd3: kr = rollingStiffness kn rmu^2 reff^2, M_max = rmu reff Fn with reff = r1 r2/(r1+r2)
         let rmu = 2.0 * ph.eta;
         let crs = 4.0 * ph.beta * (ks / kn) / (rmu * rmu);
         let _ = writeln!(s, "fix m6 all property/global coefficientRollingFriction peratomtypepair 3 {rmu} {rmu} 0 {rmu} {rmu} 0 0 0 0");
-        let _ = writeln!(s, "fix m7 all property/global coefficientRollingViscousDamping peratomtypepair 3 {}", nine(0.0));
-        let _ = writeln!(s, "fix m8 all property/global rollingStiffness scalar {crs}");
+        let _ = writeln!(
+            s,
+            "fix m7 all property/global coefficientRollingViscousDamping peratomtypepair 3 {}",
+            nine(0.0)
+        );
+        let _ = writeln!(
+            s,
+            "fix m8 all property/global rollingStiffness scalar {crs}"
+        );
         "model hooke/stiffness tangential history rolling_friction epsd3"
     } else {
         "model hooke/stiffness tangential history"
     };
-    let _ = writeln!(s, "pair_style gran {model} tangential_damping off\npair_coeff * *\ntimestep {:e}", ph.dt);
+    let _ = writeln!(
+        s,
+        "pair_style gran {model} tangential_damping off\npair_coeff * *\ntimestep {:e}",
+        ph.dt
+    );
     s.push_str("group mobile type 1\n");
     if ph.g > 0.0 {
         let _ = writeln!(s, "fix grav all gravity {} vector 0.0 0.0 -1.0", ph.g);
     }
     // model keywords after the primitive (peers.md §1.1)
     if ph.back_wall {
-        let _ = writeln!(s, "fix wallA mobile wall/gran {model} primitive type 3 xplane 0.0 tangential_damping off");
+        let _ = writeln!(
+            s,
+            "fix wallA mobile wall/gran {model} primitive type 3 xplane 0.0 tangential_damping off"
+        );
     }
     if ph.floor_wall {
-        let _ = writeln!(s, "fix wallZ mobile wall/gran {model} primitive type 3 zplane 0.0 tangential_damping off");
+        let _ = writeln!(
+            s,
+            "fix wallZ mobile wall/gran {model} primitive type 3 zplane 0.0 tangential_damping off"
+        );
     }
     s.push_str("fix integr mobile nve/sphere\n");
     let _ = writeln!(
@@ -346,20 +438,25 @@ pub fn liggghts_input(case: &Case, p: &Particles) -> (String, String) {
     (s, data)
 }
 
-fn read_liggghts_frames(case: &Case, p: &Particles, dir: &Path) -> Result<Frames, String> {
-    let fixed: std::collections::HashMap<i64, bool> = p.list.iter().map(|x| (x.0, x.3)).collect();
+/// The files `PREFIX<step>.txt` of a folder, in step order.
+fn dump_files(dir: &Path, prefix: &str) -> Result<Vec<(i64, PathBuf)>, String> {
     let mut files: Vec<(i64, PathBuf)> = std::fs::read_dir(dir)
-        .map_err(|e| e.to_string())?
+        .map_err(|e| format!("{}: {e}", dir.display()))?
         .filter_map(|e| e.ok())
         .filter_map(|e| {
             let n = e.file_name().into_string().ok()?;
-            let step = n.strip_prefix("dump.")?.strip_suffix(".txt")?.parse().ok()?;
+            let step = n.strip_prefix(prefix)?.strip_suffix(".txt")?.parse().ok()?;
             Some((step, e.path()))
         })
         .collect();
     files.sort();
+    Ok(files)
+}
+
+fn read_liggghts_frames(case: &Case, p: &Particles, dir: &Path) -> Result<Frames, String> {
+    let fixed: std::collections::HashMap<i64, bool> = p.list.iter().map(|x| (x.0, x.3)).collect();
     let mut frames = Vec::new();
-    for (step, f) in files {
+    for (step, f) in dump_files(dir, "dump.")? {
         let t = std::fs::read_to_string(&f).map_err(|e| format!("{}: {e}", f.display()))?;
         let mut rows = Vec::new();
         let mut in_atoms = false;
@@ -375,7 +472,10 @@ fn read_liggghts_frames(case: &Case, p: &Particles, dir: &Path) -> Result<Frames
             if !in_atoms {
                 continue;
             }
-            let v: Vec<f64> = l.split_whitespace().filter_map(|s| s.parse().ok()).collect();
+            let v: Vec<f64> = l
+                .split_whitespace()
+                .filter_map(|s| s.parse().ok())
+                .collect();
             if v.len() < 11 {
                 return Err(format!("{}: expected 11 columns, found '{l}'", f.display()));
             }
@@ -402,7 +502,11 @@ pub fn yade_script(case: &Case, p: &Particles) -> (String, String) {
     let ph = &case.physics;
     let mut csv = String::from("id,x,y,z,r,fixed\n");
     for (id, x, r, fixed) in &p.list {
-        let _ = writeln!(csv, "{id},{:e},{:e},{:e},{:e},{}", x[0], x[1], x[2], r, *fixed as i32);
+        let _ = writeln!(
+            csv,
+            "{id},{:e},{:e},{:e},{:e},{}",
+            x[0], x[1], x[2], r, *fixed as i32
+        );
     }
     let [x0, x1, z0, z1] = ph.domain;
     let periodic = ph.width > 0.0;
@@ -414,8 +518,20 @@ pub fn yade_script(case: &Case, p: &Particles) -> (String, String) {
         "Kn, Ks, MU, BETA, ETA, RHO, G, DT, NSTEPS, EVERY = {:e}, {:e}, {}, {}, {}, {}, {}, {:e}, {}, {}",
         ph.kn, case.ks(), ph.mu, ph.beta, ph.eta, ph.rho, ph.g, ph.dt, ph.nsteps, ph.every
     );
-    let _ = writeln!(s, "X0, Z0 = {:e}, {:e}   # shifts so no wall lies on a cell face (undone on output)", 0.005 - x0, 0.005 - z0);
-    let _ = writeln!(s, "LX, LZ, W, PERIODIC = {:e}, {:e}, {:e}, {}", x1 - x0 + 0.01, z1 - z0 + 0.01, ph.width, if periodic { "True" } else { "False" });
+    let _ = writeln!(
+        s,
+        "X0, Z0 = {:e}, {:e}   # shifts so no wall lies on a cell face (undone on output)",
+        0.005 - x0,
+        0.005 - z0
+    );
+    let _ = writeln!(
+        s,
+        "LX, LZ, W, PERIODIC = {:e}, {:e}, {:e}, {}",
+        x1 - x0 + 0.01,
+        z1 - z0 + 0.01,
+        ph.width,
+        if periodic { "True" } else { "False" }
+    );
     s.push_str(r#"rows = list(csv.DictReader(open('particles.csv')))
 if PERIODIC:
     O.periodic = True
@@ -442,10 +558,18 @@ BIG = 0.05
         s.push_str("O.bodies.append(utils.box((LX / 2, W / 2, Z0 - 0.0025), (LX / 2, BIG, 0.0025), fixed=True, material=wallMat, mask=1))\n");
     }
     for v in &case.initial.velocities {
-        let _ = writeln!(s, "O.bodies[dict(ids)[{}]].state.vel = Vector3({:e}, {:e}, {:e})", v[0] as i64, v[1], v[2], v[3]);
+        let _ = writeln!(
+            s,
+            "O.bodies[dict(ids)[{}]].state.vel = Vector3({:e}, {:e}, {:e})",
+            v[0] as i64, v[1], v[2], v[3]
+        );
     }
     for w in &case.initial.spins {
-        let _ = writeln!(s, "O.bodies[dict(ids)[{}]].state.angVel = Vector3({:e}, {:e}, {:e})", w[0] as i64, w[1], w[2], w[3]);
+        let _ = writeln!(
+            s,
+            "O.bodies[dict(ids)[{}]].state.angVel = Vector3({:e}, {:e}, {:e})",
+            w[0] as i64, w[1], w[2], w[3]
+        );
     }
     s.push_str(r#"def dump():
     with open('dump_%d.txt' % O.iter, 'w') as f:
@@ -474,22 +598,15 @@ if NSTEPS % EVERY == 0:
 fn read_yade_frames(case: &Case, p: &Particles, dir: &Path) -> Result<Frames, String> {
     let info: std::collections::HashMap<i64, (f64, bool)> =
         p.list.iter().map(|x| (x.0, (x.2, x.3))).collect();
-    let mut files: Vec<(i64, PathBuf)> = std::fs::read_dir(dir)
-        .map_err(|e| e.to_string())?
-        .filter_map(|e| e.ok())
-        .filter_map(|e| {
-            let n = e.file_name().into_string().ok()?;
-            let step = n.strip_prefix("dump_")?.strip_suffix(".txt")?.parse().ok()?;
-            Some((step, e.path()))
-        })
-        .collect();
-    files.sort();
     let mut frames = Vec::new();
-    for (step, f) in files {
+    for (step, f) in dump_files(dir, "dump_")? {
         let t = std::fs::read_to_string(&f).map_err(|e| format!("{}: {e}", f.display()))?;
         let mut rows = Vec::new();
         for l in t.lines() {
-            let v: Vec<f64> = l.split_whitespace().filter_map(|s| s.parse().ok()).collect();
+            let v: Vec<f64> = l
+                .split_whitespace()
+                .filter_map(|s| s.parse().ok())
+                .collect();
             if v.len() != 10 {
                 return Err(format!("{}: expected 10 columns, found '{l}'", f.display()));
             }
@@ -527,7 +644,8 @@ pub fn run_code(
 ) -> Result<RunResult, String> {
     std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
     let w = |name: &str, text: &str| {
-        std::fs::write(dir.join(name), text).map_err(|e| format!("{}: {e}", dir.join(name).display()))
+        std::fs::write(dir.join(name), text)
+            .map_err(|e| format!("{}: {e}", dir.join(name).display()))
     };
     let n = p.list.len();
     let (version, command, wall, frames) = match code {
@@ -537,17 +655,30 @@ pub fn run_code(
             let (cmd, version, line) = if code == "esys-rs" {
                 let mut c = Command::new(esys_rs_exe);
                 c.args(["run", "--quiet", "deck.py"]);
-                (c, env!("CARGO_PKG_VERSION").to_string(), format!("{} run --quiet deck.py", esys_rs_exe.display()))
+                (
+                    c,
+                    env!("CARGO_PKG_VERSION").to_string(),
+                    format!("{} run --quiet deck.py", esys_rs_exe.display()),
+                )
             } else {
                 let workers = if case.physics.width > 0.0 { 2 } else { 1 };
                 let mut c = Command::new("mpirun");
                 c.env("OMPI_ALLOW_RUN_AS_ROOT", "1")
                     .env("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1")
-                    .args(["--oversubscribe", "-np", &(workers + 1).to_string(), "esysparticle", "deck.py"]);
+                    .args([
+                        "--oversubscribe",
+                        "-np",
+                        &(workers + 1).to_string(),
+                        "esysparticle",
+                        "deck.py",
+                    ]);
                 (
                     c,
                     package_version("esys-particle").unwrap_or_else(|| "?".into()),
-                    format!("mpirun --oversubscribe -np {} esysparticle deck.py", workers + 1),
+                    format!(
+                        "mpirun --oversubscribe -np {} esysparticle deck.py",
+                        workers + 1
+                    ),
                 )
             };
             let wall = run_logged(cmd, dir, code)?;
@@ -584,7 +715,10 @@ pub fn run_code(
         _ => return Err(format!("unknown code '{code}'")),
     };
     if frames.frames.is_empty() {
-        return Err(format!("{code}: the run wrote no outputs in {}", dir.display()));
+        return Err(format!(
+            "{code}: the run wrote no outputs in {}",
+            dir.display()
+        ));
     }
     Ok(RunResult {
         code: code.to_string(),

@@ -89,7 +89,8 @@ pub fn measure(case: &Case, fr: &Frames) -> Metrics {
         for r in f.rows.iter().filter(|r| !r.fixed) {
             ep += r.m * ph.g * (r.pos[2] - case.floor_top);
             ekt += 0.5 * r.m * (r.v[0] * r.v[0] + r.v[1] * r.v[1] + r.v[2] * r.v[2]);
-            ekr += 0.5 * 0.4 * r.m * r.r * r.r * (r.w[0] * r.w[0] + r.w[1] * r.w[1] + r.w[2] * r.w[2]);
+            ekr +=
+                0.5 * 0.4 * r.m * r.r * r.r * (r.w[0] * r.w[0] + r.w[1] * r.w[1] + r.w[2] * r.w[2]);
         }
         (ep, ekt, ekr)
     };
@@ -108,7 +109,9 @@ pub fn measure(case: &Case, fr: &Frames) -> Metrics {
             let t = f.step as f64 * ph.dt / ts;
             let (ep, ekt, ekr) = energies(f);
             let g = to_grains(f);
-            let push = |m: &mut Metrics, k: &str, v: f64| m.series.entry(k.into()).or_default().push((t, v));
+            let push = |m: &mut Metrics, k: &str, v: f64| {
+                m.series.entry(k.into()).or_default().push((t, v))
+            };
             push(&mut m, "Ep/E0", ep / e0);
             push(&mut m, "Ek_trans/E0", ekt / e0);
             push(&mut m, "Ek_rot/E0", ekr / e0);
@@ -148,8 +151,13 @@ pub fn measure(case: &Case, fr: &Frames) -> Metrics {
         for f in &fr.frames {
             let t = f.step as f64 * ph.dt;
             let (a, b) = (&f.rows[0], &f.rows[1]);
-            let d = ((a.pos[0] - b.pos[0]).powi(2) + (a.pos[1] - b.pos[1]).powi(2) + (a.pos[2] - b.pos[2]).powi(2)).sqrt();
-            let push = |m: &mut Metrics, k: &str, v: f64| m.series.entry(k.into()).or_default().push((t, v));
+            let d = ((a.pos[0] - b.pos[0]).powi(2)
+                + (a.pos[1] - b.pos[1]).powi(2)
+                + (a.pos[2] - b.pos[2]).powi(2))
+            .sqrt();
+            let push = |m: &mut Metrics, k: &str, v: f64| {
+                m.series.entry(k.into()).or_default().push((t, v))
+            };
             push(&mut m, "vx of particle 0 (m/s)", a.v[0]);
             push(&mut m, "vz of particle 0 (m/s)", a.v[2]);
             push(&mut m, "wy of particle 0 (rad/s)", a.w[1]);
@@ -171,7 +179,10 @@ pub fn measure(case: &Case, fr: &Frames) -> Metrics {
         m.scalars.insert("max_overlap".into(), maxov);
         let touching: Vec<f64> = ov.iter().filter(|p| p.1 > 0.0).map(|p| p.0).collect();
         if let (Some(t0), Some(t1)) = (touching.first(), touching.last()) {
-            m.scalars.insert("contact_time_span".into(), t1 - t0 + case.physics.every as f64 * ph.dt);
+            m.scalars.insert(
+                "contact_time_span".into(),
+                t1 - t0 + case.physics.every as f64 * ph.dt,
+            );
         }
     }
     m
@@ -197,9 +208,18 @@ fn analytic(case: &Case, p: &codes::Particles) -> Option<(String, BTreeMap<Strin
             };
             let (u0, u1) = (v(p.list[0].0), v(p.list[1].0));
             let mut s = BTreeMap::new();
-            s.insert("final_vx0".into(), (m0 * u0 + m1 * u1 - m1 * (u0 - u1)) / (m0 + m1));
-            s.insert("final_vx1".into(), (m0 * u0 + m1 * u1 + m0 * (u0 - u1)) / (m0 + m1));
-            s.insert("max_overlap".into(), (u0 - u1).abs() * (meff / case.physics.kn).sqrt());
+            s.insert(
+                "final_vx0".into(),
+                (m0 * u0 + m1 * u1 - m1 * (u0 - u1)) / (m0 + m1),
+            );
+            s.insert(
+                "final_vx1".into(),
+                (m0 * u0 + m1 * u1 + m0 * (u0 - u1)) / (m0 + m1),
+            );
+            s.insert(
+                "max_overlap".into(),
+                (u0 - u1).abs() * (meff / case.physics.kn).sqrt(),
+            );
             Some(("analytic: linear elastic head-on collision".into(), s))
         }
         _ => None,
@@ -220,7 +240,10 @@ pub fn curve_l2(a: &[(f64, f64)], b: &[(f64, f64)]) -> Option<(f64, f64)> {
     for (x, y) in a {
         // the same output step; the abscissae can differ in the last printed digits (T uses each
         // code's printed initial height)
-        if let Some((_, yb)) = b.iter().find(|(xb, _)| (xb - x).abs() <= 1e-5 * x.abs().max(1e-12)) {
+        if let Some((_, yb)) = b
+            .iter()
+            .find(|(xb, _)| (xb - x).abs() <= 1e-5 * x.abs().max(1e-12))
+        {
             num += (y - yb).powi(2);
             den += yb * yb;
             maxd = maxd.max((y - yb).abs());
@@ -284,13 +307,18 @@ pub fn run_case(
             let rd = reference_dir(repo_root, code, &case.name);
             match std::fs::read_to_string(rd.join("metrics.json")) {
                 Ok(t) => {
-                    let mut s: CodeSummary = serde_json::from_str(&t).map_err(|e| format!("{}: {e}", rd.display()))?;
+                    let mut s: CodeSummary =
+                        serde_json::from_str(&t).map_err(|e| format!("{}: {e}", rd.display()))?;
                     s.full = serde_json::from_str(
-                        &std::fs::read_to_string(rd.join("series.json")).unwrap_or_else(|_| "{}".into()),
+                        &std::fs::read_to_string(rd.join("series.json"))
+                            .unwrap_or_else(|_| "{}".into()),
                     )
                     .unwrap_or_default();
                     s.source = "stored".into();
-                    notes.push(format!("{why}; using its stored reference outputs ({})", rd.display()));
+                    notes.push(format!(
+                        "{why}; using its stored reference outputs ({})",
+                        rd.display()
+                    ));
                     results.insert(code.clone(), s);
                 }
                 Err(_) => notes.push(format!("{why}; it is left out of this report")),
@@ -315,8 +343,11 @@ pub fn run_case(
             std::fs::create_dir_all(&rd).map_err(|e| format!("{}: {e}", rd.display()))?;
             let js = serde_json::to_string_pretty(&s).expect("plain data");
             std::fs::write(rd.join("metrics.json"), js + "\n").map_err(|e| e.to_string())?;
-            std::fs::write(rd.join("series.json"), serde_json::to_string(&s.full).expect("plain data"))
-                .map_err(|e| e.to_string())?;
+            std::fs::write(
+                rd.join("series.json"),
+                serde_json::to_string(&s.full).expect("plain data"),
+            )
+            .map_err(|e| e.to_string())?;
             let prov = format!(
                 "# {code}, cross-checker case `{}`\n\n{}\n\nMade by `esys-rs compare {} --out DIR --store-reference` on {} with {code} {} (`{}`, {:.1} s).\nmetrics.json: the scalar metrics (and the run's version, command and timing); series.json: the time series the report overlays.\nRegenerate: `compare/store_references.sh`.\n",
                 case.name,
@@ -343,24 +374,45 @@ pub fn run_case(
                 if rolling_sensitive && (law_differs(a) || law_differs(b)) {
                     continue;
                 }
-                if let (Some(x), Some(y)) = (results[a].metrics.get(metric), results[b].metrics.get(metric)) {
+                if let (Some(x), Some(y)) = (
+                    results[a].metrics.get(metric),
+                    results[b].metrics.get(metric),
+                ) {
                     if !(x.is_finite() && y.is_finite()) {
                         continue;
                     }
                     let v = rel_err(*x, *y);
-                    checks.push(Check { metric: metric.into(), codes: vec![a.clone(), b.clone()], value: v, tolerance: tol, pass: v <= tol });
+                    checks.push(Check {
+                        metric: metric.into(),
+                        codes: vec![a.clone(), b.clone()],
+                        value: v,
+                        tolerance: tol,
+                        pass: v <= tol,
+                    });
                 }
             }
         }
     }
     if let Some((label, an)) = analytic(&case, &parts) {
-        notes.push(format!("{label}: {}", an.iter().map(|(k, v)| format!("{k} = {v:.6e}")).collect::<Vec<_>>().join(", ")));
+        notes.push(format!(
+            "{label}: {}",
+            an.iter()
+                .map(|(k, v)| format!("{k} = {v:.6e}"))
+                .collect::<Vec<_>>()
+                .join(", ")
+        ));
         for (metric, want) in &an {
             let tol = case.tol(&format!("analytic_{metric}"), case.tol(metric, 1e-2));
             for n in &names {
                 if let Some(x) = results[n].metrics.get(metric) {
                     let v = rel_err(*x, *want);
-                    checks.push(Check { metric: format!("{metric} vs analytic"), codes: vec![n.clone()], value: v, tolerance: tol, pass: v <= tol });
+                    checks.push(Check {
+                        metric: format!("{metric} vs analytic"),
+                        codes: vec![n.clone()],
+                        value: v,
+                        tolerance: tol,
+                        pass: v <= tol,
+                    });
                 }
             }
         }
@@ -378,7 +430,13 @@ pub fn run_case(
                 }
                 if let Some(b) = base.full.series.get(k) {
                     if let Some((l2, _)) = curve_l2(a, b) {
-                        checks.push(Check { metric: format!("{k} (relative L2)"), codes: vec![n.clone(), "esys-rs".into()], value: l2, tolerance: ctol, pass: l2 <= ctol });
+                        checks.push(Check {
+                            metric: format!("{k} (relative L2)"),
+                            codes: vec![n.clone(), "esys-rs".into()],
+                            value: l2,
+                            tolerance: ctol,
+                            pass: l2 <= ctol,
+                        });
                     }
                 }
             }
@@ -395,13 +453,22 @@ pub fn run_case(
                         if let Some(w) = r.metrics.get(k) {
                             if v.is_finite() && w.is_finite() {
                                 let e = rel_err(*v, *w);
-                                checks.push(Check { metric: format!("{k} vs stored reference"), codes: vec![n.clone()], value: e, tolerance: tol, pass: e <= tol });
+                                checks.push(Check {
+                                    metric: format!("{k} vs stored reference"),
+                                    codes: vec![n.clone()],
+                                    value: e,
+                                    tolerance: tol,
+                                    pass: e <= tol,
+                                });
                             }
                         }
                     }
                 }
             } else {
-                notes.push(format!("{n}: no stored reference in {} (make one with --store-reference)", rd.display()));
+                notes.push(format!(
+                    "{n}: no stored reference in {} (make one with --store-reference)",
+                    rd.display()
+                ));
             }
         }
     }

@@ -9,7 +9,9 @@ use std::fmt::Write as _;
 use std::path::Path;
 
 fn esc(s: &str) -> String {
-    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
 }
 
 fn num(v: f64) -> String {
@@ -54,9 +56,13 @@ fn plots(s: &Summary) -> Vec<String> {
 /// Write report.html, report.md and summary.json in `out`.
 pub fn write(s: &Summary, out: &Path) -> Result<(), String> {
     let w = |name: &str, text: &str| {
-        std::fs::write(out.join(name), text).map_err(|e| format!("{}: {e}", out.join(name).display()))
+        std::fs::write(out.join(name), text)
+            .map_err(|e| format!("{}: {e}", out.join(name).display()))
     };
-    w("summary.json", &(serde_json::to_string_pretty(s).expect("plain data") + "\n"))?;
+    w(
+        "summary.json",
+        &(serde_json::to_string_pretty(s).expect("plain data") + "\n"),
+    )?;
     let passed = s.checks.iter().filter(|c| c.pass).count();
     let all = s.checks.len();
     // the union of scalar metric names
@@ -74,7 +80,11 @@ pub fn write(s: &Summary, out: &Path) -> Result<(), String> {
         s.case, s.description
     );
     for (n, c) in &s.codes {
-        let _ = writeln!(md, "| {n} | {} | {} | {:.2} | {:.3e} | `{}` |", c.version, c.source, c.wall_s, c.particle_steps_per_s, c.command);
+        let _ = writeln!(
+            md,
+            "| {n} | {} | {} | {:.2} | {:.3e} | `{}` |",
+            c.version, c.source, c.wall_s, c.particle_steps_per_s, c.command
+        );
     }
     md.push_str("\n| metric |");
     for n in s.codes.keys() {
@@ -94,7 +104,15 @@ pub fn write(s: &Summary, out: &Path) -> Result<(), String> {
     }
     md.push_str("\n| check | codes | value | tolerance | result |\n|---|---|---|---|---|\n");
     for c in &s.checks {
-        let _ = writeln!(md, "| {} | {} | {:.3e} | {:.1e} | {} |", c.metric, c.codes.join(" vs "), c.value, c.tolerance, if c.pass { "pass" } else { "**FAIL**" });
+        let _ = writeln!(
+            md,
+            "| {} | {} | {:.3e} | {:.1e} | {} |",
+            c.metric,
+            c.codes.join(" vs "),
+            c.value,
+            c.tolerance,
+            if c.pass { "pass" } else { "**FAIL**" }
+        );
     }
     md.push_str("\nNamed differences and notes:\n\n");
     for n in &s.notes {
@@ -103,7 +121,12 @@ pub fn write(s: &Summary, out: &Path) -> Result<(), String> {
     w("report.md", &md)?;
     // ---- HTML ----
     let mut h = String::from("<!DOCTYPE html><html><head><meta charset=\"utf-8\"><title>esys-rs cross-check</title><style>body{font-family:sans-serif;margin:20px;max-width:1400px} table{border-collapse:collapse;margin:8px 0} td,th{border:1px solid #bbb;padding:3px 8px;font-size:13px} .pass{background:#d8f5d8} .fail{background:#f8d0d0} code{font-size:12px} svg{margin:4px;border:1px solid #eee}</style></head><body>");
-    let _ = write!(h, "<h1>Cross-check: {}</h1><p>{}</p><p><b>{passed} of {all} checks pass.</b></p>", esc(&s.case), esc(&s.description));
+    let _ = write!(
+        h,
+        "<h1>Cross-check: {}</h1><p>{}</p><p><b>{passed} of {all} checks pass.</b></p>",
+        esc(&s.case),
+        esc(&s.description)
+    );
     h.push_str("<h2>Codes</h2><table><tr><th>code</th><th>version</th><th>source</th><th>wall s</th><th>particle-steps/s</th><th>command</th></tr>");
     for (n, c) in &s.codes {
         let _ = write!(h, "<tr><td>{n}</td><td>{}</td><td>{}</td><td>{:.2}</td><td>{:.3e}</td><td><code>{}</code></td></tr>", esc(&c.version), c.source, c.wall_s, c.particle_steps_per_s, esc(&c.command));
@@ -116,7 +139,11 @@ pub fn write(s: &Summary, out: &Path) -> Result<(), String> {
     for k in &mkeys {
         let _ = write!(h, "<tr><td>{k}</td>");
         for c in s.codes.values() {
-            let _ = write!(h, "<td>{}</td>", c.metrics.get(k).map_or("".into(), |v| num(*v)));
+            let _ = write!(
+                h,
+                "<td>{}</td>",
+                c.metrics.get(k).map_or("".into(), |v| num(*v))
+            );
         }
         h.push_str("</tr>");
     }
@@ -143,12 +170,27 @@ pub fn write(s: &Summary, out: &Path) -> Result<(), String> {
     }
     if s.kind == "column" {
         // where the run-outs sit against the experimental laws (Lube 2005, Lajeunesse 2005)
-        let mut p = Plot::new("Run-out against the experimental laws", "a = Hi / Li", "(Lf - Li) / Li");
+        let mut p = Plot::new(
+            "Run-out against the experimental laws",
+            "a = Hi / Li",
+            "(Lf - Li) / Li",
+        );
         let grid: Vec<f64> = (1..=60).map(|k| 0.1 * k as f64).collect();
-        p.series.push(Series::line("Lube et al. 2005", grid.iter().map(|&a| (a, laws::lube_runout(a))).collect()));
-        p.series.push(Series::dashed("Lajeunesse et al. 2005", grid.iter().map(|&a| (a, laws::lajeunesse_runout(a))).collect()));
+        p.series.push(Series::line(
+            "Lube et al. 2005",
+            grid.iter().map(|&a| (a, laws::lube_runout(a))).collect(),
+        ));
+        p.series.push(Series::dashed(
+            "Lajeunesse et al. 2005",
+            grid.iter()
+                .map(|&a| (a, laws::lajeunesse_runout(a)))
+                .collect(),
+        ));
         for (n, c) in &s.codes {
-            if let (Some(r), Some(a)) = (c.metrics.get("runout_normalised"), c.metrics.get("aspect_ratio")) {
+            if let (Some(r), Some(a)) = (
+                c.metrics.get("runout_normalised"),
+                c.metrics.get("aspect_ratio"),
+            ) {
                 p.series.push(Series::scatter(n.clone(), vec![(*a, *r)]));
             }
         }

@@ -229,6 +229,31 @@ pub fn shear_spring(
     }
 }
 
+/// The tangential step of ESyS's rotational friction law, shared by `RotFriction` and the rolling
+/// law: the contact point's velocity on each sphere `vp_i = v_i + w_i x (pos - x_i)`, the shear
+/// spring on `ds = (vp2 - vp1) dt`, and the moments of the shear force about the two centres.
+/// Returns (vp1, vp2).
+#[inline]
+#[allow(clippy::too_many_arguments)]
+pub fn rot_friction_shear(
+    c: &mut Contact,
+    k: &PairKin,
+    d: &Vec3,
+    dist2: f64,
+    fn_abs: f64,
+    mu_static: f64,
+    mu_dynamic: f64,
+    dt: f64,
+) -> (Vec3, Vec3) {
+    let pos = c.pos;
+    let vp1 = k.v1 + k.w1.cross(&(pos - k.x1));
+    let vp2 = k.v2 + k.w2.cross(&(pos - k.x2));
+    shear_spring(c, (vp2 - vp1) * dt, d, dist2, fn_abs, mu_static, mu_dynamic);
+    c.m1 = (pos - k.x1).cross(&c.ft);
+    c.m2 = (pos - k.x2).cross(&(-c.ft));
+    (vp1, vp2)
+}
+
 /// Elastic energy of a touching linear contact: `Fn^2/(2k) + Ft^2/(2ks)` (ESyS's
 /// `potential_energy` field; the shear term vanishes for laws without a shear spring).
 pub fn spring_energy(c: &Contact) -> f64 {

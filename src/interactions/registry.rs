@@ -50,6 +50,18 @@ fn no_rigid(a: &Args) -> Result<(), String> {
     Ok(())
 }
 
+/// The RotFriction part shared by `RotFrictionPrms` and `RollingFrictionPrms`.
+fn rot_friction(a: &Args) -> Result<RotFriction, String> {
+    Ok(RotFriction {
+        normal_k: nonneg(a, "normalK")?,
+        dynamic_mu: nonneg(a, "dynamicMu")?,
+        static_mu: nonneg(a, "staticMu")?,
+        shear_k: nonneg(a, "shearK")?,
+        scaling: a.bool("scaling"),
+        mean_r_scaling: a.bool("meanR_scaling"),
+    })
+}
+
 fn pair(a: &Args, prms: &'static str, law: Law) -> Result<GroupSpec, String> {
     Ok(GroupSpec::Pair(PairGroup::new(
         a.string("name"),
@@ -159,18 +171,7 @@ pub const ROWS: &[Row] = &[
         },
         build: |a| {
             no_rigid(a)?;
-            pair(
-                a,
-                "RotFrictionPrms",
-                Law::RotFriction(RotFriction {
-                    normal_k: nonneg(a, "normalK")?,
-                    dynamic_mu: nonneg(a, "dynamicMu")?,
-                    static_mu: nonneg(a, "staticMu")?,
-                    shear_k: nonneg(a, "shearK")?,
-                    scaling: a.bool("scaling"),
-                    mean_r_scaling: a.bool("meanR_scaling"),
-                }),
-            )
+            pair(a, "RotFrictionPrms", Law::RotFriction(rot_friction(a)?))
         },
     },
     Row {
@@ -201,14 +202,7 @@ pub const ROWS: &[Row] = &[
                 a,
                 "RollingFrictionPrms",
                 Law::RollingFriction(RollingFriction {
-                    friction: RotFriction {
-                        normal_k: nonneg(a, "normalK")?,
-                        dynamic_mu: nonneg(a, "dynamicMu")?,
-                        static_mu: nonneg(a, "staticMu")?,
-                        shear_k: nonneg(a, "shearK")?,
-                        scaling: a.bool("scaling"),
-                        mean_r_scaling: a.bool("meanR_scaling"),
-                    },
+                    friction: rot_friction(a)?,
                     beta: nonneg(a, "beta")?,
                     eta: nonneg(a, "eta")?,
                     normal_damping: nonneg(a, "normalDampingRatio")?,

@@ -29,7 +29,7 @@
 //! without history), `ft` the shear spring, `mr` the rolling moment on p1.
 
 use super::rot_friction::RotFriction;
-use super::{linear_contact, shear_spring, Contact, PairKin, PairLaw};
+use super::{linear_contact, rot_friction_shear, Contact, PairKin, PairLaw};
 use crate::math::Vec3;
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -133,20 +133,7 @@ impl PairLaw for RollingFriction {
             return;
         };
         let fn_abs = f_on_2.norm();
-        let pos = c.pos;
-        let vp1 = k.v1 + k.w1.cross(&(pos - k.x1));
-        let vp2 = k.v2 + k.w2.cross(&(pos - k.x2));
-        shear_spring(
-            c,
-            (vp2 - vp1) * dt,
-            &d,
-            dist2,
-            fn_abs,
-            f.static_mu,
-            f.dynamic_mu,
-        );
-        c.m1 = (pos - k.x1).cross(&c.ft);
-        c.m2 = (pos - k.x2).cross(&(-c.ft));
+        let (vp1, vp2) = rot_friction_shear(c, k, &d, dist2, fn_abs, f.static_mu, f.dynamic_mu, dt);
         c.en.normal = 0.5 * fn_abs * fn_abs / c.k;
         c.en.shear = if c.ks > 0.0 {
             0.5 * c.ft.norm_squared() / c.ks

@@ -12,7 +12,7 @@
 //! `min(R1,R2)`, `effA = effR^2`, `effL = R1+R2`; same for ks. `FrictionPrms(E, nu, ...)` is this law
 //! with `K = pi E`, `KS = pi E/(2(1+nu))` and scaling on.
 
-use super::{linear_contact, shear_spring, spring_energy, Contact, PairKin, PairLaw};
+use super::{linear_contact, rot_friction_shear, spring_energy, Contact, PairKin, PairLaw};
 
 #[derive(Debug, Clone)]
 pub struct RotFriction {
@@ -43,20 +43,16 @@ impl PairLaw for RotFriction {
         let Some((f_on_2, d, dist2)) = linear_contact(c, k) else {
             return;
         };
-        let pos = c.pos;
-        let vp1 = k.v1 + k.w1.cross(&(pos - k.x1));
-        let vp2 = k.v2 + k.w2.cross(&(pos - k.x2));
-        shear_spring(
+        rot_friction_shear(
             c,
-            (vp2 - vp1) * dt,
+            k,
             &d,
             dist2,
             f_on_2.norm(),
             self.static_mu,
             self.dynamic_mu,
+            dt,
         );
-        c.m1 = (pos - k.x1).cross(&c.ft);
-        c.m2 = (pos - k.x2).cross(&(-c.ft));
     }
 
     fn potential_energy(&self, c: &Contact) -> f64 {
