@@ -76,6 +76,16 @@ enum Cmd {
         /// Write this run's outputs as the stored references (reference_data/<code>/<case>/).
         #[arg(long)]
         store_reference: bool,
+        /// Read a code's outputs from DIR/<code>/ of an earlier complete run instead of running
+        /// it again (repeatable; the first folder holding a complete run wins).
+        #[arg(long)]
+        reuse: Vec<PathBuf>,
+        /// Run only these codes of the case (comma-separated).
+        #[arg(long, value_delimiter = ',')]
+        codes: Option<Vec<String>>,
+        /// Use the stored reference of these codes instead of running them (comma-separated).
+        #[arg(long, value_delimiter = ',')]
+        stored: Vec<String>,
     },
     /// The paper's parametric study (series T1/T2/T3 over aspect ratios): runs, analyses,
     /// Fig. 8 and Fig. 11, and a JSON array with one object per run.
@@ -163,9 +173,12 @@ fn main() -> ExitCode {
             out,
             root,
             store_reference,
+            reuse,
+            codes,
+            stored,
         } => {
             let exe = std::env::current_exe().unwrap_or_else(|_| "esys-rs".into());
-            return match esys_rs::crosscheck::run_case(&case, &out, &exe, &root, store_reference) {
+            return match esys_rs::crosscheck::run_case(&case, &out, &exe, &root, store_reference, &reuse, codes.as_deref(), &stored) {
                 Ok(s) => {
                     let failed: Vec<String> = s
                         .checks

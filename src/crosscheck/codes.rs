@@ -634,6 +634,41 @@ fn read_yade_frames(case: &Case, p: &Particles, dir: &Path) -> Result<Frames, St
 
 // ------------------------------------------------------------------------------ running ----
 
+/// Read the outputs a finished earlier run of `code` left in `dir` (`--reuse`). Its version,
+/// command and wall time come from its `done.json`; a run without one (made before the
+/// cross-checker wrote it) is read with its timing marked unknown.
+pub fn reuse(code: &str, case: &Case, p: &Particles, dir: &Path) -> Result<Option<RunResult>, String> {
+    if !dir.join("run.log").exists() {
+        return Ok(None);
+    }
+    let frames = match code {
+        "esys-rs" | "esys-particle" => read_esys_frames(case, p, dir)?,
+        "liggghts" => read_liggghts_frames(case, p, dir)?,
+        "yade" => read_yade_frames(case, p, dir)?,
+        _ => return Ok(None),
+    };
+    // only a complete run: its last output is the last step
+    if frames.frames.last().map(|f| f.step) != Some(case.physics.nsteps / case.physics.every * case.physics.every) {
+        return Ok(None);
+    }
+    let done: serde_json::Value = std::fs::read_to_string(dir.join("done.json"))
+        .ok()
+        .and_then(|t| serde_json::from_str(&t).ok())
+        .unwrap_or(serde_json::Value::Null);
+    let version = done["version"].as_str().map(String::from).unwrap_or_else(|| match code {
+        "esys-rs" => env!("CARGO_PKG_VERSION").into(),
+        c => package_version(c).unwrap_or_else(|| "?".into()),
+    });
+    Ok(Some(RunResult {
+        code: code.to_string(),
+        version,
+        command: done["command"].as_str().unwrap_or("(reused run; command not recorded)").to_string(),
+        wall_s: done["wall_s"].as_f64().unwrap_or(f64::NAN),
+        frames,
+        n_particles: p.list.len(),
+    }))
+}
+
 /// Write the code's inputs in `dir`, run it, read its outputs.
 pub fn run_code(
     code: &str,

@@ -25,6 +25,7 @@ pub const CODES: &[&str] = &["esys-rs", "esys-particle", "liggghts", "yade"];
 /// One code's measurements: scalars and time series (x = T or t, y = value).
 #[derive(Debug, Clone, Default, Serialize, Deserialize)]
 pub struct Metrics {
+    #[serde(deserialize_with = "nan_map")]
     pub scalars: BTreeMap<String, f64>,
     pub series: BTreeMap<String, Vec<(f64, f64)>>,
 }
@@ -35,11 +36,20 @@ pub struct CodeSummary {
     pub command: String,
     pub wall_s: f64,
     pub particle_steps_per_s: f64,
-    /// "run" (this invocation) or "stored" (reference_data, the code is not installed here).
+    /// "run" (this invocation or one reused with --reuse) or "stored" (reference_data, the code
+    /// is not installed here).
     pub source: String,
+    /// NaN (a quantity not defined in this run, e.g. the time of rest of a run that did not
+    /// stop) is written as JSON null and read back as NaN.
+    #[serde(deserialize_with = "nan_map")]
     pub metrics: BTreeMap<String, f64>,
     #[serde(skip)]
     pub full: Metrics,
+}
+
+fn nan_map<'de, D: serde::Deserializer<'de>>(d: D) -> Result<BTreeMap<String, f64>, D::Error> {
+    let m: BTreeMap<String, Option<f64>> = Deserialize::deserialize(d)?;
+    Ok(m.into_iter().map(|(k, v)| (k, v.unwrap_or(f64::NAN))).collect())
 }
 
 #[derive(Debug, Clone, Serialize)]
@@ -284,8 +294,19 @@ pub fn run_case(
     esys_rs_exe: &Path,
     repo_root: &Path,
     store_reference: bool,
+    reuse: &[PathBuf],
+    only: Option<&[String]>,
+    stored: &[String],
 ) -> Result<Summary, String> {
-    let (case, dir) = Case::load(case_path)?;
+    let (mut case, dir) = Case::load(case_path)?;
+    if let Some(o) = only {
+        for c in o {
+            if !case.codes.contains(c) {
+                return Err(format!("{}: the case has no code '{c}' (codes: {})", case_path.display(), case.codes.join(", ")));
+            }
+        }
+        case.codes.retain(|c| o.contains(c));
+    }
     let parts = codes::particles(&case, &dir)?;
     std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
     let mut notes = Vec::new();
@@ -302,7 +323,12 @@ pub fn run_case(
     let mut results: BTreeMap<String, CodeSummary> = BTreeMap::new();
     for code in &case.codes {
         let cdir = out.join(code);
-        if let Some(why) = codes::missing(code) {
+        let why = if stored.contains(code) {
+            Some(format!("{code}: --stored asks for its stored reference instead of a run"))
+        } else {
+            codes::missing(code)
+        };
+        if let Some(why) = why {
             // use the stored reference when there is one
             let rd = reference_dir(repo_root, code, &case.name);
             match std::fs::read_to_string(rd.join("metrics.json")) {
@@ -325,8 +351,21 @@ pub fn run_case(
             }
             continue;
         }
-        eprintln!("compare: running {code} ...");
-        let r: RunResult = codes::run_code(code, &case, &parts, &cdir, esys_rs_exe)?;
+        let mut reused = None;
+        for d in reuse {
+            if let Some(r) = codes::reuse(code, &case, &parts, &d.join(code))? {
+                notes.push(format!("{code}: outputs reused from {}", d.join(code).display()));
+                reused = Some(r);
+                break;
+            }
+        }
+        let r: RunResult = match reused {
+            Some(r) => r,
+            None => {
+                eprintln!("compare: running {code} ...");
+                codes::run_code(code, &case, &parts, &cdir, esys_rs_exe)?
+            }
+        };
         let m = measure(&case, &r.frames);
         let pts = r.n_particles as f64 * case.physics.nsteps as f64 / r.wall_s.max(1e-9);
         let s = CodeSummary {
