@@ -178,7 +178,15 @@ fn main() -> ExitCode {
             stored,
         } => {
             let exe = std::env::current_exe().unwrap_or_else(|_| "esys-rs".into());
-            return match esys_rs::crosscheck::run_case(&case, &out, &exe, &root, store_reference, &reuse, codes.as_deref(), &stored) {
+            let opts = esys_rs::crosscheck::Options {
+                esys_rs_exe: &exe,
+                repo_root: &root,
+                store_reference,
+                reuse: &reuse,
+                only: codes.as_deref(),
+                stored: &stored,
+            };
+            return match esys_rs::crosscheck::run_case(&case, &out, &opts) {
                 Ok(s) => {
                     let failed: Vec<String> = s
                         .checks

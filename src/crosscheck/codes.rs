@@ -72,6 +72,25 @@ pub struct RunResult {
     pub n_particles: usize,
 }
 
+/// The out-of-plane extent of the box: the periodic width, or the particles' extent with room.
+fn y_extent(case: &Case, p: &Particles) -> (f64, f64) {
+    if case.physics.width > 0.0 {
+        return (0.0, case.physics.width);
+    }
+    let rmax = p.list.iter().map(|x| x.2).fold(0.0, f64::max);
+    let lo = p
+        .list
+        .iter()
+        .map(|x| x.1[1] - x.2)
+        .fold(f64::INFINITY, f64::min);
+    let hi = p
+        .list
+        .iter()
+        .map(|x| x.1[1] + x.2)
+        .fold(f64::NEG_INFINITY, f64::max);
+    (lo - 4.0 * rmax, hi + 4.0 * rmax)
+}
+
 fn mass(case: &Case, r: f64) -> f64 {
     case.physics.rho * 4.0 / 3.0 * std::f64::consts::PI * r * r * r
 }
@@ -147,21 +166,7 @@ pub fn esys_deck(case: &Case, p: &Particles) -> String {
     let ph = &case.physics;
     let periodic = ph.width > 0.0;
     let rmax = p.list.iter().map(|x| x.2).fold(0.0, f64::max);
-    let (y0, y1) = if periodic {
-        (0.0, ph.width)
-    } else {
-        let lo = p
-            .list
-            .iter()
-            .map(|x| x.1[1] - x.2)
-            .fold(f64::INFINITY, f64::min);
-        let hi = p
-            .list
-            .iter()
-            .map(|x| x.1[1] + x.2)
-            .fold(f64::NEG_INFINITY, f64::max);
-        (lo - 4.0 * rmax, hi + 4.0 * rmax)
-    };
+    let (y0, y1) = y_extent(case, p);
     let [x0, x1, z0, z1] = ph.domain;
     let workers = if periodic { 2 } else { 1 };
     let mut d = String::new();
@@ -295,23 +300,8 @@ fn read_esys_frames(case: &Case, p: &Particles, dir: &Path) -> Result<Frames, St
 pub fn liggghts_input(case: &Case, p: &Particles) -> (String, String) {
     let ph = &case.physics;
     let periodic = ph.width > 0.0;
-    let rmax = p.list.iter().map(|x| x.2).fold(0.0, f64::max);
     let [x0, x1, z0, z1] = ph.domain;
-    let (y0, y1) = if periodic {
-        (0.0, ph.width)
-    } else {
-        let lo = p
-            .list
-            .iter()
-            .map(|x| x.1[1] - x.2)
-            .fold(f64::INFINITY, f64::min);
-        let hi = p
-            .list
-            .iter()
-            .map(|x| x.1[1] + x.2)
-            .fold(f64::NEG_INFINITY, f64::max);
-        (lo - 4.0 * rmax, hi + 4.0 * rmax)
-    };
+    let (y0, y1) = y_extent(case, p);
     let mut data = format!(
         "LIGGGHTS data file written by esys-rs compare, case {}\n\n{} atoms\n3 atom types\n\n{x0:e} {x1:e} xlo xhi\n{y0:e} {y1:e} ylo yhi\n{z0:e} {z1:e} zlo zhi\n\nAtoms\n\n",
         case.name,
@@ -637,7 +627,12 @@ fn read_yade_frames(case: &Case, p: &Particles, dir: &Path) -> Result<Frames, St
 /// Read the outputs a finished earlier run of `code` left in `dir` (`--reuse`). Its version,
 /// command and wall time come from its `done.json`; a run without one (made before the
 /// cross-checker wrote it) is read with its timing marked unknown.
-pub fn reuse(code: &str, case: &Case, p: &Particles, dir: &Path) -> Result<Option<RunResult>, String> {
+pub fn reuse(
+    code: &str,
+    case: &Case,
+    p: &Particles,
+    dir: &Path,
+) -> Result<Option<RunResult>, String> {
     if !dir.join("run.log").exists() {
         return Ok(None);
     }
@@ -648,21 +643,29 @@ pub fn reuse(code: &str, case: &Case, p: &Particles, dir: &Path) -> Result<Optio
         _ => return Ok(None),
     };
     // only a complete run: its last output is the last step
-    if frames.frames.last().map(|f| f.step) != Some(case.physics.nsteps / case.physics.every * case.physics.every) {
+    if frames.frames.last().map(|f| f.step)
+        != Some(case.physics.nsteps / case.physics.every * case.physics.every)
+    {
         return Ok(None);
     }
     let done: serde_json::Value = std::fs::read_to_string(dir.join("done.json"))
         .ok()
         .and_then(|t| serde_json::from_str(&t).ok())
         .unwrap_or(serde_json::Value::Null);
-    let version = done["version"].as_str().map(String::from).unwrap_or_else(|| match code {
-        "esys-rs" => env!("CARGO_PKG_VERSION").into(),
-        c => package_version(c).unwrap_or_else(|| "?".into()),
-    });
+    let version = done["version"]
+        .as_str()
+        .map(String::from)
+        .unwrap_or_else(|| match code {
+            "esys-rs" => env!("CARGO_PKG_VERSION").into(),
+            c => package_version(c).unwrap_or_else(|| "?".into()),
+        });
     Ok(Some(RunResult {
         code: code.to_string(),
         version,
-        command: done["command"].as_str().unwrap_or("(reused run; command not recorded)").to_string(),
+        command: done["command"]
+            .as_str()
+            .unwrap_or("(reused run; command not recorded)")
+            .to_string(),
         wall_s: done["wall_s"].as_f64().unwrap_or(f64::NAN),
         frames,
         n_particles: p.list.len(),

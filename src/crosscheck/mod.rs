@@ -49,7 +49,9 @@ pub struct CodeSummary {
 
 fn nan_map<'de, D: serde::Deserializer<'de>>(d: D) -> Result<BTreeMap<String, f64>, D::Error> {
     let m: BTreeMap<String, Option<f64>> = Deserialize::deserialize(d)?;
-    Ok(m.into_iter().map(|(k, v)| (k, v.unwrap_or(f64::NAN))).collect())
+    Ok(m.into_iter()
+        .map(|(k, v)| (k, v.unwrap_or(f64::NAN)))
+        .collect())
 }
 
 #[derive(Debug, Clone, Serialize)]
@@ -287,22 +289,41 @@ fn reference_dir(root: &Path, code: &str, case: &str) -> PathBuf {
     root.join("reference_data").join(code).join(case)
 }
 
+/// How to run a case.
+pub struct Options<'a> {
+    /// The esys-rs binary that runs the decks.
+    pub esys_rs_exe: &'a Path,
+    /// The folder holding reference_data/.
+    pub repo_root: &'a Path,
+    /// Write this run's outputs as the stored references.
+    pub store_reference: bool,
+    /// Folders of earlier complete runs to read instead of running.
+    pub reuse: &'a [PathBuf],
+    /// Run only these codes of the case.
+    pub only: Option<&'a [String]>,
+    /// Use these codes' stored references instead of running them.
+    pub stored: &'a [String],
+}
+
 /// Run a case; returns the summary (the report files are written to `out`).
-pub fn run_case(
-    case_path: &Path,
-    out: &Path,
-    esys_rs_exe: &Path,
-    repo_root: &Path,
-    store_reference: bool,
-    reuse: &[PathBuf],
-    only: Option<&[String]>,
-    stored: &[String],
-) -> Result<Summary, String> {
+pub fn run_case(case_path: &Path, out: &Path, o: &Options) -> Result<Summary, String> {
+    let Options {
+        esys_rs_exe,
+        repo_root,
+        store_reference,
+        reuse,
+        only,
+        stored,
+    } = *o;
     let (mut case, dir) = Case::load(case_path)?;
     if let Some(o) = only {
         for c in o {
             if !case.codes.contains(c) {
-                return Err(format!("{}: the case has no code '{c}' (codes: {})", case_path.display(), case.codes.join(", ")));
+                return Err(format!(
+                    "{}: the case has no code '{c}' (codes: {})",
+                    case_path.display(),
+                    case.codes.join(", ")
+                ));
             }
         }
         case.codes.retain(|c| o.contains(c));
@@ -316,6 +337,9 @@ pub fn run_case(
     if case.physics.back_wall || case.physics.floor_wall {
         notes.push("ESyS-Particle (and esys-rs, which reproduces it) scale wall stiffness with the radius, k = pi R normalK; with normalK = Kn/(pi r_mean) a wall has Kn only for the mean radius, LIGGGHTS and YADE use Kn for every sphere.".to_string());
     }
+    if case.kind == "column" {
+        notes.push("Trajectory noise: a granular flow is chaotic, so two runs of the same code that differ only in summation order (esys-rs with other neighbour-search settings) or in box details (YADE here and in the peers dossier) end with 99 % fronts a few per cent apart (on column_physics: esys-rs 2.94 and 2.98, YADE 3.18 and 3.09). Code-to-code gaps of that size are within this noise; E_diss/E0 and Hf are far less sensitive than the front.".to_string());
+    }
     if case.rolling() {
         notes.push("Rolling radius: esys-rs uses the pair's mean radius, LIGGGHTS epsd3 (rmu = 2 eta) the harmonic mean 2 r1 r2/(r1+r2), YADE r1 r2 in kr and min(r1, r2) in the cap; they agree for equal spheres. LIGGGHTS does not rotate the stored rolling moment with the contact; YADE and esys-rs keep it in the tangent plane.".to_string());
     }
@@ -324,7 +348,9 @@ pub fn run_case(
     for code in &case.codes {
         let cdir = out.join(code);
         let why = if stored.contains(code) {
-            Some(format!("{code}: --stored asks for its stored reference instead of a run"))
+            Some(format!(
+                "{code}: --stored asks for its stored reference instead of a run"
+            ))
         } else {
             codes::missing(code)
         };
@@ -354,7 +380,10 @@ pub fn run_case(
         let mut reused = None;
         for d in reuse {
             if let Some(r) = codes::reuse(code, &case, &parts, &d.join(code))? {
-                notes.push(format!("{code}: outputs reused from {}", d.join(code).display()));
+                notes.push(format!(
+                    "{code}: outputs reused from {}",
+                    d.join(code).display()
+                ));
                 reused = Some(r);
                 break;
             }
@@ -367,7 +396,7 @@ pub fn run_case(
             }
         };
         let m = measure(&case, &r.frames);
-        let pts = r.n_particles as f64 * case.physics.nsteps as f64 / r.wall_s.max(1e-9);
+        let pts = r.n_particles as f64 * case.physics.nsteps as f64 / r.wall_s;
         let s = CodeSummary {
             version: r.version,
             command: r.command,

@@ -24,6 +24,18 @@ fn num(v: f64) -> String {
     }
 }
 
+/// A timing, or "n/a" when it was not recorded.
+fn opt(v: f64, f: &str) -> String {
+    if !v.is_finite() {
+        return "n/a".into();
+    }
+    if f == "{:.2}" {
+        format!("{v:.2}")
+    } else {
+        format!("{v:.3e}")
+    }
+}
+
 fn plots(s: &Summary) -> Vec<String> {
     let mut keys: Vec<String> = Vec::new();
     for c in s.codes.values() {
@@ -129,7 +141,7 @@ pub fn write(s: &Summary, out: &Path) -> Result<(), String> {
     );
     h.push_str("<h2>Codes</h2><table><tr><th>code</th><th>version</th><th>source</th><th>wall s</th><th>particle-steps/s</th><th>command</th></tr>");
     for (n, c) in &s.codes {
-        let _ = write!(h, "<tr><td>{n}</td><td>{}</td><td>{}</td><td>{:.2}</td><td>{:.3e}</td><td><code>{}</code></td></tr>", esc(&c.version), c.source, c.wall_s, c.particle_steps_per_s, esc(&c.command));
+        let _ = write!(h, "<tr><td>{n}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td><code>{}</code></td></tr>", esc(&c.version), c.source, opt(c.wall_s, "{:.2}"), opt(c.particle_steps_per_s, "{:.3e}"), esc(&c.command));
     }
     h.push_str("</table><h2>Metrics</h2><table><tr><th>metric</th>");
     for n in s.codes.keys() {
