@@ -38,6 +38,36 @@ pub fn lajeunesse_height(a: f64) -> f64 {
     }
 }
 
+/// The two run-out laws as plot series over the aspect ratios `grid`.
+pub fn runout_series(grid: &[f64]) -> Vec<super::svg::Series> {
+    use super::svg::Series;
+    vec![
+        Series::line(
+            "Lube et al. 2005",
+            grid.iter().map(|&a| (a, lube_runout(a))).collect(),
+        ),
+        Series::dashed(
+            "Lajeunesse et al. 2005",
+            grid.iter().map(|&a| (a, lajeunesse_runout(a))).collect(),
+        ),
+    ]
+}
+
+/// The two deposit-height laws as plot series over `grid`.
+pub fn height_series(grid: &[f64]) -> Vec<super::svg::Series> {
+    use super::svg::Series;
+    vec![
+        Series::line(
+            "Lube et al. 2005",
+            grid.iter().map(|&a| (a, lube_height(a))).collect(),
+        ),
+        Series::dashed(
+            "Lajeunesse et al. 2005",
+            grid.iter().map(|&a| (a, lajeunesse_height(a))).collect(),
+        ),
+    ]
+}
+
 /// The harness band of anchors.md §1.3 for runs with rolling resistance:
 /// `[0.8 Lube, 1.2 Lajeunesse]`.
 pub fn runout_band(a: f64) -> (f64, f64) {

@@ -247,26 +247,8 @@ pub fn figures(sums: &[Summary], out: &Path) -> Result<()> {
         e.series
             .push(Series::scatter(s.clone(), pick(&|x| x.ediss_fraction)));
     }
-    p.series.push(Series::line(
-        "Lube et al. 2005",
-        grid.iter().map(|&a| (a, laws::lube_runout(a))).collect(),
-    ));
-    p.series.push(Series::dashed(
-        "Lajeunesse et al. 2005",
-        grid.iter()
-            .map(|&a| (a, laws::lajeunesse_runout(a)))
-            .collect(),
-    ));
-    h.series.push(Series::line(
-        "Lube et al. 2005",
-        grid.iter().map(|&a| (a, laws::lube_height(a))).collect(),
-    ));
-    h.series.push(Series::dashed(
-        "Lajeunesse et al. 2005",
-        grid.iter()
-            .map(|&a| (a, laws::lajeunesse_height(a)))
-            .collect(),
-    ));
+    p.series.extend(laws::runout_series(&grid));
+    h.series.extend(laws::height_series(&grid));
     for (name, plot) in [
         ("fig8_runout.svg", &p),
         ("fig8_height.svg", &h),

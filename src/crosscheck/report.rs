@@ -188,16 +188,7 @@ pub fn write(s: &Summary, out: &Path) -> Result<(), String> {
             "(Lf - Li) / Li",
         );
         let grid: Vec<f64> = (1..=60).map(|k| 0.1 * k as f64).collect();
-        p.series.push(Series::line(
-            "Lube et al. 2005",
-            grid.iter().map(|&a| (a, laws::lube_runout(a))).collect(),
-        ));
-        p.series.push(Series::dashed(
-            "Lajeunesse et al. 2005",
-            grid.iter()
-                .map(|&a| (a, laws::lajeunesse_runout(a)))
-                .collect(),
-        ));
+        p.series.extend(laws::runout_series(&grid));
         for (n, c) in &s.codes {
             if let (Some(r), Some(a)) = (
                 c.metrics.get("runout_normalised"),
