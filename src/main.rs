@@ -137,17 +137,15 @@ fn main() -> ExitCode {
             seed,
             out,
         } => {
-            let spec = esys_rs::input::pack::ColumnSpec {
+            let spec = esys_rs::input::pack::ColumnSpec::new(
                 li,
                 hi,
                 width,
                 floor_length,
                 r_min,
                 r_max,
-                phi_settled: 0.55,
-                max_fails: 4000,
                 seed,
-            };
+            );
             return match esys_rs::input::pack::column(&spec) {
                 Ok((g, phi)) => {
                     if let Err(e) = std::fs::write(&out, esys_rs::input::geo::write_geo(&g)) {

@@ -10,6 +10,22 @@ fn esys_rs() -> Command {
     Command::new(env!("CARGO_BIN_EXE_esys-rs"))
 }
 
+/// Run `esys-rs run --quiet DECK ARGS` in `dir`; the run must succeed.
+fn run_deck(dir: &Path, deck: &Path, args: &[String]) {
+    let out = esys_rs()
+        .current_dir(dir)
+        .args(["run", "--quiet"])
+        .arg(deck)
+        .args(args)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+}
+
 fn root() -> &'static Path {
     Path::new(env!("CARGO_MANIFEST_DIR"))
 }
@@ -18,17 +34,8 @@ fn column_geo(dir: &Path, a: f64) -> (f64, f64, f64) {
     let area = 4.0e-4;
     let (li, hi) = ((area / a).sqrt(), (area * a).sqrt());
     let floor_length = li * (1.0 + 2.0 * esys_rs::analysis::laws::lajeunesse_runout(a)) + 0.01;
-    let spec = esys_rs::input::pack::ColumnSpec {
-        li,
-        hi,
-        width: 5.0e-3,
-        floor_length,
-        r_min: 0.5e-3,
-        r_max: 1.0e-3,
-        phi_settled: 0.55,
-        max_fails: 4000,
-        seed: 7,
-    };
+    let spec =
+        esys_rs::input::pack::ColumnSpec::new(li, hi, 5.0e-3, floor_length, 0.5e-3, 1.0e-3, 7);
     let (g, _) = esys_rs::input::pack::column(&spec).unwrap();
     std::fs::write(dir.join("column.geo"), esys_rs::input::geo::write_geo(&g)).unwrap();
     (li, hi, floor_length)
@@ -39,11 +46,10 @@ fn budget_closes_through_settling_gate_removal_and_collapse() {
     let dir = tempfile::tempdir().unwrap();
     let (li, hi, floor) = column_geo(dir.path(), 2.0);
     let deck = root().join("esys_scripts/column_collapse/collapse.py");
-    let out = esys_rs()
-        .current_dir(dir.path())
-        .args(["run", "--quiet"])
-        .arg(&deck)
-        .args([
+    run_deck(
+        dir.path(),
+        &deck,
+        &[
             "geo=column.geo".to_string(),
             "W=0.005".into(),
             format!("Li={li}"),
@@ -54,13 +60,7 @@ fn budget_closes_through_settling_gate_removal_and_collapse() {
             "runT=1.0".into(),
             "alpha=0.3".into(),
             "sampleT=0.01".into(),
-        ])
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
+        ],
     );
     let text = std::fs::read_to_string(dir.path().join("energy.csv")).unwrap();
     let mut lines = text.lines();
@@ -111,17 +111,10 @@ fn zero_rolling_resistance_is_rot_friction_bit_for_bit() {
             dir.path().join("small_settled.geo"),
         )
         .unwrap();
-        let out = esys_rs()
-            .current_dir(dir.path())
-            .args(["run", "--quiet"])
-            .arg(root().join("tests/decks/rolling_vs_rotfriction.py"))
-            .arg(law)
-            .output()
-            .unwrap();
-        assert!(
-            out.status.success(),
-            "{}",
-            String::from_utf8_lossy(&out.stderr)
+        run_deck(
+            dir.path(),
+            &root().join("tests/decks/rolling_vs_rotfriction.py"),
+            &[law.to_string()],
         );
         let mut names: Vec<_> = std::fs::read_dir(dir.path())
             .unwrap()

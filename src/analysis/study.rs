@@ -97,17 +97,15 @@ pub fn run_study(spec: &StudySpec, deck: &Path, out: &Path, quiet: bool) -> Resu
         let li = (spec.area / a).sqrt();
         let hi = (spec.area * a).sqrt();
         let floor_length = li * (1.0 + 2.0 * laws::lajeunesse_runout(a)) + 0.01;
-        let cs = ColumnSpec {
+        let cs = ColumnSpec::new(
             li,
             hi,
-            width: spec.width,
+            spec.width,
             floor_length,
-            r_min: spec.r_min,
-            r_max: spec.r_max,
-            phi_settled: 0.55,
-            max_fails: 4000,
-            seed: spec.seed,
-        };
+            spec.r_min,
+            spec.r_max,
+            spec.seed,
+        );
         let (geo, _) = column(&cs).map_err(|m| Error::Run { step: 0, msg: m })?;
         let geo_text = write_geo(&geo);
         for s in &spec.series {

@@ -63,6 +63,19 @@ pub struct Check {
     pub pass: bool,
 }
 
+impl Check {
+    /// A check that `value` (a relative error) is within `tolerance`.
+    fn new(metric: String, codes: Vec<String>, value: f64, tolerance: f64) -> Check {
+        Check {
+            metric,
+            codes,
+            value,
+            tolerance,
+            pass: value <= tolerance,
+        }
+    }
+}
+
 #[derive(Debug, Clone, Serialize)]
 pub struct Summary {
     pub case: String,
@@ -450,13 +463,12 @@ pub fn run_case(case_path: &Path, out: &Path, o: &Options) -> Result<Summary, St
                         continue;
                     }
                     let v = rel_err(*x, *y);
-                    checks.push(Check {
-                        metric: metric.into(),
-                        codes: vec![a.clone(), b.clone()],
-                        value: v,
-                        tolerance: tol,
-                        pass: v <= tol,
-                    });
+                    checks.push(Check::new(
+                        metric.into(),
+                        vec![a.clone(), b.clone()],
+                        v,
+                        tol,
+                    ));
                 }
             }
         }
@@ -474,13 +486,12 @@ pub fn run_case(case_path: &Path, out: &Path, o: &Options) -> Result<Summary, St
             for n in &names {
                 if let Some(x) = results[n].metrics.get(metric) {
                     let v = rel_err(*x, *want);
-                    checks.push(Check {
-                        metric: format!("{metric} vs analytic"),
-                        codes: vec![n.clone()],
-                        value: v,
-                        tolerance: tol,
-                        pass: v <= tol,
-                    });
+                    checks.push(Check::new(
+                        format!("{metric} vs analytic"),
+                        vec![n.clone()],
+                        v,
+                        tol,
+                    ));
                 }
             }
         }
@@ -498,13 +509,12 @@ pub fn run_case(case_path: &Path, out: &Path, o: &Options) -> Result<Summary, St
                 }
                 if let Some(b) = base.full.series.get(k) {
                     if let Some((l2, _)) = curve_l2(a, b) {
-                        checks.push(Check {
-                            metric: format!("{k} (relative L2)"),
-                            codes: vec![n.clone(), "esys-rs".into()],
-                            value: l2,
-                            tolerance: ctol,
-                            pass: l2 <= ctol,
-                        });
+                        checks.push(Check::new(
+                            format!("{k} (relative L2)"),
+                            vec![n.clone(), "esys-rs".into()],
+                            l2,
+                            ctol,
+                        ));
                     }
                 }
             }
@@ -521,13 +531,12 @@ pub fn run_case(case_path: &Path, out: &Path, o: &Options) -> Result<Summary, St
                         if let Some(w) = r.metrics.get(k) {
                             if v.is_finite() && w.is_finite() {
                                 let e = rel_err(*v, *w);
-                                checks.push(Check {
-                                    metric: format!("{k} vs stored reference"),
-                                    codes: vec![n.clone()],
-                                    value: e,
-                                    tolerance: tol,
-                                    pass: e <= tol,
-                                });
+                                checks.push(Check::new(
+                                    format!("{k} vs stored reference"),
+                                    vec![n.clone()],
+                                    e,
+                                    tol,
+                                ));
                             }
                         }
                     }

@@ -58,6 +58,29 @@ pub struct ColumnSpec {
 }
 
 impl ColumnSpec {
+    /// A spec with the packer's standard settling fraction and insertion patience.
+    pub fn new(
+        li: f64,
+        hi: f64,
+        width: f64,
+        floor_length: f64,
+        r_min: f64,
+        r_max: f64,
+        seed: u64,
+    ) -> ColumnSpec {
+        ColumnSpec {
+            li,
+            hi,
+            width,
+            floor_length,
+            r_min,
+            r_max,
+            phi_settled: 0.55,
+            max_fails: 4000,
+            seed,
+        }
+    }
+
     pub fn floor_top(&self) -> f64 {
         2.0 * self.r_max
     }
