@@ -14,6 +14,7 @@ pub mod error;
 pub mod input;
 pub mod integrate;
 pub mod interactions;
+pub mod interrupt;
 pub mod math;
 pub mod model;
 pub mod neighbour;
@@ -21,6 +22,11 @@ pub mod output;
 pub mod sim;
 
 use std::path::Path;
+
+/// Stack of the thread that evaluates a deck. The evaluator and parser recurse; their depth
+/// limits (`RecursionError` at ~1,000 calls as CPython, parser nesting) are sized so the deepest
+/// allowed evaluation fits in this with a wide margin, whatever the deck.
+pub const DECK_STACK_BYTES: usize = 256 << 20;
 
 /// Run (or, with `check_only`, parse and bind) a deck, as `esysparticle deck.py args` would.
 /// On failure every output file the run wrote is removed again.

@@ -62,6 +62,8 @@ pub struct Simulation {
     /// Every file this run created, removed again if the run fails.
     pub created: Vec<PathBuf>,
     pub warnings: Vec<String>,
+    /// `esys-rs check`: bind and validate everything, but create, truncate or delete no file.
+    pub dry_run: bool,
     started: bool,
     grid: Option<Grid>,
     ids_at_rebuild: Vec<i64>,
@@ -115,6 +117,7 @@ impl Simulation {
             out_dir: PathBuf::from("."),
             created: Vec::new(),
             warnings: Vec::new(),
+            dry_run: false,
             started: false,
             grid: None,
             ids_at_rebuild: Vec::new(),

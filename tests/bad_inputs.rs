@@ -2,17 +2,32 @@
 //! files it reads) and `expected.txt`, the exact message esys-rs must print on stderr. The run must
 //! fail, print exactly that, and leave no output file behind. `tests/warn_inputs/` holds decks that
 //! must warn (`expected.txt` is the warning) and still run to the end.
+//!
+//! A folder may hold `args.txt`: the esys-rs command line to run instead of `run deck.py`, one
+//! argument per line (for example `check`, `deck.py`, or `analyze`, `run_dir`), with the folder as
+//! the working directory. Sub-folders are staged too (a run folder for `analyze`).
 
 mod common;
 
 use std::collections::BTreeSet;
 use std::path::Path;
 
-fn files(dir: &Path) -> BTreeSet<String> {
-    std::fs::read_dir(dir)
-        .unwrap()
-        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
-        .collect()
+/// Every file under `dir` (relative paths), with its bytes, so a changed file shows too.
+fn files_deep(dir: &Path) -> BTreeSet<(String, Vec<u8>)> {
+    let mut out = BTreeSet::new();
+    let mut todo = vec![dir.to_path_buf()];
+    while let Some(d) = todo.pop() {
+        for e in std::fs::read_dir(&d).unwrap() {
+            let p = e.unwrap().path();
+            if p.is_dir() {
+                todo.push(p);
+            } else {
+                let rel = p.strip_prefix(dir).unwrap().to_string_lossy().into_owned();
+                out.insert((rel, std::fs::read(&p).unwrap()));
+            }
+        }
+    }
+    out
 }
 
 /// One case's run: its name, expected.txt, the run's output, and the files before and after.
@@ -20,8 +35,8 @@ struct CaseRun {
     name: String,
     expected: String,
     out: std::process::Output,
-    before: BTreeSet<String>,
-    after: BTreeSet<String>,
+    before: BTreeSet<(String, Vec<u8>)>,
+    after: BTreeSet<(String, Vec<u8>)>,
 }
 
 fn each(folder: &str, f: &dyn Fn(&CaseRun)) -> usize {
@@ -37,11 +52,18 @@ fn each(folder: &str, f: &dyn Fn(&CaseRun)) -> usize {
         let name = case.file_name().unwrap().to_string_lossy().into_owned();
         let expected = std::fs::read_to_string(case.join("expected.txt"))
             .unwrap_or_else(|_| panic!("{name}: expected.txt missing"));
-        let dir = common::stage(&case);
+        let dir = common::stage_tree(&case);
         std::fs::remove_file(dir.path().join("expected.txt")).unwrap();
-        let before = files(dir.path());
-        let out = common::run(dir.path(), "deck.py", &[], 2);
-        let after = files(dir.path());
+        let args = std::fs::read_to_string(dir.path().join("args.txt")).ok();
+        if args.is_some() {
+            std::fs::remove_file(dir.path().join("args.txt")).unwrap();
+        }
+        let before = files_deep(dir.path());
+        let out = match &args {
+            Some(a) => common::esys_rs(dir.path(), &a.lines().collect::<Vec<_>>()),
+            None => common::run(dir.path(), "deck.py", &[], 2),
+        };
+        let after = files_deep(dir.path());
         f(&CaseRun {
             name,
             expected,
@@ -66,8 +88,13 @@ fn bad_inputs_fail_with_their_exact_message_and_leave_nothing() {
             out.status
         );
         assert_eq!(&stderr, expected, "{name}: message differs");
-        let left: Vec<_> = after.difference(before).collect();
-        assert!(left.is_empty(), "{name}: left files behind: {left:?}");
+        let left: Vec<_> = after.difference(before).map(|(n, _)| n).collect();
+        assert!(left.is_empty(), "{name}: left or changed files: {left:?}");
+        let gone: Vec<_> = before.difference(after).map(|(n, _)| n).collect();
+        assert!(
+            gone.is_empty(),
+            "{name}: removed or changed files: {gone:?}"
+        );
     });
     assert!(
         n >= 20,

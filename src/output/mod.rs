@@ -6,3 +6,4 @@ pub mod energy;
 pub mod flux;
 pub mod fmt;
 pub mod savers;
+pub mod status;

@@ -21,6 +21,34 @@ pub fn stage(src_dir: &Path) -> tempfile::TempDir {
     dir
 }
 
+/// Copy a folder and everything under it into a new temporary folder.
+pub fn stage_tree(src_dir: &Path) -> tempfile::TempDir {
+    fn copy(from: &Path, to: &Path) {
+        for e in std::fs::read_dir(from).expect("folder") {
+            let p = e.unwrap().path();
+            let dest = to.join(p.file_name().unwrap());
+            if p.is_dir() {
+                std::fs::create_dir(&dest).unwrap();
+                copy(&p, &dest);
+            } else {
+                std::fs::copy(&p, &dest).unwrap();
+            }
+        }
+    }
+    let dir = tempfile::tempdir().expect("temp dir");
+    copy(src_dir, dir.path());
+    dir
+}
+
+/// `esys-rs ARGS` in `dir`.
+pub fn esys_rs(dir: &Path, args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_esys-rs"))
+        .current_dir(dir)
+        .args(args)
+        .output()
+        .expect("esys-rs runs")
+}
+
 /// `esys-rs run DECK ARGS` in `dir`, with `threads` worker threads.
 pub fn run(dir: &Path, deck: &str, args: &[&str], threads: usize) -> Output {
     Command::new(env!("CARGO_BIN_EXE_esys-rs"))

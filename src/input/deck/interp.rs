@@ -1468,6 +1468,7 @@ impl Interp {
                 )));
                 sim.borrow_mut().out_dir =
                     std::env::current_dir().unwrap_or_else(|_| PathBuf::from("."));
+                sim.borrow_mut().dry_run = self.check_only;
                 self.sims.push(sim.clone());
                 Value::Sim(sim)
             }
