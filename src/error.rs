@@ -116,6 +116,9 @@ pub enum Error {
     /// A run that had to stop (blow-up, NaN, ...); nothing half-written is left behind.
     #[error("error: run stopped at time step {step}: {msg}")]
     Run { step: u64, msg: String },
+    /// Ctrl-C or SIGTERM: the run stopped between steps; its outputs end at `step`.
+    #[error("error: interrupted by {signal} after time step {step}: the outputs end at that step and the run is marked incomplete ({})", crate::output::status::STATUS_FILE)]
+    Interrupted { step: u64, signal: String },
     /// Anything else the user did that cannot be placed in a file.
     #[error("error: {0}")]
     Msg(String),

@@ -125,7 +125,18 @@ fn fail(e: impl std::fmt::Display) -> ExitCode {
 }
 
 fn main() -> ExitCode {
+    esys_rs::interrupt::install();
+    esys_rs::install_panic_hook();
     let cli = Cli::parse();
+    // A panic is a bug of esys-rs: whatever the subcommand, say so in one line instead of a raw
+    // Rust panic message (the deck runner also cleans up a failed run's files).
+    std::panic::catch_unwind(move || real_main(cli)).unwrap_or_else(|payload| {
+        eprintln!("{}", esys_rs::internal_error("esys-rs", payload));
+        ExitCode::from(70)
+    })
+}
+
+fn real_main(cli: Cli) -> ExitCode {
     let (deck, args, check, threads, quiet) = match cli.cmd {
         Cmd::PackColumn {
             li,
@@ -294,26 +305,60 @@ fn main() -> ExitCode {
         } => (deck, args, false, threads, quiet),
         Cmd::Check { deck, args } => (deck, args, true, None, true),
     };
-    // The whole run executes inside the pool: the deck's thread is then one of its workers, so a
-    // parallel loop never hands work to another thread and blocks waiting for it (with one
-    // thread that handoff, several times per step, cost a third of the run time).
-    let mut builder = rayon::ThreadPoolBuilder::new();
     if let Some(n) = threads {
-        builder = builder.num_threads(n.max(1));
-    }
-    let pool = match builder.build() {
-        Ok(p) => p,
-        Err(e) => {
-            eprintln!("esys-rs: error: cannot start the worker threads: {e}");
-            return ExitCode::from(2);
+        if !(1..=MAX_THREADS).contains(&n) {
+            return fail(format!(
+                "esys-rs: error: --threads {n}: expected 1 to {MAX_THREADS} worker threads"
+            ));
         }
-    };
-    match pool.install(|| esys_rs::run_deck(&deck, args, check, !quiet)) {
+    }
+    match run_on_deck_thread(deck, args, check, threads, quiet) {
         Ok(0) => ExitCode::SUCCESS,
         Ok(c) => ExitCode::from(c.clamp(1, 255) as u8),
+        Err(e @ esys_rs::error::Error::Interrupted { .. }) => {
+            eprintln!("{e}");
+            ExitCode::from(130)
+        }
         Err(e) => {
             eprintln!("{e}");
             ExitCode::from(1)
         }
     }
+}
+
+/// More worker threads than this is a typo, not a machine (each is a thread with its own stack).
+const MAX_THREADS: usize = 1024;
+
+/// Evaluate the deck on a thread of its own with a large stack (the evaluator recurses; its depth
+/// limits are sized for `DECK_STACK_BYTES`), which is also worker 0 of the rayon pool: the deck's
+/// parallel loops then run on it and the other workers, and never hand work off and block (with
+/// one thread that handoff, several times per step, cost a third of the run time).
+fn run_on_deck_thread(
+    deck: PathBuf,
+    args: Vec<String>,
+    check: bool,
+    threads: Option<usize>,
+    quiet: bool,
+) -> esys_rs::error::Result<i32> {
+    let body = move || {
+        let mut builder = rayon::ThreadPoolBuilder::new().use_current_thread();
+        if let Some(n) = threads {
+            builder = builder.num_threads(n);
+        }
+        let pool = builder.build().map_err(|e| {
+            esys_rs::error::Error::msg(format!("cannot start the worker threads: {e}"))
+        })?;
+        pool.install(|| esys_rs::run_deck(&deck, args, check, !quiet))
+    };
+    std::thread::Builder::new()
+        .name("deck".into())
+        .stack_size(esys_rs::DECK_STACK_BYTES)
+        .spawn(body)
+        .map_err(|e| esys_rs::error::Error::msg(format!("cannot start the deck thread: {e}")))?
+        .join()
+        .unwrap_or_else(|_| {
+            Err(esys_rs::error::Error::msg(
+                "internal error of esys-rs: the deck thread stopped unexpectedly",
+            ))
+        })
 }

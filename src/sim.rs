@@ -59,12 +59,16 @@ pub struct Simulation {
     pub mpi_dims: [i64; 3],
     /// Folder outputs are written to (the deck's working directory).
     pub out_dir: PathBuf,
-    /// Every file this run created, removed again if the run fails.
+    /// Every file the current `run()` created, removed again if it fails.
     pub created: Vec<PathBuf>,
+    /// Files of `run()` calls that completed: never removed, whatever happens later.
+    pub kept: Vec<PathBuf>,
     pub warnings: Vec<String>,
     /// `esys-rs check`: bind and validate everything, but create, truncate or delete no file.
     pub dry_run: bool,
     started: bool,
+    /// Between `begin_step` and the end of `advance`'s integration.
+    in_step: bool,
     grid: Option<Grid>,
     ids_at_rebuild: Vec<i64>,
     pub rebuilds: u64,
@@ -116,9 +120,11 @@ impl Simulation {
             mpi_dims,
             out_dir: PathBuf::from("."),
             created: Vec::new(),
+            kept: Vec::new(),
             warnings: Vec::new(),
             dry_run: false,
             started: false,
+            in_step: false,
             grid: None,
             ids_at_rebuild: Vec::new(),
             rebuilds: 0,
@@ -367,11 +373,24 @@ impl Simulation {
                 "no spatial domain: call setSpatialDomain(...) or readGeometry(...) before running",
             ));
         }
-        if self.dt.is_nan() || self.dt <= 0.0 {
+        if !(self.dt.is_finite() && self.dt > 0.0) {
             return Err(Error::msg(
                 "the time step size is not set: call setTimeStepSize(dt) with dt > 0",
             ));
         }
+        if !(self.grid_spacing.is_finite() && self.grid_spacing > 0.0) {
+            return Err(Error::msg(format!(
+                "initNeighbourSearch: gridSpacing must be a finite number > 0, got {}",
+                self.grid_spacing
+            )));
+        }
+        if !(self.skin.is_finite() && self.skin >= 0.0) {
+            return Err(Error::msg(format!(
+                "initNeighbourSearch: verletDist must be a finite number >= 0, got {}",
+                self.skin
+            )));
+        }
+        self.particle_check()?;
         self.stability_check();
         self.esys_compat_warnings();
         self.started = true;
@@ -382,6 +401,28 @@ impl Simulation {
         self.write_savers()?;
         self.sort_and_rebuild();
         self.write_checkpoints()
+    }
+
+    /// Masses, radii and inertias must be finite and > 0 (a `setDensity(..., inf)` or a `.geo`
+    /// radius of 1e308 would otherwise run on, writing inf and NaN into every output).
+    fn particle_check(&self) -> Result<()> {
+        let p = &self.p;
+        for i in 0..p.len() {
+            let checks = [
+                (p.radius[i], "radius", true),
+                (p.mass[i], "mass", p.dynamic[i]),
+                (p.inertia[i], "moment of inertia", p.dynamic[i]),
+            ];
+            for (v, what, _) in checks.into_iter().filter(|c| c.2) {
+                if !(v.is_finite() && v > 0.0) {
+                    return Err(Error::msg(format!(
+                        "particle {} has {what} {v}: it must be a finite number > 0 (check the .geo radii and setDensity)",
+                        p.id[i]
+                    )));
+                }
+            }
+        }
+        Ok(())
     }
 
     /// Warn where real ESyS-Particle 2.3.5 would run this deck differently (dossier §8): esys-rs
@@ -577,10 +618,18 @@ impl Simulation {
         }
     }
 
-    /// Step part 1: `t += 1` (pre-step runnables run after this).
+    /// Step part 1: `t += 1` (pre-step runnables run after this). A pending Ctrl-C/SIGTERM stops
+    /// the run here, between steps, so every output ends at the same complete step.
     pub fn begin_step(&mut self) -> Result<()> {
         self.start()?;
+        if let Some(signal) = crate::interrupt::requested() {
+            return Err(Error::Interrupted {
+                step: self.t as u64,
+                signal: signal.into(),
+            });
+        }
         self.t += 1;
+        self.in_step = true;
         Ok(())
     }
 
@@ -729,46 +778,69 @@ impl Simulation {
         for f in self.flux.iter_mut() {
             f.step(self.t, &self.prev_pos, &self.p);
         }
+        self.in_step = false;
+        self.blow_up_check()?;
+        self.write_savers()?;
+        self.write_checkpoints()
+    }
+
+    /// Blow-up guard: a finite DEM step never moves a particle by more than its radius (the
+    /// contact would be crossed in one step), and no state variable, force or energy is NaN or
+    /// infinite (an infinite spin or energy is a blow-up even while positions still look fine).
+    fn blow_up_check(&self) -> Result<()> {
         let p = &self.p;
-        // Blow-up guard: a finite DEM step never moves a particle by more than its radius (the
-        // contact would be crossed in one step), nor yields NaN.
         let dt = self.dt;
+        let fin = |v: &Vec3| v.iter().all(|x| x.is_finite());
+        let non_finite = |i: usize| -> Option<&'static str> {
+            [
+                (fin(&p.pos[i]), "position"),
+                (fin(&p.vel[i]), "velocity"),
+                (fin(&p.angvel[i]), "angular velocity"),
+                (fin(&p.force[i]), "force"),
+                (fin(&p.moment[i]), "moment"),
+                (
+                    p.quat[i].coords.iter().all(|x| x.is_finite()),
+                    "orientation",
+                ),
+            ]
+            .into_iter()
+            .find(|(ok, _)| !ok)
+            .map(|(_, what)| what)
+        };
         // (position_first: the lowest such index whatever the thread count)
         let bad = (0..p.len())
             .into_par_iter()
             .with_min_len(4096)
             .position_first(|i| {
-                let v = p.vel[i];
-                !(v.iter().all(|x| x.is_finite()) && p.pos[i].iter().all(|x| x.is_finite()))
-                    || (p.dynamic[i] && v.norm() * dt > p.radius[i])
+                non_finite(i).is_some() || (p.dynamic[i] && p.vel[i].norm() * dt > p.radius[i])
             });
-        if let Some(i) = bad {
-            let v = p.vel[i];
-            let why = if v.iter().all(|x| x.is_finite()) && p.pos[i].iter().all(|x| x.is_finite()) {
-                format!(
+        let why = match bad {
+            Some(i) => match non_finite(i) {
+                Some(what) => format!("particle {} has a non-finite {what} (NaN/inf)", p.id[i]),
+                None => format!(
                     "particle {} moved {} in one step, more than its radius {}",
                     p.id[i],
-                    fmt_e(v.norm() * dt, 3),
+                    fmt_e(p.vel[i].norm() * dt, 3),
                     fmt_e(p.radius[i], 3)
-                )
-            } else {
-                format!(
-                    "particle {} has a non-finite position or velocity (NaN/inf)",
-                    p.id[i]
-                )
-            };
-            return Err(Error::Run {
-                step: self.t as u64,
-                msg: format!(
-                    "{why}: the run blew up; is the time step {dt} too large for the stiffness?"
                 ),
-            });
-        }
-        self.write_savers()?;
-        self.write_checkpoints()
+            },
+            None => match self.ledger.as_ref().and_then(|l| l.last().non_finite()) {
+                Some(term) => format!("the energy term {term} is non-finite (NaN/inf)"),
+                None => return Ok(()),
+            },
+        };
+        Err(Error::Run {
+            step: self.t as u64,
+            msg: format!(
+                "{why}: the run blew up; is the time step {dt} too large for the stiffness?"
+            ),
+        })
     }
 
     fn write_savers(&mut self) -> Result<()> {
+        if self.dry_run {
+            return Ok(());
+        }
         let t = self.t;
         let view = View {
             p: &self.p,
@@ -785,6 +857,9 @@ impl Simulation {
     }
 
     fn write_checkpoints(&mut self) -> Result<()> {
+        if self.dry_run {
+            return Ok(());
+        }
         let t = self.t;
         let dom = self.domain.clone().expect("checked in start");
         for c in &self.checkpoints {
@@ -831,7 +906,29 @@ impl Simulation {
         Ok(())
     }
 
+    /// The end of a `run()`: flush the series, write the end-of-run files (energy budget,
+    /// measurement planes). Its outputs are then complete and kept whatever the deck does next.
     pub fn finish(&mut self) -> Result<()> {
+        if self.dry_run {
+            return Ok(());
+        }
+        self.write_end_of_run()?;
+        self.kept.append(&mut self.created);
+        Ok(())
+    }
+
+    /// After Ctrl-C/SIGTERM: the outputs up to the last complete step, flushed and written, left
+    /// in place (the caller marks the run incomplete). A signal that arrived inside a pre-step
+    /// runnable finds `t` already advanced: the last complete step is the one before.
+    pub fn finish_interrupted(&mut self) -> Result<()> {
+        if self.in_step {
+            self.in_step = false;
+            self.t -= 1;
+        }
+        self.finish()
+    }
+
+    fn write_end_of_run(&mut self) -> Result<()> {
         for s in self.savers.iter_mut() {
             s.flush()?;
         }
@@ -853,7 +950,7 @@ impl Simulation {
         Ok(())
     }
 
-    /// Remove every file this run wrote (after a failure).
+    /// Remove every file the failed `run()` wrote (files of completed runs stay).
     pub fn discard_outputs(&mut self) {
         for s in self.savers.iter_mut() {
             let _ = s.flush();

@@ -10,7 +10,7 @@
 //! 22; then the bonded-group count and `TMIG 0`.
 
 use super::fmt::fmt_g;
-use crate::error::{Error, Result};
+use crate::error::Result;
 use crate::model::domain::Domain;
 use crate::model::particles::Particles;
 use std::fmt::Write as _;
@@ -112,8 +112,7 @@ fn write_pair(
 ) -> Result<()> {
     for (k, text) in [(0, header), (1, data)] {
         let path = dir.join(format!("{prefix}_t={t}_{k}.txt"));
-        std::fs::write(&path, text).map_err(|e| Error::io(&path, &e))?;
-        created.push(path);
+        super::write_whole(&path, text.as_bytes(), created)?;
     }
     Ok(())
 }

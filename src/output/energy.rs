@@ -26,11 +26,10 @@
 //! evaluated on it, the work of step `s` booked after its integration); the saver writes it then,
 //! labelled `s`, and the last state is evaluated once more when the run ends.
 
-use crate::error::{Error, Result};
+use crate::error::Result;
 use crate::math::Vec3;
 use crate::model::particles::Particles;
 use rayon::prelude::*;
-use std::io::Write;
 use std::path::{Path, PathBuf};
 
 /// Deterministic parallel sum of `K` terms over `0..n`: fixed chunks, each summed in order, the
@@ -109,6 +108,28 @@ impl Budget {
             - self.w_walls
             + self.e_removed
             - self.e0
+    }
+    /// The name of the first NaN or infinite term (a blow-up the positions may not show yet).
+    pub fn non_finite(&self) -> Option<&'static str> {
+        [
+            (self.ep, "Ep"),
+            (self.ek_trans, "Ek_trans"),
+            (self.ek_rot, "Ek_rot"),
+            (self.el_normal, "E_el_normal"),
+            (self.el_shear, "E_el_shear"),
+            (self.el_rolling, "E_el_rolling"),
+            (self.el_wall, "E_el_wall"),
+            (self.d_slip, "D_slip"),
+            (self.d_roll, "D_rolling"),
+            (self.d_damp, "D_contact_damping"),
+            (self.d_global, "D_global_damping"),
+            (self.w_walls, "W_walls"),
+            (self.e_removed, "E_removed"),
+            (self.e_num, "E_numerical"),
+        ]
+        .into_iter()
+        .find(|(v, _)| !v.is_finite())
+        .map(|(_, n)| n)
     }
     pub const HEADER: &'static str = "step,t,Ep,Ek_trans,Ek_rot,E_el_normal,E_el_shear,E_el_rolling,E_el_wall,D_slip,D_rolling,D_contact_damping,D_global_damping,W_walls,E_removed,E_numerical,E0,closure_rel";
 }
@@ -297,10 +318,6 @@ impl Ledger {
                 rel
             ));
         }
-        let mut f = std::fs::File::create(&path).map_err(|e| Error::io(&path, &e))?;
-        created.push(path.clone());
-        f.write_all(out.as_bytes())
-            .map_err(|e| Error::io(&path, &e))?;
-        Ok(())
+        super::write_whole(&path, out.as_bytes(), created)
     }
 }

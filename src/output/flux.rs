@@ -12,10 +12,9 @@
 //! radius), measured at the start of each interval; a crossing particle falls in layer
 //! `floor(L (x.up - base)/h)` (clamped to `0..L`) of that height.
 
-use crate::error::{Error, Result};
+use crate::error::Result;
 use crate::math::Vec3;
 use crate::model::particles::{tag_matches, Particles};
-use std::io::Write;
 use std::path::{Path, PathBuf};
 
 #[derive(Debug, Clone, Copy, Default)]
@@ -225,11 +224,7 @@ impl FluxPlanes {
             (self.layers_file(), lhead, &self.layer_rows),
         ] {
             let path = dir.join(name);
-            let mut f = std::fs::File::create(&path).map_err(|e| Error::io(&path, &e))?;
-            created.push(path.clone());
-            f.write_all(h.as_bytes())
-                .and_then(|_| f.write_all(body.as_bytes()))
-                .map_err(|e| Error::io(&path, &e))?;
+            super::write_whole(&path, format!("{h}{body}").as_bytes(), created)?;
         }
         Ok(())
     }

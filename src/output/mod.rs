@@ -7,3 +7,28 @@ pub mod flux;
 pub mod fmt;
 pub mod savers;
 pub mod status;
+
+use crate::error::{Error, Result};
+use std::io::Write;
+use std::path::{Path, PathBuf};
+
+/// Write a whole output file: into `PATH.part` first, renamed over `PATH` only once every byte
+/// is written, so a full disk or a kill mid-write never leaves a truncated file under the real
+/// name (the part file is removed on error). The path goes onto `created` (the files a failed
+/// run removes again) only once it exists.
+pub fn write_whole(path: &Path, bytes: &[u8], created: &mut Vec<PathBuf>) -> Result<()> {
+    let mut part = path.as_os_str().to_owned();
+    part.push(".part");
+    let part = PathBuf::from(part);
+    let r = std::fs::File::create(&part)
+        .and_then(|mut f| f.write_all(bytes).and_then(|_| f.flush()))
+        .and_then(|_| std::fs::rename(&part, path));
+    if let Err(e) = r {
+        let _ = std::fs::remove_file(&part);
+        return Err(Error::io(path, &e));
+    }
+    if !created.iter().any(|c| c == path) {
+        created.push(path.to_path_buf());
+    }
+    Ok(())
+}

@@ -178,7 +178,7 @@ impl Saver {
             }
             let w = self.series.as_mut().expect("opened above");
             w.write_all(text.as_bytes())
-                .map_err(|e| Error::io(Path::new(&self.file_name), &e))?;
+                .map_err(|e| Error::io(&dir.join(&self.file_name), &e))?;
         } else {
             let suffix = if self.format == Format::Dx {
                 "dx"
@@ -186,8 +186,7 @@ impl Saver {
                 "dat"
             };
             let path = dir.join(format!("{}.{}.{}", self.file_name, self.count, suffix));
-            std::fs::write(&path, text).map_err(|e| Error::io(&path, &e))?;
-            created.push(path);
+            super::write_whole(&path, text.as_bytes(), created)?;
         }
         self.count += 1;
         Ok(())
