@@ -32,9 +32,19 @@ impl Source {
         Ok(Source::new(path.display().to_string(), text))
     }
 
+    /// The byte offset moved back to the start of the character it falls in (an offset inside a
+    /// multi-byte UTF-8 character must not be used to slice the text).
+    fn boundary(&self, offset: usize) -> usize {
+        let mut o = offset.min(self.text.len());
+        while !self.text.is_char_boundary(o) {
+            o -= 1;
+        }
+        o
+    }
+
     /// 1-based line and column (in characters) of a byte offset.
     pub fn line_col(&self, offset: usize) -> (usize, usize) {
-        let offset = offset.min(self.text.len());
+        let offset = self.boundary(offset);
         let before = &self.text[..offset];
         let line = before.matches('\n').count() + 1;
         let line_start = before.rfind('\n').map(|i| i + 1).unwrap_or(0);
@@ -43,7 +53,7 @@ impl Source {
     }
 
     fn line_text(&self, offset: usize) -> &str {
-        let offset = offset.min(self.text.len());
+        let offset = self.boundary(offset);
         let start = self.text[..offset].rfind('\n').map(|i| i + 1).unwrap_or(0);
         let end = self.text[offset..]
             .find('\n')
@@ -80,7 +90,8 @@ impl Span {
     pub fn excerpt(&self) -> String {
         let (line, col) = self.src.line_col(self.start);
         let text = self.src.line_text(self.start);
-        let width = self.src.text[self.start..self.end.min(self.src.text.len())]
+        let (a, b) = (self.src.boundary(self.start), self.src.boundary(self.end));
+        let width = self.src.text[a..b.max(a)]
             .split('\n')
             .next()
             .map(|s| s.chars().count())
@@ -113,6 +124,9 @@ pub enum Error {
     /// A file that cannot be read or written.
     #[error("error: cannot open '{path}': {msg}")]
     Io { path: String, msg: String },
+    /// A file that cannot be written in full (disk full, quota, I/O error).
+    #[error("error: cannot write '{path}': {msg}")]
+    Write { path: String, msg: String },
     /// A run that had to stop (blow-up, NaN, ...); nothing half-written is left behind.
     #[error("error: run stopped at time step {step}: {msg}")]
     Run { step: u64, msg: String },
@@ -133,6 +147,12 @@ impl Error {
     }
     pub fn msg(m: impl Into<String>) -> Error {
         Error::Msg(m.into())
+    }
+    pub fn write(path: &Path, e: &std::io::Error) -> Error {
+        Error::Write {
+            path: path.display().to_string(),
+            msg: io_reason(e),
+        }
     }
     pub fn io(path: &Path, e: &std::io::Error) -> Error {
         Error::Io {

@@ -28,9 +28,27 @@ pub struct Grid {
 }
 
 impl Grid {
-    pub fn new(domain: &Domain, grid_spacing: f64, min_cell: f64) -> Grid {
+    /// `n_particles` bounds the cell count: a domain of metres with a `gridSpacing` of
+    /// micrometres (a units slip) would ask for 10^18 cells. Cells larger than asked for are
+    /// still correct (the stencil only needs cells at least `min_cell` wide, and candidates are
+    /// sorted by (i, j) below), so the grid coarsens until it has at most
+    /// `max(8 n_particles, 4096)` cells.
+    pub fn new(domain: &Domain, grid_spacing: f64, min_cell: f64, n_particles: usize) -> Grid {
         let len = domain.size();
-        let want = grid_spacing.max(min_cell).max(1e-300);
+        let max_cells = (8 * n_particles).max(4096) as f64;
+        let mut want = grid_spacing.max(min_cell).max(1e-300);
+        loop {
+            let g = Grid::with_cell(domain, len, want);
+            let cells = g.n.iter().map(|&k| k as f64).product::<f64>();
+            if cells <= max_cells {
+                return g;
+            }
+            // grow the cell by the cube root of the excess (and at least 1 %) until it fits
+            want *= (cells / max_cells).cbrt().max(1.01);
+        }
+    }
+
+    fn with_cell(domain: &Domain, len: Vec3, want: f64) -> Grid {
         let mut n = [1usize; 3];
         let mut cell = Vec3::zeros();
         for k in 0..3 {

@@ -168,7 +168,13 @@ impl Simulation {
                 ));
             }
         }
-        if d.radius.is_nan() || d.radius <= 0.0 {
+        if !d.pos.iter().all(|x| x.is_finite()) {
+            return Err(format!(
+                "particle {} has a non-finite position ({}, {}, {})",
+                d.id, d.pos.x, d.pos.y, d.pos.z
+            ));
+        }
+        if !(d.radius.is_finite() && d.radius > 0.0) {
             return Err(format!(
                 "particle {} has radius {}; radii must be > 0",
                 d.id, d.radius
@@ -390,6 +396,7 @@ impl Simulation {
                 self.skin
             )));
         }
+        self.domain_check()?;
         self.particle_check()?;
         self.stability_check();
         self.esys_compat_warnings();
@@ -401,6 +408,27 @@ impl Simulation {
         self.write_savers()?;
         self.sort_and_rebuild();
         self.write_checkpoints()
+    }
+
+    /// A finite box; a periodic axis needs a length > 0 (positions are wrapped modulo it).
+    fn domain_check(&self) -> Result<()> {
+        let d = self.domain.as_ref().expect("checked in start");
+        for k in 0..3 {
+            let (lo, hi) = (d.min[k], d.max[k]);
+            let axis = ["x", "y", "z"][k];
+            if !(lo.is_finite() && hi.is_finite() && lo <= hi) {
+                return Err(Error::msg(format!(
+                    "the spatial domain on {axis} is {lo} .. {hi}: it must be finite with min <= max"
+                )));
+            }
+            if d.periodic[k] && hi <= lo {
+                return Err(Error::msg(format!(
+                    "the spatial domain is periodic on {axis} but has length {}: a periodic axis needs a length > 0",
+                    hi - lo
+                )));
+            }
+        }
+        Ok(())
     }
 
     /// Masses, radii and inertias must be finite and > 0 (a `setDensity(..., inf)` or a `.geo`
@@ -550,7 +578,11 @@ impl Simulation {
             for &i in &outside {
                 self.ids.remove(&self.p.id[i]);
             }
-            let keep: Vec<usize> = (0..self.p.len()).filter(|i| !outside.contains(i)).collect();
+            let mut gone = vec![false; self.p.len()];
+            for &i in &outside {
+                gone[i] = true;
+            }
+            let keep: Vec<usize> = (0..self.p.len()).filter(|&i| !gone[i]).collect();
             self.p.permute(&keep);
             self.wrapped = keep
                 .iter()
@@ -559,7 +591,7 @@ impl Simulation {
         }
         self.p.rebuild_pos.clone_from(&self.p.pos);
         let rmax = self.p.radius.iter().cloned().fold(0.0, f64::max);
-        let grid = Grid::new(&dom, self.grid_spacing, 2.0 * rmax + self.skin);
+        let grid = Grid::new(&dom, self.grid_spacing, 2.0 * rmax + self.skin, self.p.len());
         let cands = grid.pairs(&self.p.pos, &self.p.radius, self.skin);
         let old_ids = if self.ids_at_rebuild.is_empty() {
             None
@@ -957,7 +989,10 @@ impl Simulation {
         }
         self.savers.clear();
         for f in self.created.drain(..) {
-            let _ = std::fs::remove_file(f);
+            // only regular files: whatever else is there now was not written by this run
+            if f.symlink_metadata().is_ok_and(|m| m.is_file()) {
+                let _ = std::fs::remove_file(f);
+            }
         }
     }
 }

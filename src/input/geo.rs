@@ -174,6 +174,18 @@ pub fn parse_geo(src: &Arc<Source>) -> Result<Geometry> {
     let bbox_min = r.vec3("a number (bounding box minimum)")?;
     let bbox_max = r.vec3("a number (bounding box maximum)")?;
     for k in 0..3 {
+        if !(bbox_min[k].is_finite() && bbox_max[k].is_finite()) {
+            let at = r.offset();
+            return Err(Error::at(
+                &Span::new(src, at, at),
+                format!(
+                    "expected a finite bounding box, found {} .. {} on axis {}",
+                    bbox_min[k],
+                    bbox_max[k],
+                    ["x", "y", "z"][k]
+                ),
+            ));
+        }
         if bbox_max[k] < bbox_min[k] {
             let at = r.offset();
             return Err(Error::at(
@@ -220,8 +232,11 @@ pub fn parse_geo(src: &Arc<Source>) -> Result<Geometry> {
         .text
         .parse()
         .map_err(|_| r.fail(&count_tok, "the number of particles"))?;
-    let mut particles = Vec::with_capacity(n);
-    let mut seen = std::collections::HashMap::with_capacity(n);
+    // The count is the file's word, not a promise: reserve no more than the rest of the file can
+    // hold (a particle line has 6 fields, at least 12 bytes), so a corrupt count cannot allocate.
+    let cap = n.min(r.rest.len() / 12);
+    let mut particles = Vec::with_capacity(cap);
+    let mut seen = std::collections::HashMap::with_capacity(cap);
     for _ in 0..n {
         let start = r.offset();
         let pos = r.vec3("a number (particle position)")?;
@@ -232,10 +247,19 @@ pub fn parse_geo(src: &Arc<Source>) -> Result<Geometry> {
             .parse()
             .map_err(|_| r.fail(&id_tok, "an integer particle id"))?;
         let tag = r.int("an integer particle tag")?;
-        if radius <= 0.0 {
+        if !(radius.is_finite() && radius > 0.0) {
             return Err(Error::at(
                 &Span::new(src, start, r.offset()),
                 format!("expected a positive particle radius, found {radius}"),
+            ));
+        }
+        if !pos.iter().all(|x| x.is_finite()) {
+            return Err(Error::at(
+                &Span::new(src, start, r.offset()),
+                format!(
+                    "expected a finite particle position, found ({}, {}, {})",
+                    pos.x, pos.y, pos.z
+                ),
             ));
         }
         if seen.insert(id, ()).is_some() {

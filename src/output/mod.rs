@@ -15,20 +15,30 @@ use std::path::{Path, PathBuf};
 /// Write a whole output file: into `PATH.part` first, renamed over `PATH` only once every byte
 /// is written, so a full disk or a kill mid-write never leaves a truncated file under the real
 /// name (the part file is removed on error). The path goes onto `created` (the files a failed
-/// run removes again) only once it exists.
+/// run removes again) only when this run brought it into existence: a file that was there
+/// before is the user's (see [`record_new`]).
 pub fn write_whole(path: &Path, bytes: &[u8], created: &mut Vec<PathBuf>) -> Result<()> {
+    let existed = path.symlink_metadata().is_ok();
     let mut part = path.as_os_str().to_owned();
     part.push(".part");
     let part = PathBuf::from(part);
-    let r = std::fs::File::create(&part)
-        .and_then(|mut f| f.write_all(bytes).and_then(|_| f.flush()))
+    let mut f = std::fs::File::create(&part).map_err(|e| Error::io(&part, &e))?;
+    let r = f
+        .write_all(bytes)
+        .and_then(|_| f.flush())
         .and_then(|_| std::fs::rename(&part, path));
     if let Err(e) = r {
         let _ = std::fs::remove_file(&part);
-        return Err(Error::io(path, &e));
+        return Err(Error::write(path, &e));
     }
-    if !created.iter().any(|c| c == path) {
+    record_new(path, existed, created);
+    Ok(())
+}
+
+/// Note `path` as created by this run unless it `existed` before the run opened it: a failed
+/// run removes only what it created, never a file (or a device like /dev/full) it found.
+pub fn record_new(path: &Path, existed: bool, created: &mut Vec<PathBuf>) {
+    if !existed && !created.iter().any(|c| c == path) {
         created.push(path.to_path_buf());
     }
-    Ok(())
 }

@@ -172,13 +172,14 @@ impl Saver {
         if self.format.is_series() {
             if self.series.is_none() {
                 let path = dir.join(&self.file_name);
+                let existed = path.symlink_metadata().is_ok();
                 let f = std::fs::File::create(&path).map_err(|e| Error::io(&path, &e))?;
-                created.push(path);
+                super::record_new(&path, existed, created);
                 self.series = Some(std::io::BufWriter::new(f));
             }
             let w = self.series.as_mut().expect("opened above");
             w.write_all(text.as_bytes())
-                .map_err(|e| Error::io(&dir.join(&self.file_name), &e))?;
+                .map_err(|e| Error::write(&dir.join(&self.file_name), &e))?;
         } else {
             let suffix = if self.format == Format::Dx {
                 "dx"
@@ -195,7 +196,7 @@ impl Saver {
     pub fn flush(&mut self) -> Result<()> {
         if let Some(w) = self.series.as_mut() {
             w.flush()
-                .map_err(|e| Error::io(Path::new(&self.file_name), &e))?;
+                .map_err(|e| Error::write(Path::new(&self.file_name), &e))?;
         }
         Ok(())
     }
