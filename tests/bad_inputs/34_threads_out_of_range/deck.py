@@ -1,0 +1,17 @@
+from esys.lsm import *
+from esys.lsm.util import *
+sim = LsmMpi(numWorkerProcesses=1, mpiDimList=[1, 1, 1])
+sim.initNeighbourSearch(particleType="RotSphere", gridSpacing=2.5, verletDist=0.2)
+sim.setTimeStepSize(1.0e-4)
+sim.setNumTimeSteps(10)
+sim.setTimeStepSize(0.05)
+sim.setNumTimeSteps(2000)
+sim.setSpatialDomain(BoundingBox(Vec3(-100, -100, -100), Vec3(100, 100, 100)))
+a = RotSphere(id=0, posn=Vec3(0, 0, 0), radius=0.5, mass=1.0)
+b = RotSphere(id=1, posn=Vec3(0.9, 0, 0), radius=0.5, mass=1.0)
+sim.createParticle(a)
+sim.createParticle(b)
+sim.createInteractionGroup(NRotElasticPrms(name="pp", normalK=1.0e6, scaling=False))
+sim.createFieldSaver(ParticleScalarFieldSaverPrms(fieldName="e_kin", fileName="ek.dat", fileFormat="SUM", beginTimeStep=0, endTimeStep=2000, timeStepIncr=1))
+sim.createFieldSaver(ParticleVectorFieldSaverPrms(fieldName="position", fileName="pos", fileFormat="RAW_WITH_ID", beginTimeStep=0, endTimeStep=2000, timeStepIncr=1))
+sim.run()
