@@ -86,6 +86,10 @@ enum Cmd {
         /// Use the stored reference of these codes instead of running them (comma-separated).
         #[arg(long, value_delimiter = ',')]
         stored: Vec<String>,
+        /// Each code's wall-clock limit in seconds (default: the case's `time_limit`, or one
+        /// derived from its size).
+        #[arg(long)]
+        time_limit: Option<f64>,
     },
     /// The paper's parametric study (series T1/T2/T3 over aspect ratios): runs, analyses,
     /// Fig. 8 and Fig. 11, and a JSON array with one object per run.
@@ -174,6 +178,7 @@ fn main() -> ExitCode {
             reuse,
             codes,
             stored,
+            time_limit,
         } => {
             let exe = std::env::current_exe().unwrap_or_else(|_| "esys-rs".into());
             let opts = esys_rs::crosscheck::Options {
@@ -181,6 +186,7 @@ fn main() -> ExitCode {
                 repo_root: &root,
                 store_reference,
                 reuse: &reuse,
+                time_limit_s: time_limit,
                 only: codes.as_deref(),
                 stored: &stored,
             };

@@ -1,6 +1,12 @@
-//! One case, four codes: each code's input written from the [`Case`] (an ESyS deck for esys-rs
-//! and ESyS-Particle, a LIGGGHTS input script with its data file, a YADE Python script), the run,
-//! and its outputs read back into one table type, [`Frames`], in the case frame.
+//! One case, four codes: the [`PeerCode`] trait and what the codes share. Each code is one type
+//! in its own module: [`esys::EsysDeck`] (an ESyS deck, for esys-rs and ESyS-Particle),
+//! [`liggghts::Liggghts`] (an input script and its data file), [`yade::Yade`] (a Python script
+//! and a CSV of particles). Each writes its inputs from the [`Case`], names its command, reads its
+//! outputs back into one table type, [`Frames`], in the case frame, and says how to install it.
+//!
+//! What reaches a generated input is data: numbers formatted here from validated finite values,
+//! and the case name only as a checked identifier in a comment line; the particles go through a
+//! data file (`particles.geo`, `data.case`, `particles.csv`).
 //!
 //! Contact-law equivalence (../shared/research/peers.md §1): linear normal `Kn`, incremental
 //! tangential `Ks` with the Coulomb cap `mu`, rolling `kr = beta Ks r^2` capped at `eta r Fn`:
@@ -17,11 +23,24 @@
 //!   `wall/gran` with kn = Kn and no friction, YADE fixed boxes with `FrictMat(frictionAngle=0)`
 //!   and `kn = Kn`.
 
-use super::case::Case;
-use crate::input::geo::{read_geo, Geometry};
-use std::fmt::Write as _;
+pub mod esys;
+pub mod liggghts;
+pub mod yade;
+
+use super::case::{read_small, Case, MAX_GEO_BYTES};
+use super::process::run_logged;
+use crate::input::geo::{parse_geo, Geometry};
+use crate::output::status::{self, RunStatus, State};
+use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 use std::process::Command;
+
+/// Most particles a case may hold.
+pub const MAX_PARTICLES: usize = 1_000_000;
+/// Most rows (frames times particles) a run's outputs may hold in memory.
+pub const MAX_ROWS: i64 = 50_000_000;
+/// Largest output file read back (bytes).
+const MAX_OUTPUT_BYTES: u64 = 1 << 30;
 
 #[derive(Debug, Clone, Copy)]
 pub struct Row {
@@ -52,13 +71,60 @@ pub struct Particles {
     pub geo: Geometry,
 }
 
+impl Particles {
+    /// Radius and fixity by id.
+    fn info(&self) -> HashMap<i64, (f64, bool)> {
+        self.list.iter().map(|x| (x.0, (x.2, x.3))).collect()
+    }
+}
+
+/// The case's particles, checked against what the case needs: two for a pair case, at least one
+/// mobile grain for a column, every initial velocity and spin naming one of them.
 pub fn particles(case: &Case, dir: &Path) -> Result<Particles, String> {
-    let g = read_geo(&dir.join(&case.geo)).map_err(|e| e.to_string())?;
-    let list = g
+    let path = dir.join(&case.geo);
+    let text = read_small(&path, MAX_GEO_BYTES).map_err(|e| case.error(None, "geo", &e))?;
+    let src = crate::error::Source::new(path.display().to_string(), text);
+    let g = parse_geo(&src).map_err(|e| e.to_string())?;
+    let list: Vec<(i64, [f64; 3], f64, bool)> = g
         .particles
         .iter()
         .map(|p| (p.id, [p.pos.z, p.pos.x, p.pos.y], p.radius, p.tag == 1))
         .collect();
+    let bad = |msg: String| Err(case.error(None, "geo", &format!("{}: {msg}", path.display())));
+    if case.kind == "pair" && list.len() != 2 {
+        return bad(format!("a pair case needs 2 particles, found {}", list.len()));
+    }
+    if case.kind == "column" && !list.iter().any(|x| !x.3) {
+        return bad("a column case needs at least one mobile particle (tag 2)".into());
+    }
+    if list.len() > MAX_PARTICLES || list.len() as i64 * case.frames() > MAX_ROWS {
+        return bad(format!(
+            "{} particles in {} outputs is more than {MAX_ROWS} rows",
+            list.len(),
+            case.frames()
+        ));
+    }
+    for (id, x, r, _) in &list {
+        if !(r.is_finite() && *r > 0.0 && x.iter().all(|c| c.is_finite())) || *id < 0 {
+            return bad(format!("particle {id} has a bad radius or position"));
+        }
+    }
+    let mut seen = std::collections::HashSet::new();
+    if let Some((id, ..)) = list.iter().find(|x| !seen.insert(x.0)) {
+        return bad(format!("particle id {id} appears twice"));
+    }
+    for (key, l) in [
+        ("velocities", &case.initial.velocities),
+        ("spins", &case.initial.spins),
+    ] {
+        if let Some(v) = l.iter().find(|v| !seen.contains(&(v[0] as i64))) {
+            return Err(case.error(
+                Some("initial"),
+                key,
+                &format!("{key}: there is no particle {} in {}", v[0] as i64, case.geo),
+            ));
+        }
+    }
     Ok(Particles { list, geo: g })
 }
 
@@ -70,6 +136,63 @@ pub struct RunResult {
     pub wall_s: f64,
     pub frames: Frames,
     pub n_particles: usize,
+}
+
+/// A command to run in the code's folder, and how the report shows it.
+pub struct Launch {
+    pub cmd: Command,
+    pub line: String,
+}
+
+/// One peer code of the cross-checker.
+pub trait PeerCode {
+    /// The code's name in case files and folder names.
+    fn name(&self) -> &'static str;
+    /// The input files for a case: (file name in the run folder, contents). Writes nothing.
+    fn inputs(&self, case: &Case, p: &Particles) -> Result<Vec<(&'static str, String)>, String>;
+    /// The command that runs the inputs in their folder.
+    fn command(&self, case: &Case) -> Launch;
+    /// The outputs a run left in `dir`, in the case frame.
+    fn read_outputs(&self, case: &Case, p: &Particles, dir: &Path) -> Result<Frames, String>;
+    /// The installed version.
+    fn version(&self) -> String;
+    /// Why the code cannot run here, with the install hint; None when it can.
+    fn missing(&self) -> Option<String>;
+}
+
+/// The peer code of a name of [`super::CODES`]; esys-rs runs as `esys_rs_exe`.
+pub fn peer(code: &str, esys_rs_exe: &Path) -> Option<Box<dyn PeerCode>> {
+    match code {
+        "esys-rs" => Some(Box::new(esys::EsysDeck::esys_rs(esys_rs_exe))),
+        "esys-particle" => Some(Box::new(esys::EsysDeck::esys_particle())),
+        "liggghts" => Some(Box::new(liggghts::Liggghts)),
+        "yade" => Some(Box::new(yade::Yade)),
+        _ => None,
+    }
+}
+
+/// Every code's inputs of a case, in memory: (code, file, text).
+pub fn all_inputs(case: &Case, p: &Particles) -> Result<Vec<(String, &'static str, String)>, String> {
+    let mut out = Vec::new();
+    for code in &case.codes {
+        let peer = peer(code, Path::new("esys-rs"))
+            .ok_or_else(|| case.error(None, "codes", &format!("unknown code {code:?}")))?;
+        for (file, text) in peer.inputs(case, p)? {
+            out.push((code.clone(), file, text));
+        }
+    }
+    Ok(out)
+}
+
+/// `v`, when finite: a derived number about to be written into a generated input.
+pub fn finite(what: &str, v: f64) -> Result<f64, String> {
+    if v.is_finite() {
+        Ok(v)
+    } else {
+        Err(format!(
+            "the case gives {what} = {v}, which no generated input can carry"
+        ))
+    }
 }
 
 /// The out-of-plane extent of the box: the periodic width, or the particles' extent with room.
@@ -120,316 +243,62 @@ pub fn which(bin: &str) -> Option<PathBuf> {
     })
 }
 
-/// Why a code cannot run here, with the install hint.
-pub fn missing(code: &str) -> Option<String> {
-    let (bin, pkg) = match code {
-        "esys-particle" => ("esysparticle", "esys-particle"),
-        "liggghts" => ("liggghts", "liggghts"),
-        "yade" => ("yade", "yade"),
-        _ => return None,
-    };
-    if which(bin).is_none() {
-        return Some(format!(
+/// Why `bin` cannot run here, with the Debian install hint for `pkg`.
+fn missing_binary(code: &str, bin: &str, pkg: &str) -> Option<String> {
+    which(bin).is_none().then(|| {
+        format!(
             "{code}: '{bin}' is not installed; install it with `apt-get install -y {pkg}` (Debian)"
-        ));
-    }
-    None
+        )
+    })
 }
 
-fn run_logged(mut cmd: Command, dir: &Path, what: &str) -> Result<f64, String> {
-    let log = std::fs::File::create(dir.join("run.log")).map_err(|e| e.to_string())?;
-    let t0 = std::time::Instant::now();
-    let status = cmd
-        .current_dir(dir)
-        .stdin(std::process::Stdio::null())
-        .stdout(log.try_clone().map_err(|e| e.to_string())?)
-        .stderr(log)
-        .status()
-        .map_err(|e| format!("{what}: cannot start: {e}"))?;
-    let wall = t0.elapsed().as_secs_f64();
-    if !status.success() {
-        let tail = std::fs::read_to_string(dir.join("run.log")).unwrap_or_default();
-        let tail: Vec<&str> = tail.lines().rev().take(8).collect();
+/// An output file's text, bounded in size.
+fn read_output(path: &Path) -> Result<String, String> {
+    read_small(path, MAX_OUTPUT_BYTES)
+}
+
+/// The numbers of one output line, or an error naming the file and the line.
+fn numbers(f: &Path, l: &str, want: usize) -> Result<Vec<f64>, String> {
+    let v: Vec<f64> = l
+        .split_whitespace()
+        .map(|s| {
+            s.parse::<f64>()
+                .map_err(|_| format!("{}: not a number: {s}", f.display()))
+        })
+        .collect::<Result<_, _>>()?;
+    if v.len() < want {
         return Err(format!(
-            "{what} failed ({status}); last lines of {}:\n  {}",
-            dir.join("run.log").display(),
-            tail.into_iter().rev().collect::<Vec<_>>().join("\n  ")
+            "{}: expected {want} columns, found '{l}'",
+            f.display()
         ));
     }
-    Ok(wall)
+    Ok(v)
 }
 
-// ---------------------------------------------------------------- ESyS deck (esys-rs, ESyS) ----
-
-/// The ESyS deck of a case; with esys-rs it uses `RollingFrictionPrms`, in ESyS `RotFrictionPrms`.
-pub fn esys_deck(case: &Case, p: &Particles) -> String {
-    let ph = &case.physics;
-    let periodic = ph.width > 0.0;
-    let rmax = p.list.iter().map(|x| x.2).fold(0.0, f64::max);
-    let (y0, y1) = y_extent(case, p);
-    let [x0, x1, z0, z1] = ph.domain;
-    let workers = if periodic { 2 } else { 1 };
-    let mut d = String::new();
-    let _ = writeln!(
-        d,
-        "# written by esys-rs compare for case '{}' (ESyS frame: X' = y, Y' = z, Z' = x)",
-        case.name
-    );
-    d.push_str("from esys.lsm import *\nfrom esys.lsm.util import *\nimport esys.lsm as lsm\n");
-    let _ = writeln!(
-        d,
-        "sim = LsmMpi(numWorkerProcesses={workers}, mpiDimList=[{workers}, 1, 1])"
-    );
-    let _ = writeln!(
-        d,
-        "sim.initNeighbourSearch(particleType=\"RotSphere\", gridSpacing={}, verletDist={})",
-        2.0 * rmax + 2.0e-4,
-        1.0e-4
-    );
-    let _ = writeln!(
-        d,
-        "sim.setTimeStepSize({:e})\nsim.setNumTimeSteps({})",
-        ph.dt, ph.nsteps
-    );
-    let _ = writeln!(
-        d,
-        "sim.setSpatialDomain(bBox=BoundingBox(Vec3({y0:e}, {z0:e}, {x0:e}), Vec3({y1:e}, {z1:e}, {x1:e})), circDimList=[{}, False, False])",
-        if periodic { "True" } else { "False" }
-    );
-    d.push_str("sim.readGeometry(\"particles.geo\")\n");
-    let _ = writeln!(
-        d,
-        "sim.setParticleDensity(tag=1, mask=-1, Density={rho})\nsim.setParticleDensity(tag=2, mask=-1, Density={rho})",
-        rho = ph.rho
-    );
-    if p.list.iter().any(|x| x.3) {
-        d.push_str("sim.setParticleNonDynamic(1)\n");
+/// A particle id written by a code as a number: a whole number that the case holds.
+fn particle_id(f: &Path, v: f64, info: &HashMap<i64, (f64, bool)>) -> Result<i64, String> {
+    let id = v as i64;
+    if v.fract() != 0.0 || !info.contains_key(&id) {
+        return Err(format!("{}: unknown particle id {v}", f.display()));
     }
-    if ph.g > 0.0 {
-        let _ = writeln!(d, "sim.createInteractionGroup(GravityPrms(name=\"gravity\", acceleration=Vec3(0.0, {:e}, 0.0)))", -ph.g);
-    }
-    let (kn, ks, mu) = (ph.kn, case.ks(), ph.mu);
-    let _ = writeln!(
-        d,
-        "if hasattr(lsm, \"RollingFrictionPrms\"):\n    sim.createInteractionGroup(RollingFrictionPrms(name=\"contacts\", normalK={kn:e}, dynamicMu={mu}, staticMu={mu}, shearK={ks:e}, beta={}, eta={}, scaling=False))\nelse:\n    sim.createInteractionGroup(RotFrictionPrms(name=\"contacts\", normalK={kn:e}, dynamicMu={mu}, staticMu={mu}, shearK={ks:e}, scaling=False, rigid=False, meanR_scaling=True))",
-        ph.beta, ph.eta
-    );
-    let kw = kn / (std::f64::consts::PI * mean_radius(p));
-    if ph.back_wall {
-        let _ = writeln!(d, "sim.createWall(name=\"back\", posn=Vec3(0.0, 0.0, 0.0), normal=Vec3(0.0, 0.0, 1.0))\nsim.createInteractionGroup(NRotElasticWallPrms(name=\"back_int\", wallName=\"back\", normalK={kw:e}))");
-    }
-    if ph.floor_wall {
-        let _ = writeln!(d, "sim.createWall(name=\"floor\", posn=Vec3(0.0, 0.0, 0.0), normal=Vec3(0.0, 1.0, 0.0))\nsim.createInteractionGroup(NRotElasticWallPrms(name=\"floor_int\", wallName=\"floor\", normalK={kw:e}))");
-    }
-    for v in &case.initial.velocities {
-        let _ = writeln!(
-            d,
-            "sim.setParticleVelocity({}, Vec3({:e}, {:e}, {:e}))",
-            v[0] as i64, v[2], v[3], v[1]
-        );
-    }
-    for w in &case.initial.spins {
-        let _ = writeln!(
-            d,
-            "sim.setParticleAngularVelocity({}, Vec3({:e}, {:e}, {:e}))",
-            w[0] as i64, w[2], w[3], w[1]
-        );
-    }
-    for (f, file) in [("velocity", "vel"), ("ang_velocity", "angvel")] {
-        let _ = writeln!(
-            d,
-            "sim.createFieldSaver(ParticleVectorFieldSaverPrms(fieldName=\"{f}\", fileName=\"{file}\", fileFormat=\"RAW_WITH_ID\", beginTimeStep=0, endTimeStep={}, timeStepIncr={}))",
-            ph.nsteps, ph.every
-        );
-    }
-    d.push_str("sim.run()\n");
-    d
+    Ok(id)
 }
 
-fn read_esys_frames(case: &Case, p: &Particles, dir: &Path) -> Result<Frames, String> {
-    let info: std::collections::HashMap<i64, (f64, bool)> =
-        p.list.iter().map(|x| (x.0, (x.2, x.3))).collect();
-    let mut frames = Vec::new();
-    for k in 0.. {
-        let (fv, fw) = (
-            dir.join(format!("vel.{k}.dat")),
-            dir.join(format!("angvel.{k}.dat")),
-        );
-        if !fv.exists() {
-            break;
-        }
-        let parse = |f: &Path| -> Result<Vec<Vec<f64>>, String> {
-            let t = std::fs::read_to_string(f).map_err(|e| format!("{}: {e}", f.display()))?;
-            t.lines()
-                .map(|l| {
-                    l.split_whitespace()
-                        .map(|s| {
-                            s.parse::<f64>()
-                                .map_err(|_| format!("{}: not a number: {s}", f.display()))
-                        })
-                        .collect()
-                })
-                .collect()
-        };
-        let (vr, wr) = (parse(&fv)?, parse(&fw)?);
-        let mut rows = Vec::new();
-        for (a, b) in vr.iter().zip(&wr) {
-            let id = a[0] as i64;
-            let (r, fixed) = info.get(&id).copied().unwrap_or((0.0, false));
-            rows.push(Row {
-                id,
-                pos: [a[3], a[1], a[2]],
-                v: [a[6], a[4], a[5]],
-                w: [b[6], b[4], b[5]],
-                r,
-                m: mass(case, r),
-                fixed,
-            });
-        }
-        rows.sort_by_key(|r| r.id);
-        frames.push(Frame {
-            step: k * case.physics.every,
-            rows,
-        });
+/// A frame read from `f`: rows sorted by id, one per particle of the case.
+fn frame(f: &Path, step: i64, mut rows: Vec<Row>, n: usize) -> Result<Frame, String> {
+    rows.sort_by_key(|r| r.id);
+    if rows.len() != n || rows.windows(2).any(|w| w[0].id == w[1].id) {
+        return Err(format!(
+            "{}: expected one row for each of the {n} particles, found {} rows",
+            f.display(),
+            rows.len()
+        ));
     }
-    Ok(Frames { frames })
+    Ok(Frame { step, rows })
 }
 
-// ---------------------------------------------------------------------------- LIGGGHTS ----
-
-pub fn liggghts_input(case: &Case, p: &Particles) -> (String, String) {
-    let ph = &case.physics;
-    let periodic = ph.width > 0.0;
-    let [x0, x1, z0, z1] = ph.domain;
-    let (y0, y1) = y_extent(case, p);
-    let mut data = format!(
-        "LIGGGHTS data file written by esys-rs compare, case {}\n\n{} atoms\n3 atom types\n\n{x0:e} {x1:e} xlo xhi\n{y0:e} {y1:e} ylo yhi\n{z0:e} {z1:e} zlo zhi\n\nAtoms\n\n",
-        case.name,
-        p.list.len()
-    );
-    for (id, x, r, fixed) in &p.list {
-        // LIGGGHTS ids start at 1; types: 1 mobile, 2 fixed, 3 walls
-        let _ = writeln!(
-            data,
-            "{} {} {:e} {:e} {:e} {:e} {:e}",
-            id + 1,
-            if *fixed { 2 } else { 1 },
-            2.0 * r,
-            ph.rho,
-            x[0],
-            x[1],
-            x[2]
-        );
-    }
-    // initial velocities and spins: the data file's Velocities section (id vx vy vz wx wy wz)
-    data.push_str("\nVelocities\n\n");
-    for (id, _, _, _) in &p.list {
-        let find = |l: &[[f64; 4]]| {
-            l.iter()
-                .find(|v| v[0] as i64 == *id)
-                .map_or([0.0; 3], |v| [v[1], v[2], v[3]])
-        };
-        let (v, w) = (find(&case.initial.velocities), find(&case.initial.spins));
-        let _ = writeln!(
-            data,
-            "{} {:e} {:e} {:e} {:e} {:e} {:e}",
-            id + 1,
-            v[0],
-            v[1],
-            v[2],
-            w[0],
-            w[1],
-            w[2]
-        );
-    }
-    let (kn, ks, mu) = (ph.kn, case.ks(), ph.mu);
-    let rolling = case.rolling();
-    let mut s = String::new();
-    let _ = writeln!(s, "# written by esys-rs compare for case '{}'", case.name);
-    let _ = writeln!(
-        s,
-        "units si\natom_style granular\natom_modify map array\nboundary f {} f\nnewton off\ncommunicate single vel yes\nread_data data.case\nneighbor {:e} bin\nneigh_modify delay 0{}",
-        if periodic { "p" } else { "f" },
-        2.0e-4,
-        if p.list.iter().any(|x| x.3) { " exclude type 2 2" } else { "" }
-    );
-    let nine = |v: f64| {
-        std::iter::repeat_n(format!("{v:e}"), 9)
-            .collect::<Vec<_>>()
-            .join(" ")
-    };
-    let _ = writeln!(
-        s,
-        "fix m1 all property/global kn peratomtypepair 3 {}",
-        nine(kn)
-    );
-    let _ = writeln!(
-        s,
-        "fix m2 all property/global kt peratomtypepair 3 {}",
-        nine(ks)
-    );
-    let _ = writeln!(
-        s,
-        "fix m3 all property/global gamman peratomtypepair 3 {}",
-        nine(0.0)
-    );
-    let _ = writeln!(
-        s,
-        "fix m4 all property/global gammat peratomtypepair 3 {}",
-        nine(0.0)
-    );
-    let _ = writeln!(s, "fix m5 all property/global coefficientFriction peratomtypepair 3 {mu} {mu} 0 {mu} {mu} 0 0 0 0");
-    let model = if rolling {
-        // epsd3: kr = rollingStiffness kn rmu^2 reff^2, M_max = rmu reff Fn with reff = r1 r2/(r1+r2)
-        let rmu = 2.0 * ph.eta;
-        let crs = 4.0 * ph.beta * (ks / kn) / (rmu * rmu);
-        let _ = writeln!(s, "fix m6 all property/global coefficientRollingFriction peratomtypepair 3 {rmu} {rmu} 0 {rmu} {rmu} 0 0 0 0");
-        let _ = writeln!(
-            s,
-            "fix m7 all property/global coefficientRollingViscousDamping peratomtypepair 3 {}",
-            nine(0.0)
-        );
-        let _ = writeln!(
-            s,
-            "fix m8 all property/global rollingStiffness scalar {crs}"
-        );
-        "model hooke/stiffness tangential history rolling_friction epsd3"
-    } else {
-        "model hooke/stiffness tangential history"
-    };
-    let _ = writeln!(
-        s,
-        "pair_style gran {model} tangential_damping off\npair_coeff * *\ntimestep {:e}",
-        ph.dt
-    );
-    s.push_str("group mobile type 1\n");
-    if ph.g > 0.0 {
-        let _ = writeln!(s, "fix grav all gravity {} vector 0.0 0.0 -1.0", ph.g);
-    }
-    // model keywords after the primitive (peers.md §1.1)
-    if ph.back_wall {
-        let _ = writeln!(
-            s,
-            "fix wallA mobile wall/gran {model} primitive type 3 xplane 0.0 tangential_damping off"
-        );
-    }
-    if ph.floor_wall {
-        let _ = writeln!(
-            s,
-            "fix wallZ mobile wall/gran {model} primitive type 3 zplane 0.0 tangential_damping off"
-        );
-    }
-    s.push_str("fix integr mobile nve/sphere\n");
-    let _ = writeln!(
-        s,
-        "thermo {}\ndump d all custom {} dump.*.txt id x y z vx vy vz omegax omegay omegaz radius\ndump_modify d format \"%d %.12e %.12e %.12e %.12e %.12e %.12e %.12e %.12e %.12e %.12e\"\nrun {}",
-        ph.every, ph.every, ph.nsteps
-    );
-    (s, data)
-}
-
-/// The files `PREFIX<step>.txt` of a folder, in step order.
-fn dump_files(dir: &Path, prefix: &str) -> Result<Vec<(i64, PathBuf)>, String> {
+/// The files `PREFIX<step>.txt` of a folder, in step order (at most one per output of the case).
+fn dump_files(case: &Case, dir: &Path, prefix: &str) -> Result<Vec<(i64, PathBuf)>, String> {
     let mut files: Vec<(i64, PathBuf)> = std::fs::read_dir(dir)
         .map_err(|e| format!("{}: {e}", dir.display()))?
         .filter_map(|e| e.ok())
@@ -439,196 +308,25 @@ fn dump_files(dir: &Path, prefix: &str) -> Result<Vec<(i64, PathBuf)>, String> {
             Some((step, e.path()))
         })
         .collect();
+    if files.len() as i64 > case.frames() {
+        return Err(format!(
+            "{}: {} files {prefix}*.txt, more than the case's {} outputs",
+            dir.display(),
+            files.len(),
+            case.frames()
+        ));
+    }
     files.sort();
     Ok(files)
 }
 
-fn read_liggghts_frames(case: &Case, p: &Particles, dir: &Path) -> Result<Frames, String> {
-    let fixed: std::collections::HashMap<i64, bool> = p.list.iter().map(|x| (x.0, x.3)).collect();
-    let mut frames = Vec::new();
-    for (step, f) in dump_files(dir, "dump.")? {
-        let t = std::fs::read_to_string(&f).map_err(|e| format!("{}: {e}", f.display()))?;
-        let mut rows = Vec::new();
-        let mut in_atoms = false;
-        for l in t.lines() {
-            if l.starts_with("ITEM: ATOMS") {
-                in_atoms = true;
-                continue;
-            }
-            if l.starts_with("ITEM:") {
-                in_atoms = false;
-                continue;
-            }
-            if !in_atoms {
-                continue;
-            }
-            let v: Vec<f64> = l
-                .split_whitespace()
-                .filter_map(|s| s.parse().ok())
-                .collect();
-            if v.len() < 11 {
-                return Err(format!("{}: expected 11 columns, found '{l}'", f.display()));
-            }
-            let id = v[0] as i64 - 1;
-            rows.push(Row {
-                id,
-                pos: [v[1], v[2], v[3]],
-                v: [v[4], v[5], v[6]],
-                w: [v[7], v[8], v[9]],
-                r: v[10],
-                m: mass(case, v[10]),
-                fixed: fixed.get(&id).copied().unwrap_or(false),
-            });
-        }
-        rows.sort_by_key(|r| r.id);
-        frames.push(Frame { step, rows });
-    }
-    Ok(Frames { frames })
-}
-
-// -------------------------------------------------------------------------------- YADE ----
-
-pub fn yade_script(case: &Case, p: &Particles) -> (String, String) {
-    let ph = &case.physics;
-    let mut csv = String::from("id,x,y,z,r,fixed\n");
-    for (id, x, r, fixed) in &p.list {
-        let _ = writeln!(
-            csv,
-            "{id},{:e},{:e},{:e},{:e},{}",
-            x[0], x[1], x[2], r, *fixed as i32
-        );
-    }
-    let [x0, x1, z0, z1] = ph.domain;
-    let periodic = ph.width > 0.0;
-    let mut s = String::new();
-    let _ = writeln!(s, "# written by esys-rs compare for case '{}'", case.name);
-    s.push_str("import csv, math\nfrom yade import *\n");
-    let _ = writeln!(
-        s,
-        "Kn, Ks, MU, BETA, ETA, RHO, G, DT, NSTEPS, EVERY = {:e}, {:e}, {}, {}, {}, {}, {}, {:e}, {}, {}",
-        ph.kn, case.ks(), ph.mu, ph.beta, ph.eta, ph.rho, ph.g, ph.dt, ph.nsteps, ph.every
-    );
-    let _ = writeln!(
-        s,
-        "X0, Z0 = {:e}, {:e}   # shifts so no wall lies on a cell face (undone on output)",
-        0.005 - x0,
-        0.005 - z0
-    );
-    let _ = writeln!(
-        s,
-        "LX, LZ, W, PERIODIC = {:e}, {:e}, {:e}, {}",
-        x1 - x0 + 0.01,
-        z1 - z0 + 0.01,
-        ph.width,
-        if periodic { "True" } else { "False" }
-    );
-    s.push_str(r#"rows = list(csv.DictReader(open('particles.csv')))
-if PERIODIC:
-    O.periodic = True
-    O.cell.setBox(LX, W, LZ)
-wallMat = O.materials.append(FrictMat(young=Kn, poisson=0.0, frictionAngle=0.0, density=RHO))
-MOB, FIX = 5, 6
-ids = []
-for r in rows:
-    rad = float(r['r'])
-    # young = Kn/r per particle: kn = 2 (E1 r1)(E2 r2)/(E1 r1 + E2 r2) = Kn for every pair
-    m = O.materials.append(CohFrictMat(young=Kn / rad, poisson=Ks / Kn, frictionAngle=math.atan(MU), density=RHO,
-                                       alphaKr=BETA, alphaKtw=0.0, etaRoll=ETA if BETA > 0 else -1.0, etaTwist=-1.0,
-                                       momentRotationLaw=BETA > 0, isCohesive=False))
-    fixed = int(r['fixed']) == 1
-    y = float(r['y']) % W if PERIODIC else float(r['y'])
-    b = utils.sphere((float(r['x']) + X0, y, float(r['z']) + Z0), rad, material=m, fixed=fixed, mask=FIX if fixed else MOB)
-    ids.append((int(r['id']), O.bodies.append(b)))
-BIG = 0.05
-"#);
-    if ph.back_wall {
-        s.push_str("O.bodies.append(utils.box((X0 - 0.005, W / 2, LZ / 2), (0.005, BIG, LZ / 2), fixed=True, material=wallMat, mask=1))\n");
-    }
-    if ph.floor_wall {
-        s.push_str("O.bodies.append(utils.box((LX / 2, W / 2, Z0 - 0.0025), (LX / 2, BIG, 0.0025), fixed=True, material=wallMat, mask=1))\n");
-    }
-    for v in &case.initial.velocities {
-        let _ = writeln!(
-            s,
-            "O.bodies[dict(ids)[{}]].state.vel = Vector3({:e}, {:e}, {:e})",
-            v[0] as i64, v[1], v[2], v[3]
-        );
-    }
-    for w in &case.initial.spins {
-        let _ = writeln!(
-            s,
-            "O.bodies[dict(ids)[{}]].state.angVel = Vector3({:e}, {:e}, {:e})",
-            w[0] as i64, w[1], w[2], w[3]
-        );
-    }
-    s.push_str(r#"def dump():
-    with open('dump_%d.txt' % O.iter, 'w') as f:
-        for (cid, b) in ids:
-            st = O.bodies[b].state
-            f.write('%d %.12e %.12e %.12e %.12e %.12e %.12e %.12e %.12e %.12e\n' % (cid, st.pos[0] - X0, st.pos[1], st.pos[2] - Z0,
-                    st.vel[0], st.vel[1], st.vel[2], st.angVel[0], st.angVel[1], st.angVel[2]))
-# the dump runs first in a step, so it sees the state after O.iter steps
-O.engines = [PyRunner(command='dump()', iterPeriod=EVERY, initRun=True),
-    ForceResetter(),
-    InsertionSortCollider([Bo1_Sphere_Aabb(), Bo1_Box_Aabb()], allowBiggerThanPeriod=True, verletDist=1.0e-4, avoidSelfInteractionMask=2),
-    InteractionLoop([Ig2_Sphere_Sphere_ScGeom6D(avoidGranularRatcheting=False), Ig2_Box_Sphere_ScGeom()],
-        [Ip2_CohFrictMat_CohFrictMat_CohFrictPhys(),
-         Ip2_FrictMat_FrictMat_FrictPhys(kn=MatchMaker(algo='val', val=Kn), ks=MatchMaker(algo='val', val=0.0))],
-        [Law2_ScGeom6D_CohFrictPhys_CohesionMoment(useIncrementalForm=True, always_use_moment_law=True),
-         Law2_ScGeom_FrictPhys_CundallStrack()]),
-    NewtonIntegrator(damping=0.0, gravity=(0, 0, -G))]
-O.dt = DT
-O.run(NSTEPS, True)
-if NSTEPS % EVERY == 0:
-    dump()
-"#);
-    (s, csv)
-}
-
-fn read_yade_frames(case: &Case, p: &Particles, dir: &Path) -> Result<Frames, String> {
-    let info: std::collections::HashMap<i64, (f64, bool)> =
-        p.list.iter().map(|x| (x.0, (x.2, x.3))).collect();
-    let mut frames = Vec::new();
-    for (step, f) in dump_files(dir, "dump_")? {
-        let t = std::fs::read_to_string(&f).map_err(|e| format!("{}: {e}", f.display()))?;
-        let mut rows = Vec::new();
-        for l in t.lines() {
-            let v: Vec<f64> = l
-                .split_whitespace()
-                .filter_map(|s| s.parse().ok())
-                .collect();
-            if v.len() != 10 {
-                return Err(format!("{}: expected 10 columns, found '{l}'", f.display()));
-            }
-            let id = v[0] as i64;
-            let (r, fixed) = info.get(&id).copied().unwrap_or((0.0, false));
-            let mut y = v[2];
-            if case.physics.width > 0.0 {
-                y = y.rem_euclid(case.physics.width);
-            }
-            rows.push(Row {
-                id,
-                pos: [v[1], y, v[3]],
-                v: [v[4], v[5], v[6]],
-                w: [v[7], v[8], v[9]],
-                r,
-                m: mass(case, r),
-                fixed,
-            });
-        }
-        rows.sort_by_key(|r| r.id);
-        frames.push(Frame { step, rows });
-    }
-    Ok(Frames { frames })
-}
-
 // ------------------------------------------------------------------------------ running ----
 
-/// Read the outputs a finished earlier run of `code` left in `dir` (`--reuse`). Its version,
-/// command and wall time come from its `done.json`; a run without one (made before the
-/// cross-checker wrote it) is read with its timing marked unknown.
+/// Read the outputs a finished earlier run of `code` left in `dir` (`--reuse`). A folder whose
+/// run is marked unfinished (`esys-rs.status`) is refused. Its version, command and wall time
+/// come from its `done.json`; a run without one is read with its timing marked unknown.
 pub fn reuse(
-    code: &str,
+    peer: &dyn PeerCode,
     case: &Case,
     p: &Particles,
     dir: &Path,
@@ -636,122 +334,72 @@ pub fn reuse(
     if !dir.join("run.log").exists() {
         return Ok(None);
     }
-    let frames = match code {
-        "esys-rs" | "esys-particle" => read_esys_frames(case, p, dir)?,
-        "liggghts" => read_liggghts_frames(case, p, dir)?,
-        "yade" => read_yade_frames(case, p, dir)?,
-        _ => return Ok(None),
-    };
+    status::require_complete(dir).map_err(|e| format!("--reuse: {e}"))?;
+    let frames = peer.read_outputs(case, p, dir)?;
     // only a complete run: its last output is the last step
-    if frames.frames.last().map(|f| f.step)
-        != Some(case.physics.nsteps / case.physics.every * case.physics.every)
-    {
+    if frames.frames.last().map(|f| f.step) != Some(case.last_output_step()) {
         return Ok(None);
     }
-    let done: serde_json::Value = std::fs::read_to_string(dir.join("done.json"))
+    let done: serde_json::Value = read_small(&dir.join("done.json"), 1 << 20)
         .ok()
         .and_then(|t| serde_json::from_str(&t).ok())
         .unwrap_or(serde_json::Value::Null);
-    let version = done["version"]
-        .as_str()
-        .map(String::from)
-        .unwrap_or_else(|| match code {
-            "esys-rs" => env!("CARGO_PKG_VERSION").into(),
-            c => package_version(c).unwrap_or_else(|| "?".into()),
-        });
+    let field = |k: &str| done.get(k).and_then(|v| v.as_str()).map(String::from);
     Ok(Some(RunResult {
-        code: code.to_string(),
-        version,
-        command: done["command"]
-            .as_str()
-            .unwrap_or("(reused run; command not recorded)")
-            .to_string(),
-        wall_s: done["wall_s"].as_f64().unwrap_or(f64::NAN),
+        code: peer.name().to_string(),
+        version: field("version").unwrap_or_else(|| peer.version()),
+        command: field("command").unwrap_or_else(|| "(reused run; command not recorded)".into()),
+        wall_s: done
+            .get("wall_s")
+            .and_then(|v| v.as_f64())
+            .unwrap_or(f64::NAN),
         frames,
         n_particles: p.list.len(),
     }))
 }
 
-/// Write the code's inputs in `dir`, run it, read its outputs.
+/// Write the code's inputs in `dir`, run it (at most `limit_s` seconds), read its outputs. The
+/// folder's `esys-rs.status` says `running` from the launch, `complete` once the outputs were
+/// read, `incomplete: <why>` when anything failed.
 pub fn run_code(
-    code: &str,
+    peer: &dyn PeerCode,
     case: &Case,
     p: &Particles,
     dir: &Path,
-    esys_rs_exe: &Path,
+    limit_s: f64,
 ) -> Result<RunResult, String> {
+    let code = peer.name();
     std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
-    let w = |name: &str, text: &str| {
+    for (name, text) in peer.inputs(case, p)? {
         std::fs::write(dir.join(name), text)
-            .map_err(|e| format!("{}: {e}", dir.join(name).display()))
-    };
-    let n = p.list.len();
-    let (version, command, wall, frames) = match code {
-        "esys-rs" | "esys-particle" => {
-            w("deck.py", &esys_deck(case, p))?;
-            w("particles.geo", &crate::input::geo::write_geo(&p.geo))?;
-            let (cmd, version, line) = if code == "esys-rs" {
-                let mut c = Command::new(esys_rs_exe);
-                c.args(["run", "--quiet", "deck.py"]);
-                (
-                    c,
-                    env!("CARGO_PKG_VERSION").to_string(),
-                    format!("{} run --quiet deck.py", esys_rs_exe.display()),
-                )
-            } else {
-                let workers = if case.physics.width > 0.0 { 2 } else { 1 };
-                let mut c = Command::new("mpirun");
-                c.env("OMPI_ALLOW_RUN_AS_ROOT", "1")
-                    .env("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1")
-                    .args([
-                        "--oversubscribe",
-                        "-np",
-                        &(workers + 1).to_string(),
-                        "esysparticle",
-                        "deck.py",
-                    ]);
-                (
-                    c,
-                    package_version("esys-particle").unwrap_or_else(|| "?".into()),
-                    format!(
-                        "mpirun --oversubscribe -np {} esysparticle deck.py",
-                        workers + 1
-                    ),
-                )
-            };
-            let wall = run_logged(cmd, dir, code)?;
-            (version, line, wall, read_esys_frames(case, p, dir)?)
+            .map_err(|e| format!("{}: {e}", dir.join(name).display()))?;
+    }
+    let st = RunStatus::begin(dir, &format!("esys-rs compare: {code}, case {}", case.name))?;
+    let r = run_and_read(peer, case, p, dir, limit_s);
+    match &r {
+        Ok(_) => st.complete()?,
+        Err(e) => {
+            let _ = st.incomplete(e);
         }
-        "liggghts" => {
-            let (input, data) = liggghts_input(case, p);
-            w("in.case", &input)?;
-            w("data.case", &data)?;
-            let mut c = Command::new("liggghts");
-            c.args(["-in", "in.case", "-log", "log.liggghts"]);
-            let wall = run_logged(c, dir, code)?;
-            (
-                package_version("liggghts").unwrap_or_else(|| "?".into()),
-                "liggghts -in in.case -log log.liggghts".into(),
-                wall,
-                read_liggghts_frames(case, p, dir)?,
-            )
-        }
-        "yade" => {
-            let (script, csv) = yade_script(case, p);
-            w("case.py", &script)?;
-            w("particles.csv", &csv)?;
-            let mut c = Command::new("yade");
-            c.args(["-j1", "-n", "-x", "case.py"]);
-            let wall = run_logged(c, dir, code)?;
-            (
-                package_version("yade").unwrap_or_else(|| "?".into()),
-                "yade -j1 -n -x case.py".into(),
-                wall,
-                read_yade_frames(case, p, dir)?,
-            )
-        }
-        _ => return Err(format!("unknown code '{code}'")),
-    };
+    }
+    r
+}
+
+fn run_and_read(
+    peer: &dyn PeerCode,
+    case: &Case,
+    p: &Particles,
+    dir: &Path,
+    limit_s: f64,
+) -> Result<RunResult, String> {
+    let code = peer.name();
+    let launch = peer.command(case);
+    let wall = run_logged(launch.cmd, dir, code, limit_s)?;
+    // esys-rs writes its own status over ours: an unfinished run exits 0 only by mistake
+    if let Some(State::Incomplete(why)) = status::read(dir)? {
+        return Err(format!("{code}: the run says it is incomplete: {why}"));
+    }
+    let frames = peer.read_outputs(case, p, dir)?;
     if frames.frames.is_empty() {
         return Err(format!(
             "{code}: the run wrote no outputs in {}",
@@ -760,10 +408,10 @@ pub fn run_code(
     }
     Ok(RunResult {
         code: code.to_string(),
-        version,
-        command,
+        version: peer.version(),
+        command: launch.line,
         wall_s: wall,
         frames,
-        n_particles: n,
+        n_particles: p.list.len(),
     })
 }

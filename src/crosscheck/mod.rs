@@ -8,14 +8,20 @@
 //! output steps. Codes whose law differs from the case's (ESyS without rolling resistance) are
 //! reported but left out of the cross-code checks of the quantities the difference affects, and
 //! the report names every such difference.
+//!
+//! Everything read (the case, stored references, reused run folders) is data from anyone: it is
+//! validated with located errors before anything is written, never becomes code in a generated
+//! input, never names a path outside `reference_data/`, and is escaped in the reports. Each code
+//! runs in its own process group under a time limit ([`process`]).
 
 pub mod case;
 pub mod codes;
+mod process;
 mod report;
 
 use crate::analysis::column::{front, profile, Grain};
 use case::Case;
-use codes::{Frames, RunResult};
+use codes::{Frames, Particles, PeerCode, RunResult};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -105,23 +111,37 @@ fn to_grains(f: &codes::Frame) -> Vec<Grain> {
         .collect()
 }
 
-/// The measurements of one code's frames.
-pub fn measure(case: &Case, fr: &Frames) -> Metrics {
+/// The measurements of one code's frames (at least one frame; a pair case's frames hold two
+/// rows each, as the readers check).
+pub fn measure(case: &Case, fr: &Frames) -> Result<Metrics, String> {
+    let (Some(first), Some(last)) = (fr.frames.first(), fr.frames.last()) else {
+        return Err("no output frames to measure".into());
+    };
+    if case.kind == "column" {
+        Ok(measure_column(case, fr, first, last))
+    } else {
+        measure_pair(case, fr, last)
+    }
+}
+
+/// The potential, translational and rotational kinetic energies of a frame's mobile grains.
+fn energies(case: &Case, f: &codes::Frame) -> (f64, f64, f64) {
+    let ph = &case.physics;
+    let (mut ep, mut ekt, mut ekr) = (0.0, 0.0, 0.0);
+    for r in f.rows.iter().filter(|r| !r.fixed) {
+        ep += r.m * ph.g * (r.pos[2] - case.floor_top);
+        ekt += 0.5 * r.m * (r.v[0] * r.v[0] + r.v[1] * r.v[1] + r.v[2] * r.v[2]);
+        ekr += 0.5 * 0.4 * r.m * r.r * r.r * (r.w[0] * r.w[0] + r.w[1] * r.w[1] + r.w[2] * r.w[2]);
+    }
+    (ep, ekt, ekr)
+}
+
+/// A column's energies, front and deposit.
+fn measure_column(case: &Case, fr: &Frames, first: &codes::Frame, last: &codes::Frame) -> Metrics {
     let mut m = Metrics::default();
     let ph = &case.physics;
-    let energies = |f: &codes::Frame| {
-        let (mut ep, mut ekt, mut ekr) = (0.0, 0.0, 0.0);
-        for r in f.rows.iter().filter(|r| !r.fixed) {
-            ep += r.m * ph.g * (r.pos[2] - case.floor_top);
-            ekt += 0.5 * r.m * (r.v[0] * r.v[0] + r.v[1] * r.v[1] + r.v[2] * r.v[2]);
-            ekr +=
-                0.5 * 0.4 * r.m * r.r * r.r * (r.w[0] * r.w[0] + r.w[1] * r.w[1] + r.w[2] * r.w[2]);
-        }
-        (ep, ekt, ekr)
-    };
-    let first = &fr.frames[0];
-    let last = fr.frames.last().expect("non-empty");
-    if case.kind == "column" {
+    let energies = |f: &codes::Frame| energies(case, f);
+    {
         let g0 = to_grains(first);
         let hi = g0.iter().map(|g| g.z + g.r).fold(0.0, f64::max) - case.floor_top;
         let ts = (hi / ph.g).sqrt();
@@ -171,11 +191,26 @@ pub fn measure(case: &Case, fr: &Frames) -> Metrics {
         }
         s.insert("t_rest".into(), rest);
         s.insert("t_end".into(), last.step as f64 * ph.dt / ts);
-    } else {
-        // pair: particle trajectories and the collision's outcome
+    }
+    m
+}
+
+/// The first two rows of a frame (a pair case's two particles).
+fn pair_rows(f: &codes::Frame) -> Result<(&codes::Row, &codes::Row), String> {
+    match f.rows.as_slice() {
+        [a, b, ..] => Ok((a, b)),
+        _ => Err(format!("step {}: a pair case's output needs 2 rows, found {}", f.step, f.rows.len())),
+    }
+}
+
+/// A pair's trajectories and the collision's outcome.
+fn measure_pair(case: &Case, fr: &Frames, last: &codes::Frame) -> Result<Metrics, String> {
+    let mut m = Metrics::default();
+    let ph = &case.physics;
+    {
         for f in &fr.frames {
             let t = f.step as f64 * ph.dt;
-            let (a, b) = (&f.rows[0], &f.rows[1]);
+            let (a, b) = pair_rows(f)?;
             let d = ((a.pos[0] - b.pos[0]).powi(2)
                 + (a.pos[1] - b.pos[1]).powi(2)
                 + (a.pos[2] - b.pos[2]).powi(2))
@@ -188,7 +223,7 @@ pub fn measure(case: &Case, fr: &Frames) -> Metrics {
             push(&mut m, "wy of particle 0 (rad/s)", a.w[1]);
             push(&mut m, "overlap (m)", a.r + b.r - d);
         }
-        let (a, b) = (&last.rows[0], &last.rows[1]);
+        let (a, b) = pair_rows(last)?;
         let s = &mut m.scalars;
         for (k, v) in [
             ("final_vx0", a.v[0]),
@@ -199,7 +234,7 @@ pub fn measure(case: &Case, fr: &Frames) -> Metrics {
         ] {
             s.insert(k.into(), v);
         }
-        let ov = &m.series["overlap (m)"];
+        let ov = m.series.get("overlap (m)").cloned().unwrap_or_default();
         let maxov = ov.iter().map(|p| p.1).fold(f64::NEG_INFINITY, f64::max);
         m.scalars.insert("max_overlap".into(), maxov);
         let touching: Vec<f64> = ov.iter().filter(|p| p.1 > 0.0).map(|p| p.0).collect();
@@ -210,7 +245,7 @@ pub fn measure(case: &Case, fr: &Frames) -> Metrics {
             );
         }
     }
-    m
+    Ok(m)
 }
 
 /// Analytic solutions of pair cases (the metrics they predict).
@@ -220,7 +255,10 @@ fn analytic(case: &Case, p: &codes::Particles) -> Option<(String, BTreeMap<Strin
         "head_on" => {
             // equal linear springs, no damping: e = 1, the velocities along the line of centres are
             // exchanged; max overlap v_rel sqrt(m_eff/Kn); contact time pi sqrt(m_eff/Kn)
-            let (r0, r1) = (p.list[0].2, p.list[1].2);
+            let [(id0, _, r0, _), (id1, _, r1, _)] = p.list.get(..2)? else {
+                return None;
+            };
+            let (r0, r1) = (*r0, *r1);
             let m0 = case.physics.rho * 4.0 / 3.0 * std::f64::consts::PI * r0.powi(3);
             let m1 = case.physics.rho * 4.0 / 3.0 * std::f64::consts::PI * r1.powi(3);
             let meff = m0 * m1 / (m0 + m1);
@@ -231,7 +269,7 @@ fn analytic(case: &Case, p: &codes::Particles) -> Option<(String, BTreeMap<Strin
                     .find(|v| v[0] as i64 == id)
                     .map_or(0.0, |v| v[1])
             };
-            let (u0, u1) = (v(p.list[0].0), v(p.list[1].0));
+            let (u0, u1) = (v(*id0), v(*id1));
             let mut s = BTreeMap::new();
             s.insert(
                 "final_vx0".into(),
@@ -298,8 +336,34 @@ fn compared(case: &Case) -> Vec<(&'static str, f64, bool)> {
     }
 }
 
-fn reference_dir(root: &Path, code: &str, case: &str) -> PathBuf {
-    root.join("reference_data").join(code).join(case)
+/// `reference_data/<code>/<case>/` under `root`: a code of [`CODES`] and a checked case name, so
+/// the path stays inside `reference_data/`; [`inside_reference_data`] also checks where it leads.
+fn reference_dir(root: &Path, code: &str, case: &case::CaseName) -> Result<PathBuf, String> {
+    if !CODES.contains(&code) {
+        return Err(format!("unknown code '{code}'"));
+    }
+    Ok(root.join("reference_data").join(code).join(case.as_str()))
+}
+
+/// `Ok` when `rd` (existing) resolves, symbolic links followed, to a folder inside
+/// `root/reference_data/`.
+fn inside_reference_data(root: &Path, rd: &Path) -> Result<(), String> {
+    let base = root.join("reference_data");
+    let canon = |p: &Path| {
+        p.canonicalize()
+            .map_err(|e| format!("{}: {e}", p.display()))
+    };
+    let (b, r) = (canon(&base)?, canon(rd)?);
+    if r.starts_with(&b) && r != b {
+        Ok(())
+    } else {
+        Err(format!(
+            "{}: leads to {}, outside {}; a stored reference must stay inside reference_data/",
+            rd.display(),
+            r.display(),
+            b.display()
+        ))
+    }
 }
 
 /// How to run a case.
@@ -316,21 +380,54 @@ pub struct Options<'a> {
     pub only: Option<&'a [String]>,
     /// Use these codes' stored references instead of running them.
     pub stored: &'a [String],
+    /// Each code's wall-clock limit (s), over the case's `time_limit` and its default.
+    pub time_limit_s: Option<f64>,
 }
 
-/// Run a case; returns the summary (the report files are written to `out`).
-pub fn run_case(case_path: &Path, out: &Path, o: &Options) -> Result<Summary, String> {
-    let Options {
-        esys_rs_exe,
-        repo_root,
-        store_reference,
-        reuse,
-        only,
-        stored,
-    } = *o;
-    let (mut case, dir) = Case::load(case_path)?;
-    if let Some(o) = only {
-        for c in o {
+/// Load and check a case without running anything or writing any file: the case's values, its
+/// particles and every code's generated inputs (in memory). Returns a one-line summary.
+pub fn check_case(path: &Path) -> Result<String, String> {
+    let (case, parts, bytes) = load_checked(path)?;
+    Ok(format!(
+        "{}: case {} ({}): {} particles, {} steps, {} outputs; inputs for {} generated ({bytes} bytes); nothing run",
+        path.display(),
+        case.name,
+        case.kind,
+        parts.list.len(),
+        case.physics.nsteps,
+        case.frames(),
+        case.codes.join(", ")
+    ))
+}
+
+/// The validated case, its particles and the size of every code's inputs (generated in memory).
+fn load_checked(path: &Path) -> Result<(Case, Particles, usize), String> {
+    let (case, dir) = Case::load(path)?;
+    let parts = codes::particles(&case, &dir)?;
+    let inputs = codes::all_inputs(&case, &parts)?;
+    let bytes = inputs.iter().map(|(_, _, t)| t.len()).sum();
+    Ok((case, parts, bytes))
+}
+
+/// The case restricted to `--codes`, with `--stored` and the time limit checked.
+fn select_codes(case: &mut Case, case_path: &Path, o: &Options) -> Result<(), String> {
+    for c in o.stored {
+        if !CODES.contains(&c.as_str()) {
+            return Err(format!(
+                "--stored: unknown code '{c}' (codes: {})",
+                CODES.join(", ")
+            ));
+        }
+    }
+    if let Some(t) = o.time_limit_s {
+        if !(t.is_finite() && t > 0.0 && t <= 1e7) {
+            return Err(format!(
+                "--time-limit must be a number of seconds > 0 and at most 1e7, found {t}"
+            ));
+        }
+    }
+    if let Some(only) = o.only {
+        for c in only {
             if !case.codes.contains(c) {
                 return Err(format!(
                     "{}: the case has no code '{c}' (codes: {})",
@@ -339,10 +436,13 @@ pub fn run_case(case_path: &Path, out: &Path, o: &Options) -> Result<Summary, St
                 ));
             }
         }
-        case.codes.retain(|c| o.contains(c));
+        case.codes.retain(|c| only.contains(c));
     }
-    let parts = codes::particles(&case, &dir)?;
-    std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
+    Ok(())
+}
+
+/// The named differences and caveats every report of the case carries.
+fn case_notes(case: &Case) -> Vec<String> {
     let mut notes = Vec::new();
     if case.rolling() && case.codes.iter().any(|c| c == "esys-particle") {
         notes.push("ESyS-Particle 2.3.5 has no rolling resistance: it runs RotFrictionPrms (beta = eta = 0) and is left out of the cross-code checks of quantities rolling affects.".to_string());
@@ -357,200 +457,159 @@ pub fn run_case(case_path: &Path, out: &Path, o: &Options) -> Result<Summary, St
         notes.push("Rolling radius: esys-rs uses the pair's mean radius, LIGGGHTS epsd3 (rmu = 2 eta) the harmonic mean 2 r1 r2/(r1+r2), YADE r1 r2 in kr and min(r1, r2) in the cap; they agree for equal spheres. LIGGGHTS does not rotate the stored rolling moment with the contact; YADE and esys-rs keep it in the tangent plane.".to_string());
     }
     notes.push("Integrators: ESyS and esys-rs first-order symplectic Euler (v then x), LIGGGHTS velocity Verlet, YADE leapfrog; the shear spring kinematics also differ slightly (LIGGGHTS uses contact radii r - delta/2, YADE rotates the shear vector). Differences of order (omega dt)^2 are expected.".to_string());
+    notes
+}
+
+/// A code's stored reference (`metrics.json`, `series.json`), or None when there is none.
+fn load_stored(root: &Path, code: &str, case: &Case) -> Result<Option<(CodeSummary, PathBuf)>, String> {
+    let rd = reference_dir(root, code, &case.name)?;
+    let Ok(t) = case::read_small(&rd.join("metrics.json"), 64 << 20) else {
+        return Ok(None);
+    };
+    inside_reference_data(root, &rd)?;
+    let mut s: CodeSummary = serde_json::from_str(&t)
+        .map_err(|e| format!("{}: {e}", rd.join("metrics.json").display()))?;
+    s.full = case::read_small(&rd.join("series.json"), 256 << 20)
+        .ok()
+        .and_then(|t| serde_json::from_str(&t).ok())
+        .unwrap_or_default();
+    s.source = "stored".into();
+    Ok(Some((s, rd)))
+}
+
+/// The run of one code: its stored reference (not installed, or `--stored`), a reused run, or a
+/// new run in `out/<code>/`. None when the code is left out of the report.
+fn run_one(
+    code: &str,
+    case: &Case,
+    parts: &Particles,
+    out: &Path,
+    o: &Options,
+    notes: &mut Vec<String>,
+) -> Result<Option<CodeSummary>, String> {
+    let peer = codes::peer(code, o.esys_rs_exe).ok_or_else(|| format!("unknown code '{code}'"))?;
+    let why = if o.stored.iter().any(|c| c == code) {
+        Some(format!(
+            "{code}: --stored asks for its stored reference instead of a run"
+        ))
+    } else {
+        peer.missing()
+    };
+    if let Some(why) = why {
+        return Ok(match load_stored(o.repo_root, code, case)? {
+            Some((s, rd)) => {
+                notes.push(format!(
+                    "{why}; using its stored reference outputs ({})",
+                    rd.display()
+                ));
+                Some(s)
+            }
+            None => {
+                notes.push(format!("{why}; it is left out of this report"));
+                None
+            }
+        });
+    }
+    let r = match reused(peer.as_ref(), case, parts, o, notes)? {
+        Some(r) => r,
+        None => {
+            if let Some(sig) = crate::interrupt::requested() {
+                return Err(format!("stopped by {sig} before running {code}"));
+            }
+            eprintln!("compare: running {code} ...");
+            let limit = o
+                .time_limit_s
+                .unwrap_or_else(|| case.time_limit_s(parts.list.len()));
+            codes::run_code(peer.as_ref(), case, parts, &out.join(code), limit)?
+        }
+    };
+    let m = measure(case, &r.frames).map_err(|e| format!("{code}: {e}"))?;
+    let pts = r.n_particles as f64 * case.physics.nsteps as f64 / r.wall_s;
+    Ok(Some(CodeSummary {
+        version: r.version,
+        command: r.command,
+        wall_s: r.wall_s,
+        particle_steps_per_s: pts,
+        source: "run".into(),
+        metrics: m.scalars.clone(),
+        full: m,
+    }))
+}
+
+/// The first complete earlier run of the code among the `--reuse` folders.
+fn reused(
+    peer: &dyn PeerCode,
+    case: &Case,
+    parts: &Particles,
+    o: &Options,
+    notes: &mut Vec<String>,
+) -> Result<Option<RunResult>, String> {
+    let code = peer.name();
+    for d in o.reuse {
+        if let Some(r) = codes::reuse(peer, case, parts, &d.join(code))? {
+            notes.push(format!(
+                "{code}: outputs reused from {}",
+                d.join(code).display()
+            ));
+            return Ok(Some(r));
+        }
+    }
+    Ok(None)
+}
+
+/// Write a run as the code's stored reference.
+fn store(root: &Path, code: &str, case: &Case, case_path: &Path, s: &CodeSummary) -> Result<(), String> {
+    let rd = reference_dir(root, code, &case.name)?;
+    std::fs::create_dir_all(&rd).map_err(|e| format!("{}: {e}", rd.display()))?;
+    inside_reference_data(root, &rd)?;
+    let write = |name: &str, text: String| {
+        std::fs::write(rd.join(name), text).map_err(|e| format!("{}: {e}", rd.join(name).display()))
+    };
+    let js = serde_json::to_string_pretty(s).map_err(|e| e.to_string())?;
+    write("metrics.json", js + "\n")?;
+    write(
+        "series.json",
+        serde_json::to_string(&s.full).map_err(|e| e.to_string())?,
+    )?;
+    let md = report::md;
+    let prov = format!(
+        "# {code}, cross-checker case `{}`\n\n{}\n\nMade by `esys-rs compare {} --out DIR --store-reference` on {} with {code} {} (<code>{}</code>, {:.1} s).\nmetrics.json: the scalar metrics (and the run's version, command and timing); series.json: the time series the report overlays.\nRegenerate: `compare/store_references.sh`.\n",
+        case.name,
+        md(&case.description),
+        md(&case_path.display().to_string()),
+        chrono_like_now(),
+        md(&s.version),
+        md(&s.command),
+        s.wall_s
+    );
+    write("PROVENANCE.md", prov)
+}
+
+/// Run a case; returns the summary (the report files are written to `out`). The case, its
+/// particles and every input are checked before `out` is created.
+pub fn run_case(case_path: &Path, out: &Path, o: &Options) -> Result<Summary, String> {
+    let (mut case, parts, _) = load_checked(case_path)?;
+    select_codes(&mut case, case_path, o)?;
+    std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
+    let mut notes = case_notes(&case);
     let mut results: BTreeMap<String, CodeSummary> = BTreeMap::new();
     for code in &case.codes {
-        let cdir = out.join(code);
-        let why = if stored.contains(code) {
-            Some(format!(
-                "{code}: --stored asks for its stored reference instead of a run"
-            ))
-        } else {
-            codes::missing(code)
-        };
-        if let Some(why) = why {
-            // use the stored reference when there is one
-            let rd = reference_dir(repo_root, code, &case.name);
-            match std::fs::read_to_string(rd.join("metrics.json")) {
-                Ok(t) => {
-                    let mut s: CodeSummary =
-                        serde_json::from_str(&t).map_err(|e| format!("{}: {e}", rd.display()))?;
-                    s.full = serde_json::from_str(
-                        &std::fs::read_to_string(rd.join("series.json"))
-                            .unwrap_or_else(|_| "{}".into()),
-                    )
-                    .unwrap_or_default();
-                    s.source = "stored".into();
-                    notes.push(format!(
-                        "{why}; using its stored reference outputs ({})",
-                        rd.display()
-                    ));
-                    results.insert(code.clone(), s);
-                }
-                Err(_) => notes.push(format!("{why}; it is left out of this report")),
-            }
+        let Some(s) = run_one(code, &case, &parts, out, o, &mut notes)? else {
             continue;
-        }
-        let mut reused = None;
-        for d in reuse {
-            if let Some(r) = codes::reuse(code, &case, &parts, &d.join(code))? {
-                notes.push(format!(
-                    "{code}: outputs reused from {}",
-                    d.join(code).display()
-                ));
-                reused = Some(r);
-                break;
-            }
-        }
-        let r: RunResult = match reused {
-            Some(r) => r,
-            None => {
-                eprintln!("compare: running {code} ...");
-                codes::run_code(code, &case, &parts, &cdir, esys_rs_exe)?
-            }
         };
-        let m = measure(&case, &r.frames);
-        let pts = r.n_particles as f64 * case.physics.nsteps as f64 / r.wall_s;
-        let s = CodeSummary {
-            version: r.version,
-            command: r.command,
-            wall_s: r.wall_s,
-            particle_steps_per_s: pts,
-            source: "run".into(),
-            metrics: m.scalars.clone(),
-            full: m,
-        };
-        if store_reference {
-            let rd = reference_dir(repo_root, code, &case.name);
-            std::fs::create_dir_all(&rd).map_err(|e| format!("{}: {e}", rd.display()))?;
-            let js = serde_json::to_string_pretty(&s).expect("plain data");
-            std::fs::write(rd.join("metrics.json"), js + "\n").map_err(|e| e.to_string())?;
-            std::fs::write(
-                rd.join("series.json"),
-                serde_json::to_string(&s.full).expect("plain data"),
-            )
-            .map_err(|e| e.to_string())?;
-            let prov = format!(
-                "# {code}, cross-checker case `{}`\n\n{}\n\nMade by `esys-rs compare {} --out DIR --store-reference` on {} with {code} {} (`{}`, {:.1} s).\nmetrics.json: the scalar metrics (and the run's version, command and timing); series.json: the time series the report overlays.\nRegenerate: `compare/store_references.sh`.\n",
-                case.name,
-                case.description,
-                case_path.display(),
-                chrono_like_now(),
-                s.version,
-                s.command,
-                s.wall_s
-            );
-            std::fs::write(rd.join("PROVENANCE.md"), prov).map_err(|e| e.to_string())?;
+        if o.store_reference && s.source == "run" {
+            store(o.repo_root, code, &case, case_path, &s)?;
         }
         results.insert(code.clone(), s);
     }
-    // ---- checks ----
-    let mut checks = Vec::new();
-    let names: Vec<String> = results.keys().cloned().collect();
-    let law_differs = |c: &str| c == "esys-particle" && case.rolling();
-    for (metric, deft, rolling_sensitive) in compared(&case) {
-        let tol = case.tol(metric, deft);
-        for i in 0..names.len() {
-            for j in i + 1..names.len() {
-                let (a, b) = (&names[i], &names[j]);
-                if rolling_sensitive && (law_differs(a) || law_differs(b)) {
-                    continue;
-                }
-                if let (Some(x), Some(y)) = (
-                    results[a].metrics.get(metric),
-                    results[b].metrics.get(metric),
-                ) {
-                    if !(x.is_finite() && y.is_finite()) {
-                        continue;
-                    }
-                    let v = rel_err(*x, *y);
-                    checks.push(Check::new(
-                        metric.into(),
-                        vec![a.clone(), b.clone()],
-                        v,
-                        tol,
-                    ));
-                }
-            }
-        }
-    }
-    if let Some((label, an)) = analytic(&case, &parts) {
-        notes.push(format!(
-            "{label}: {}",
-            an.iter()
-                .map(|(k, v)| format!("{k} = {v:.6e}"))
-                .collect::<Vec<_>>()
-                .join(", ")
-        ));
-        for (metric, want) in &an {
-            let tol = case.tol(&format!("analytic_{metric}"), case.tol(metric, 1e-2));
-            for n in &names {
-                if let Some(x) = results[n].metrics.get(metric) {
-                    let v = rel_err(*x, *want);
-                    checks.push(Check::new(
-                        format!("{metric} vs analytic"),
-                        vec![n.clone()],
-                        v,
-                        tol,
-                    ));
-                }
-            }
-        }
-    }
-    // curves: each code against esys-rs
-    if let Some(base) = results.get("esys-rs") {
-        let ctol = case.tol("curves", if case.kind == "column" { 0.1 } else { 0.05 });
-        for n in names.iter().filter(|n| *n != "esys-rs") {
-            if law_differs(n) {
-                continue;
-            }
-            for (k, a) in &results[n].full.series {
-                if k.starts_with("final profile") {
-                    continue;
-                }
-                if let Some(b) = base.full.series.get(k) {
-                    if let Some((l2, _)) = curve_l2(a, b) {
-                        checks.push(Check::new(
-                            format!("{k} (relative L2)"),
-                            vec![n.clone(), "esys-rs".into()],
-                            l2,
-                            ctol,
-                        ));
-                    }
-                }
-            }
-        }
-    }
-    // stored references: each code that ran against its own stored outputs
-    if !store_reference {
-        for (n, s) in results.iter().filter(|(_, s)| s.source == "run") {
-            let rd = reference_dir(repo_root, n, &case.name);
-            if let Ok(t) = std::fs::read_to_string(rd.join("metrics.json")) {
-                if let Ok(r) = serde_json::from_str::<CodeSummary>(&t) {
-                    let tol = case.tol("reference", 1e-6);
-                    for (k, v) in &s.metrics {
-                        if let Some(w) = r.metrics.get(k) {
-                            if v.is_finite() && w.is_finite() {
-                                let e = rel_err(*v, *w);
-                                checks.push(Check::new(
-                                    format!("{k} vs stored reference"),
-                                    vec![n.clone()],
-                                    e,
-                                    tol,
-                                ));
-                            }
-                        }
-                    }
-                }
-            } else {
-                notes.push(format!(
-                    "{n}: no stored reference in {} (make one with --store-reference)",
-                    rd.display()
-                ));
-            }
-        }
+    let mut checks = cross_checks(&case, &results);
+    checks.extend(analytic_checks(&case, &parts, &results, &mut notes));
+    checks.extend(curve_checks(&case, &results));
+    if !o.store_reference {
+        checks.extend(reference_checks(&case, o.repo_root, &results, &mut notes));
     }
     let summary = Summary {
-        case: case.name.clone(),
+        case: case.name.to_string(),
         codes: results,
         checks,
         notes,
@@ -559,6 +618,139 @@ pub fn run_case(case_path: &Path, out: &Path, o: &Options) -> Result<Summary, St
     };
     report::write(&summary, out)?;
     Ok(summary)
+}
+
+/// ESyS-Particle has no rolling law: it runs without it when the case has one.
+fn law_differs(case: &Case, code: &str) -> bool {
+    code == "esys-particle" && case.rolling()
+}
+
+/// Each compared scalar between every two codes.
+fn cross_checks(case: &Case, results: &BTreeMap<String, CodeSummary>) -> Vec<Check> {
+    let mut checks = Vec::new();
+    let names: Vec<&String> = results.keys().collect();
+    for (metric, deft, rolling_sensitive) in compared(case) {
+        let tol = case.tol(metric, deft);
+        for (i, a) in names.iter().enumerate() {
+            for b in names.iter().skip(i + 1) {
+                if rolling_sensitive && (law_differs(case, a) || law_differs(case, b)) {
+                    continue;
+                }
+                let get = |c: &str| results.get(c).and_then(|s| s.metrics.get(metric)).copied();
+                if let (Some(x), Some(y)) = (get(a), get(b)) {
+                    if !(x.is_finite() && y.is_finite()) {
+                        continue;
+                    }
+                    let codes = vec![a.to_string(), b.to_string()];
+                    checks.push(Check::new(metric.into(), codes, rel_err(x, y), tol));
+                }
+            }
+        }
+    }
+    checks
+}
+
+/// Each code against the analytic solution of a pair case.
+fn analytic_checks(
+    case: &Case,
+    parts: &Particles,
+    results: &BTreeMap<String, CodeSummary>,
+    notes: &mut Vec<String>,
+) -> Vec<Check> {
+    let mut checks = Vec::new();
+    let Some((label, an)) = analytic(case, parts) else {
+        return checks;
+    };
+    notes.push(format!(
+        "{label}: {}",
+        an.iter()
+            .map(|(k, v)| format!("{k} = {v:.6e}"))
+            .collect::<Vec<_>>()
+            .join(", ")
+    ));
+    for (metric, want) in &an {
+        let tol = case.tol(&format!("analytic_{metric}"), case.tol(metric, 1e-2));
+        for (n, s) in results {
+            if let Some(x) = s.metrics.get(metric) {
+                checks.push(Check::new(
+                    format!("{metric} vs analytic"),
+                    vec![n.clone()],
+                    rel_err(*x, *want),
+                    tol,
+                ));
+            }
+        }
+    }
+    checks
+}
+
+/// Each code's curves against esys-rs's.
+fn curve_checks(case: &Case, results: &BTreeMap<String, CodeSummary>) -> Vec<Check> {
+    let mut checks = Vec::new();
+    let Some(base) = results.get("esys-rs") else {
+        return checks;
+    };
+    let ctol = case.tol("curves", if case.kind == "column" { 0.1 } else { 0.05 });
+    for (n, s) in results.iter().filter(|(n, _)| *n != "esys-rs") {
+        if law_differs(case, n) {
+            continue;
+        }
+        for (k, a) in &s.full.series {
+            if k.starts_with("final profile") {
+                continue;
+            }
+            if let Some((l2, _)) = base.full.series.get(k).and_then(|b| curve_l2(a, b)) {
+                checks.push(Check::new(
+                    format!("{k} (relative L2)"),
+                    vec![n.clone(), "esys-rs".into()],
+                    l2,
+                    ctol,
+                ));
+            }
+        }
+    }
+    checks
+}
+
+/// Each code that ran against its own stored outputs.
+fn reference_checks(
+    case: &Case,
+    root: &Path,
+    results: &BTreeMap<String, CodeSummary>,
+    notes: &mut Vec<String>,
+) -> Vec<Check> {
+    let mut checks = Vec::new();
+    let tol = case.tol("reference", 1e-6);
+    for (n, s) in results.iter().filter(|(_, s)| s.source == "run") {
+        let stored = match load_stored(root, n, case) {
+            Ok(Some((r, _))) => r,
+            Ok(None) => {
+                let rd = reference_dir(root, n, &case.name).unwrap_or_default();
+                notes.push(format!(
+                    "{n}: no stored reference in {} (make one with --store-reference)",
+                    rd.display()
+                ));
+                continue;
+            }
+            Err(e) => {
+                notes.push(format!("{n}: the stored reference is unusable: {e}"));
+                continue;
+            }
+        };
+        for (k, v) in &s.metrics {
+            if let Some(w) = stored.metrics.get(k) {
+                if v.is_finite() && w.is_finite() {
+                    checks.push(Check::new(
+                        format!("{k} vs stored reference"),
+                        vec![n.clone()],
+                        rel_err(*v, *w),
+                        tol,
+                    ));
+                }
+            }
+        }
+    }
+    checks
 }
 
 /// UTC date and time, without a date crate: from `date -u` when available.

@@ -1,6 +1,9 @@
 //! The cross-checker's report: one self-contained HTML page (inline SVG plots, one colour per
 //! code, tables, pass/fail per check, versions, commands, timings), a Markdown summary and
 //! `summary.json`.
+//!
+//! Every string printed comes from data (the case, stored references, a reused run's files):
+//! each is escaped for the format it lands in, [`esc`] for HTML and [`md`] for Markdown.
 
 use super::Summary;
 use crate::analysis::laws;
@@ -8,10 +11,40 @@ use crate::analysis::svg::{Plot, Series};
 use std::fmt::Write as _;
 use std::path::Path;
 
-fn esc(s: &str) -> String {
-    s.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
+/// Text for HTML element content and quoted attribute values.
+pub(crate) fn esc(s: &str) -> String {
+    let mut o = String::with_capacity(s.len());
+    for c in s.chars() {
+        match c {
+            '&' => o.push_str("&amp;"),
+            '<' => o.push_str("&lt;"),
+            '>' => o.push_str("&gt;"),
+            '"' => o.push_str("&quot;"),
+            '\'' => o.push_str("&#39;"),
+            c => o.push(c),
+        }
+    }
+    o
+}
+
+/// Text for one Markdown table cell or list item: HTML-escaped (Markdown passes HTML through),
+/// the characters Markdown and its tables act on backslash-escaped, line breaks made spaces.
+pub(crate) fn md(s: &str) -> String {
+    let mut o = String::with_capacity(s.len());
+    for c in s.chars() {
+        match c {
+            '&' => o.push_str("&amp;"),
+            '<' => o.push_str("&lt;"),
+            '>' => o.push_str("&gt;"),
+            '\\' | '`' | '*' | '_' | '[' | ']' | '|' | '#' | '!' => {
+                o.push('\\');
+                o.push(c);
+            }
+            c if c.is_control() => o.push(' '),
+            c => o.push(c),
+        }
+    }
+    o
 }
 
 fn num(v: f64) -> String {
@@ -73,7 +106,7 @@ pub fn write(s: &Summary, out: &Path) -> Result<(), String> {
     };
     w(
         "summary.json",
-        &(serde_json::to_string_pretty(s).expect("plain data") + "\n"),
+        &(serde_json::to_string_pretty(s).map_err(|e| e.to_string())? + "\n"),
     )?;
     let passed = s.checks.iter().filter(|c| c.pass).count();
     let all = s.checks.len();
@@ -87,50 +120,56 @@ pub fn write(s: &Summary, out: &Path) -> Result<(), String> {
         }
     }
     // ---- Markdown ----
-    let mut md = format!(
+    let mut doc = format!(
         "# Cross-check: {}\n\n{}\n\n**{passed} of {all} checks pass.**\n\n| code | version | source | wall s | particle-steps/s | command |\n|---|---|---|---|---|---|\n",
-        s.case, s.description
+        md(&s.case),
+        md(&s.description)
     );
     for (n, c) in &s.codes {
         let _ = writeln!(
-            md,
-            "| {n} | {} | {} | {:.2} | {:.3e} | `{}` |",
-            c.version, c.source, c.wall_s, c.particle_steps_per_s, c.command
+            doc,
+            "| {} | {} | {} | {:.2} | {:.3e} | <code>{}</code> |",
+            md(n),
+            md(&c.version),
+            md(&c.source),
+            c.wall_s,
+            c.particle_steps_per_s,
+            md(&c.command)
         );
     }
-    md.push_str("\n| metric |");
+    doc.push_str("\n| metric |");
     for n in s.codes.keys() {
-        let _ = write!(md, " {n} |");
+        let _ = write!(doc, " {} |", md(n));
     }
-    md.push_str("\n|---|");
+    doc.push_str("\n|---|");
     for _ in s.codes.keys() {
-        md.push_str("---|");
+        doc.push_str("---|");
     }
-    md.push('\n');
+    doc.push('\n');
     for k in &mkeys {
-        let _ = write!(md, "| {k} |");
+        let _ = write!(doc, "| {} |", md(k));
         for c in s.codes.values() {
-            let _ = write!(md, " {} |", c.metrics.get(k).map_or("".into(), |v| num(*v)));
+            let _ = write!(doc, " {} |", c.metrics.get(k).map_or("".into(), |v| num(*v)));
         }
-        md.push('\n');
+        doc.push('\n');
     }
-    md.push_str("\n| check | codes | value | tolerance | result |\n|---|---|---|---|---|\n");
+    doc.push_str("\n| check | codes | value | tolerance | result |\n|---|---|---|---|---|\n");
     for c in &s.checks {
         let _ = writeln!(
-            md,
+            doc,
             "| {} | {} | {:.3e} | {:.1e} | {} |",
-            c.metric,
-            c.codes.join(" vs "),
+            md(&c.metric),
+            md(&c.codes.join(" vs ")),
             c.value,
             c.tolerance,
             if c.pass { "pass" } else { "**FAIL**" }
         );
     }
-    md.push_str("\nNamed differences and notes:\n\n");
+    doc.push_str("\nNamed differences and notes:\n\n");
     for n in &s.notes {
-        let _ = writeln!(md, "- {n}");
+        let _ = writeln!(doc, "- {}", md(n));
     }
-    w("report.md", &md)?;
+    w("report.md", &doc)?;
     // ---- HTML ----
     let mut h = String::from("<!DOCTYPE html><html><head><meta charset=\"utf-8\"><title>esys-rs cross-check</title><style>body{font-family:sans-serif;margin:20px;max-width:1400px} table{border-collapse:collapse;margin:8px 0} td,th{border:1px solid #bbb;padding:3px 8px;font-size:13px} .pass{background:#d8f5d8} .fail{background:#f8d0d0} code{font-size:12px} svg{margin:4px;border:1px solid #eee}</style></head><body>");
     let _ = write!(
@@ -141,15 +180,15 @@ pub fn write(s: &Summary, out: &Path) -> Result<(), String> {
     );
     h.push_str("<h2>Codes</h2><table><tr><th>code</th><th>version</th><th>source</th><th>wall s</th><th>particle-steps/s</th><th>command</th></tr>");
     for (n, c) in &s.codes {
-        let _ = write!(h, "<tr><td>{n}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td><code>{}</code></td></tr>", esc(&c.version), c.source, opt(c.wall_s, "{:.2}"), opt(c.particle_steps_per_s, "{:.3e}"), esc(&c.command));
+        let _ = write!(h, "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td><code>{}</code></td></tr>", esc(n), esc(&c.version), esc(&c.source), opt(c.wall_s, "{:.2}"), opt(c.particle_steps_per_s, "{:.3e}"), esc(&c.command));
     }
     h.push_str("</table><h2>Metrics</h2><table><tr><th>metric</th>");
     for n in s.codes.keys() {
-        let _ = write!(h, "<th>{n}</th>");
+        let _ = write!(h, "<th>{}</th>", esc(n));
     }
     h.push_str("</tr>");
     for k in &mkeys {
-        let _ = write!(h, "<tr><td>{k}</td>");
+        let _ = write!(h, "<tr><td>{}</td>", esc(k));
         for c in s.codes.values() {
             let _ = write!(
                 h,
