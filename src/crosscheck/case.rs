@@ -426,7 +426,10 @@ impl Case {
         Err(self.error(
             table,
             key,
-            &format!("{key} must be {want} of magnitude at most {max:e}, found {v}"),
+            &format!(
+                "{key} must be {want} of magnitude at most {max:e}, found {}",
+                show(v)
+            ),
         ))
     }
 
@@ -467,6 +470,15 @@ enum Bound {
     Any,
     NonNegative,
     Positive,
+}
+
+/// A number as a message shows it: plain when short, in exponent form when tiny or huge.
+fn show(v: f64) -> String {
+    if v != 0.0 && v.is_finite() && !(1e-3..1e6).contains(&v.abs()) {
+        format!("{v:e}")
+    } else {
+        format!("{v}")
+    }
 }
 
 /// 1-based line and column of byte offset `at` of `text` (clamped to the text, UTF-8 safe).

@@ -557,6 +557,20 @@ fn reused(
     Ok(None)
 }
 
+/// Refuse, before anything is written, a `--reuse` folder whose run of a case's code is marked
+/// unfinished.
+fn check_reuse(case: &Case, o: &Options) -> Result<(), String> {
+    for d in o.reuse {
+        for code in &case.codes {
+            let dir = d.join(code);
+            if dir.join("run.log").exists() {
+                crate::output::status::require_complete(&dir).map_err(|e| format!("--reuse: {e}"))?;
+            }
+        }
+    }
+    Ok(())
+}
+
 /// Write a run as the code's stored reference.
 fn store(root: &Path, code: &str, case: &Case, case_path: &Path, s: &CodeSummary) -> Result<(), String> {
     let rd = reference_dir(root, code, &case.name)?;
@@ -590,6 +604,7 @@ fn store(root: &Path, code: &str, case: &Case, case_path: &Path, s: &CodeSummary
 pub fn run_case(case_path: &Path, out: &Path, o: &Options) -> Result<Summary, String> {
     let (mut case, parts, _) = load_checked(case_path)?;
     select_codes(&mut case, case_path, o)?;
+    check_reuse(&case, o)?;
     std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
     let mut notes = case_notes(&case);
     let mut results: BTreeMap<String, CodeSummary> = BTreeMap::new();

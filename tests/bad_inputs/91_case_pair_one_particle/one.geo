@@ -1,0 +1,12 @@
+LSMGeometry 1.2
+BoundingBox -0.01 -0.01 -0.01 0.01 0.01 0.01
+PeriodicBoundaries 0 0 0
+Dimension 3D
+BeginParticles
+Simple
+1
+0 0 0 0.001 0 2
+EndParticles
+BeginConnect
+0
+EndConnect
