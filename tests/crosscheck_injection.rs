@@ -1,0 +1,322 @@
+//! The cross-checker takes case files from anyone: no string of a case becomes code in a generated
+//! input, a path outside reference_data/, or markup in a report. Payloads in the case name are
+//! refused with a located message; payloads in free text (the description, tolerance names, the
+//! `.geo` file's name) are kept out of every generated input, which are then run for real in each
+//! installed code and leave no payload file behind; stored metric names are escaped in the
+//! reports; a run over its time limit is killed and marked incomplete.
+
+use esys_rs::crosscheck::{case::Case, check_case, codes};
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+/// Payloads that would run as code if pasted after a comment or into a string literal.
+const PAYLOADS: &[&str] = &[
+    "x\nimport os; open('PWNED', 'w')",
+    "x\rimport os;os.system('touch PWNED')",
+    "x\nshell touch PWNED",
+    "x\r\nshell touch PWNED",
+    "x'\nopen('PWNED','w')#",
+    "x\"; open(\"PWNED\",\"w\"); \"",
+    "x\\\nopen('PWNED','w')",
+    "$(touch PWNED)",
+    "x`touch PWNED`",
+];
+
+/// A TOML basic string holding `s`.
+fn toml_str(s: &str) -> String {
+    let mut o = String::from("\"");
+    for c in s.chars() {
+        match c {
+            '"' => o.push_str("\\\""),
+            '\\' => o.push_str("\\\\"),
+            '\n' => o.push_str("\\n"),
+            '\r' => o.push_str("\\r"),
+            c if c.is_control() => o.push_str(&format!("\\u{:04X}", c as u32)),
+            c => o.push(c),
+        }
+    }
+    o.push('"');
+    o
+}
+
+/// A two-particle case (the oblique collision, 40 steps) with the given top-level lines.
+fn case_text(name: &str, top: &str) -> String {
+    format!(
+        "name = {}\n{top}\nkind = \"pair\"\ncodes = [\"esys-rs\", \"esys-particle\", \"liggghts\", \"yade\"]\n{}\n[physics]\nkn = 3.0e5\nmu = 0.5774\nrho = 2650.0\ndt = 1.0e-7\nnsteps = 40\nevery = 2\ndomain = [-0.005, 0.007, -0.005, 0.005]\n\n[initial]\nvelocities = [[0, 1.0, 0.0, 0.0]]\n",
+        toml_str(name),
+        if top.contains("geo =") { "" } else { "geo = \"pair.geo\"" }
+    )
+}
+
+/// A temporary folder holding `case.toml` and the pair's `.geo` (as `pair.geo` and `geo_name`).
+fn stage(text: &str, geo_name: &str) -> (tempfile::TempDir, PathBuf) {
+    let dir = tempfile::tempdir().unwrap();
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let geo = std::fs::read(root.join("compare/cases/two_oblique.geo")).unwrap();
+    std::fs::write(dir.path().join("pair.geo"), &geo).unwrap();
+    std::fs::write(dir.path().join(geo_name), &geo).unwrap();
+    let p = dir.path().join("case.toml");
+    std::fs::write(&p, text).unwrap();
+    (dir, p)
+}
+
+/// Every file under `dir`.
+fn files(dir: &Path) -> Vec<PathBuf> {
+    let mut out = Vec::new();
+    let mut todo = vec![dir.to_path_buf()];
+    while let Some(d) = todo.pop() {
+        for e in std::fs::read_dir(&d).unwrap() {
+            let p = e.unwrap().path();
+            if p.is_dir() {
+                todo.push(p);
+            } else {
+                out.push(p);
+            }
+        }
+    }
+    out.sort();
+    out
+}
+
+fn assert_no_pwned(dir: &Path) {
+    let bad: Vec<_> = files(dir)
+        .into_iter()
+        .filter(|p| p.to_string_lossy().contains("PWNED"))
+        .collect();
+    assert!(bad.is_empty(), "a payload ran: {bad:?}");
+}
+
+fn esys_rs(dir: &Path, args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_esys-rs"))
+        .current_dir(dir)
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+#[test]
+fn case_names_carrying_code_are_refused_with_a_located_message() {
+    for p in PAYLOADS {
+        let (dir, path) = stage(&case_text(p, ""), "pair.geo");
+        let e = check_case(&path).unwrap_err();
+        assert!(e.contains("case.toml:1:8: error: the case name"), "{p:?}: {e}");
+        assert!(e.contains("it must be letters, digits"), "{p:?}: {e}");
+        assert!(!e.contains('\n') && !e.contains('\r'), "{p:?}: raw control character in {e:?}");
+        let o = esys_rs(dir.path(), &["compare", "case.toml", "--out", "out"]);
+        assert!(!o.status.success());
+        assert!(!dir.path().join("out").exists(), "{p:?}: --out created");
+        assert_no_pwned(dir.path());
+    }
+}
+
+#[test]
+fn traversal_and_odd_names_are_refused() {
+    for name in [
+        "../x", "/tmp/x", "a/../../b", "..", ".", ".hidden", "-rf", "a..b", "", "a b", "a\u{0}b",
+        "caf\u{e9}", "a\\b",
+    ] {
+        let (_dir, path) = stage(&case_text(name, ""), "pair.geo");
+        let e = check_case(&path).unwrap_err();
+        assert!(e.contains(":1:8: error: the case name"), "{name:?}: {e}");
+    }
+    let long = "a".repeat(65);
+    let (_dir, path) = stage(&case_text(&long, ""), "pair.geo");
+    assert!(check_case(&path).unwrap_err().contains("longer than 64"));
+    let (_dir, path) = stage(&case_text(&"a".repeat(64), ""), "pair.geo");
+    check_case(&path).unwrap();
+}
+
+#[test]
+fn payloads_in_string_fields_are_refused() {
+    for p in PAYLOADS {
+        let plain = case_text("ok", "");
+        let geo = toml_str(&format!("{p}.geo"));
+        for (text, want) in [
+            (
+                plain.replace("kind = \"pair\"", &format!("kind = {}", toml_str(p))),
+                &["case.toml:3:8: error: kind must be"][..],
+            ),
+            (
+                case_text("ok", &format!("analytic = {}", toml_str(p))),
+                &["case.toml:2:12: error: analytic must be"][..],
+            ),
+            (
+                plain.replace("geo = \"pair.geo\"", &format!("geo = {geo}")),
+                &[
+                    "case.toml:5:7: error: geo must be the path of a .geo file",
+                    ".geo: cannot read: No such file",
+                ][..],
+            ),
+            (
+                plain.replace(
+                    "codes = [\"esys-rs\", \"esys-particle\", \"liggghts\", \"yade\"]",
+                    &format!("codes = [{}]", toml_str(p)),
+                ),
+                &["case.toml:4:9: error: unknown code"][..],
+            ),
+        ] {
+            let (dir, path) = stage(&text, "pair.geo");
+            let e = check_case(&path).unwrap_err();
+            assert!(want.iter().any(|w| e.contains(w)), "{p:?}: {e}");
+            assert!(!e.contains('\n') && !e.contains('\r'), "{p:?}: raw control character in {e:?}");
+            assert_no_pwned(dir.path());
+        }
+    }
+}
+
+/// A case whose free text carries every payload: the description, a tolerance name, and the
+/// `.geo` file's name (a legal file name with quotes and `$`).
+fn free_text_case() -> (tempfile::TempDir, PathBuf) {
+    let geo = "it's \"$(touch GEO)\".geo";
+    let top = format!(
+        "description = {}\ngeo = {}",
+        toml_str(&PAYLOADS.join(" ")),
+        toml_str(geo)
+    );
+    let text = format!(
+        "{}\n[tolerance]\n{} = 0.5\n",
+        case_text("free_text", &top),
+        toml_str("<script>x</script>\nshell touch PWNED")
+    );
+    stage(&text, geo)
+}
+
+#[test]
+fn free_text_never_reaches_a_generated_input() {
+    let (dir, path) = free_text_case();
+    let summary = check_case(&path).unwrap();
+    assert!(summary.contains("case free_text (pair): 2 particles"), "{summary}");
+    let (case, cdir) = Case::load(&path).unwrap();
+    let parts = codes::particles(&case, &cdir).unwrap();
+    let inputs = codes::all_inputs(&case, &parts).unwrap();
+    let made: Vec<(&str, &str)> = inputs.iter().map(|(c, f, _)| (c.as_str(), *f)).collect();
+    for want in [
+        ("esys-rs", "deck.py"),
+        ("esys-particle", "deck.py"),
+        ("liggghts", "in.case"),
+        ("liggghts", "data.case"),
+        ("yade", "case.py"),
+        ("yade", "particles.csv"),
+    ] {
+        assert!(made.contains(&want), "{want:?} not generated: {made:?}");
+    }
+    for (code, file, text) in &inputs {
+        for bad in ["PWNED", "import os", "shell", "<script>", "it's", "$("] {
+            assert!(!text.contains(bad), "{code} {file} holds {bad:?}");
+        }
+    }
+    // check_case wrote nothing
+    assert_eq!(files(dir.path()).len(), 3);
+}
+
+#[test]
+fn generated_inputs_run_in_every_installed_code_and_no_payload_runs() {
+    let (dir, _path) = free_text_case();
+    let o = esys_rs(dir.path(), &["compare", "case.toml", "--out", "out"]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.code().is_some(), "killed: {err}");
+    let out = dir.path().join("out");
+    // esys-rs always runs; the peers run where installed (no stored reference for this case)
+    for (code, bin, input) in [
+        ("esys-rs", None, "deck.py"),
+        ("esys-particle", Some("esysparticle"), "deck.py"),
+        ("liggghts", Some("liggghts"), "in.case"),
+        ("yade", Some("yade"), "case.py"),
+    ] {
+        if bin.is_some_and(|b| codes::which(b).is_none()) {
+            eprintln!("{code} is not installed: its input was only generated");
+            continue;
+        }
+        let d = out.join(code);
+        assert!(d.join(input).exists(), "{code}: no {input}: {err}");
+        let status = std::fs::read_to_string(d.join("esys-rs.status")).unwrap();
+        assert!(status.starts_with("esys-rs run status: complete"), "{code}: {status}");
+    }
+    assert_no_pwned(dir.path());
+    let html = std::fs::read_to_string(out.join("report.html")).unwrap();
+    let md = std::fs::read_to_string(out.join("report.md")).unwrap();
+    assert!(!html.contains("open('PWNED'") && !html.contains("<script>"), "{html}");
+    assert!(!md.contains("\nimport os") && !md.contains("\nshell"), "{md}");
+}
+
+#[test]
+fn stored_metric_names_are_escaped_in_the_reports() {
+    let (dir, _path) = stage(&case_text("escaped", ""), "pair.geo");
+    let rd = dir.path().join("reference_data/esys-rs/escaped");
+    std::fs::create_dir_all(&rd).unwrap();
+    std::fs::write(
+        rd.join("metrics.json"),
+        r#"{"version": "<b>1</b>", "command": "a | b `c` <i>", "wall_s": 1.0, "particle_steps_per_s": 1.0, "source": "x", "metrics": {"<script>alert(1)</script>": 1.0, "a|b\nc": 2.0}}"#,
+    )
+    .unwrap();
+    std::fs::write(
+        rd.join("series.json"),
+        r#"{"scalars": {}, "series": {"<script>s</script>": [[0.0, 1.0], [1.0, 2.0]]}}"#,
+    )
+    .unwrap();
+    let o = esys_rs(
+        dir.path(),
+        &[
+            "compare", "case.toml", "--out", "out", "--codes", "esys-rs", "--stored", "esys-rs",
+        ],
+    );
+    assert!(o.status.code().is_some());
+    let out = dir.path().join("out");
+    let html = std::fs::read_to_string(out.join("report.html")).unwrap();
+    assert!(!html.contains("<script>") && !html.contains("<b>1") && !html.contains("<i>"));
+    assert!(html.contains("&lt;script&gt;alert(1)&lt;/script&gt;"), "{html}");
+    let md = std::fs::read_to_string(out.join("report.md")).unwrap();
+    assert!(!md.contains("<script>") && !md.contains("<i>"), "{md}");
+    assert!(md.contains("&lt;script&gt;alert(1)&lt;/script&gt;"), "{md}");
+    assert!(md.contains("a\\|b c"), "{md}");
+    assert!(md.contains("a \\| b \\`c\\`"), "{md}");
+}
+
+#[test]
+fn a_reference_folder_that_leads_outside_reference_data_is_refused() {
+    let (dir, _path) = stage(&case_text("linked", ""), "pair.geo");
+    let elsewhere = dir.path().join("elsewhere");
+    std::fs::create_dir_all(&elsewhere).unwrap();
+    std::fs::write(elsewhere.join("metrics.json"), "{}").unwrap();
+    std::fs::create_dir_all(dir.path().join("reference_data/esys-rs")).unwrap();
+    std::os::unix::fs::symlink(&elsewhere, dir.path().join("reference_data/esys-rs/linked"))
+        .unwrap();
+    let o = esys_rs(
+        dir.path(),
+        &["compare", "case.toml", "--out", "out", "--codes", "esys-rs", "--stored", "esys-rs"],
+    );
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(!o.status.success());
+    assert!(err.contains("a stored reference must stay inside reference_data/"), "{err}");
+}
+
+#[test]
+fn a_run_over_its_time_limit_is_killed_and_marked_incomplete() {
+    let text = case_text("slow", "time_limit = 0.3")
+        .replace("nsteps = 40", "nsteps = 900000000")
+        .replace("every = 2", "every = 100000000")
+        .replace("velocities = [[0, 1.0, 0.0, 0.0]]", "velocities = []");
+    let (dir, _path) = stage(&text, "pair.geo");
+    let t0 = std::time::Instant::now();
+    let o = esys_rs(
+        dir.path(),
+        &["compare", "case.toml", "--out", "out", "--codes", "esys-rs"],
+    );
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(!o.status.success());
+    assert!(
+        err.contains("esys-rs: still running after its time limit of 0.3 s; its processes were killed"),
+        "{err}"
+    );
+    assert!(t0.elapsed().as_secs_f64() < 30.0);
+    let status = std::fs::read_to_string(dir.path().join("out/esys-rs/esys-rs.status")).unwrap();
+    assert!(status.starts_with("esys-rs run status: incomplete: esys-rs: still running"), "{status}");
+    // and --reuse refuses that folder
+    let o = esys_rs(
+        dir.path(),
+        &["compare", "case.toml", "--out", "out2", "--codes", "esys-rs", "--reuse", "out"],
+    );
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(err.contains("--reuse: out/esys-rs: the run in this folder is incomplete"), "{err}");
+    assert!(!dir.path().join("out2").exists());
+}
