@@ -186,7 +186,7 @@ impl Source {
             if let Some(h) = t.strip_prefix('[') {
                 let name = h.split(']').next().unwrap_or("").trim().to_string();
                 if Some(name.as_str()) == table {
-                    header = Some((i + 1, line.len() - t.len() + 1));
+                    header = Some((i + 1, line[..line.len() - t.len()].chars().count() + 1));
                 }
                 current = Some(name);
                 continue;
@@ -200,7 +200,7 @@ impl Source {
             let after = rest.trim_start();
             if let Some(v) = after.strip_prefix('=') {
                 let value = v.trim_start();
-                let col = line.len() - value.len() + 1;
+                let col = line[..line.len() - value.len()].chars().count() + 1;
                 return Some((i + 1, col));
             }
         }

@@ -284,12 +284,16 @@ fn particle_id(f: &Path, v: f64, info: &HashMap<i64, (f64, bool)>) -> Result<i64
     Ok(id)
 }
 
-/// A frame read from `f`: rows sorted by id, one per particle of the case.
+/// A frame read from `f`: rows sorted by id, at most one per particle of the case (particles
+/// that left the domain are gone from the outputs, as in ESyS).
 fn frame(f: &Path, step: i64, mut rows: Vec<Row>, n: usize) -> Result<Frame, String> {
     rows.sort_by_key(|r| r.id);
-    if rows.len() != n || rows.windows(2).any(|w| w[0].id == w[1].id) {
+    if let Some(w) = rows.windows(2).find(|w| w[0].id == w[1].id) {
+        return Err(format!("{}: particle {} appears twice", f.display(), w[0].id));
+    }
+    if rows.len() > n {
         return Err(format!(
-            "{}: expected one row for each of the {n} particles, found {} rows",
+            "{}: {} rows for the case's {n} particles",
             f.display(),
             rows.len()
         ));

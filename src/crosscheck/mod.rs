@@ -111,8 +111,8 @@ fn to_grains(f: &codes::Frame) -> Vec<Grain> {
         .collect()
 }
 
-/// The measurements of one code's frames (at least one frame; a pair case's frames hold two
-/// rows each, as the readers check).
+/// The measurements of one code's frames: an error when there are none, or when a pair case's
+/// frame lacks one of its two particles.
 pub fn measure(case: &Case, fr: &Frames) -> Result<Metrics, String> {
     let (Some(first), Some(last)) = (fr.frames.first(), fr.frames.last()) else {
         return Err("no output frames to measure".into());
@@ -198,8 +198,12 @@ fn measure_column(case: &Case, fr: &Frames, first: &codes::Frame, last: &codes::
 /// The first two rows of a frame (a pair case's two particles).
 fn pair_rows(f: &codes::Frame) -> Result<(&codes::Row, &codes::Row), String> {
     match f.rows.as_slice() {
-        [a, b, ..] => Ok((a, b)),
-        _ => Err(format!("step {}: a pair case's output needs 2 rows, found {}", f.step, f.rows.len())),
+        [a, b] => Ok((a, b)),
+        _ => Err(format!(
+            "the output of step {} holds {} of the pair's 2 particles (one left the domain?)",
+            f.step,
+            f.rows.len()
+        )),
     }
 }
 

@@ -103,7 +103,12 @@ pub fn run_logged(mut cmd: Command, dir: &Path, what: &str, limit_s: f64) -> Res
 
 /// Poll the child until it exits, the limit passes or a stop is requested.
 fn wait(g: &mut Group, what: &str, limit_s: f64, t0: Instant) -> Result<ExitStatus, String> {
-    let limit = Duration::from_secs_f64(limit_s.clamp(0.0, 1e9));
+    // validated by the caller; a non-finite value would make from_secs_f64 panic
+    let limit = Duration::from_secs_f64(if limit_s.is_finite() {
+        limit_s.clamp(0.0, 1e9)
+    } else {
+        1e9
+    });
     loop {
         match g.child.try_wait() {
             Ok(Some(s)) => {
