@@ -320,3 +320,118 @@ fn a_run_over_its_time_limit_is_killed_and_marked_incomplete() {
     assert!(err.contains("--reuse: out/esys-rs: the run in this folder is incomplete"), "{err}");
     assert!(!dir.path().join("out2").exists());
 }
+
+/// A small deterministic generator (xorshift), so a failure names a reproducible mutant.
+struct Rng(u64);
+
+impl Rng {
+    fn next(&mut self) -> u64 {
+        self.0 ^= self.0 << 13;
+        self.0 ^= self.0 >> 7;
+        self.0 ^= self.0 << 17;
+        self.0
+    }
+
+    fn below(&mut self, n: usize) -> usize {
+        (self.next() % n.max(1) as u64) as usize
+    }
+}
+
+/// One mutant of a case file: a value swapped for an odd one, a line dropped or doubled, a byte
+/// changed, or the text cut short.
+fn mutate(text: &str, rng: &mut Rng) -> String {
+    const ODD: &[&str] = &[
+        "0",
+        "-1",
+        "nan",
+        "inf",
+        "-inf",
+        "1e308",
+        "-1e-308",
+        "9223372036854775807",
+        "-9223372036854775808",
+        "0.5",
+        "1e30",
+        "\"x\"",
+        "[]",
+        "[[]]",
+        "{}",
+        "[[1e300, 1, 1, 1]]",
+    ];
+    let mut lines: Vec<String> = text.lines().map(String::from).collect();
+    if lines.is_empty() {
+        return String::new();
+    }
+    let k = rng.below(lines.len());
+    match rng.below(5) {
+        0 => {
+            if let Some((key, _)) = lines[k].split_once('=') {
+                lines[k] = format!("{key}= {}", ODD[rng.below(ODD.len())]);
+            }
+        }
+        1 => {
+            lines.remove(k);
+        }
+        2 => {
+            let l = lines[k].clone();
+            lines.insert(k, l);
+        }
+        3 => {
+            let mut b = lines[k].clone().into_bytes();
+            if !b.is_empty() {
+                let i = rng.below(b.len());
+                let pool = b"0-.e[]\"=\n\r\\ #9";
+                b[i] = pool[rng.below(pool.len())];
+            }
+            lines[k] = String::from_utf8_lossy(&b).into_owned();
+        }
+        _ => {
+            let all = lines.join("\n");
+            let mut cut = rng.below(all.len());
+            while !all.is_char_boundary(cut) {
+                cut -= 1;
+            }
+            return all[..cut].to_string();
+        }
+    }
+    lines.join("\n") + "\n"
+}
+
+#[test]
+fn check_case_never_panics_on_mutated_case_files_and_writes_nothing() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("compare/cases");
+    let dir = tempfile::tempdir().unwrap();
+    let seeds: Vec<String> = ["two_normal", "two_oblique", "two_oblique_rolling", "column_tiny"]
+        .iter()
+        .map(|n| std::fs::read_to_string(root.join(format!("{n}.toml"))).unwrap())
+        .collect();
+    for geo in ["two_normal.geo", "two_oblique.geo", "column_tiny.geo"] {
+        std::fs::copy(root.join(geo), dir.path().join(geo)).unwrap();
+    }
+    let path = dir.path().join("mutant.toml");
+    let mut rng = Rng(0x9E37_79B9_7F4A_7C15);
+    let (mut ok, mut refused) = (0, 0);
+    // more with XCHECK_MUTANTS=N (a longer hunt by hand)
+    let n: usize = std::env::var("XCHECK_MUTANTS")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(3000);
+    for i in 0..n {
+        let mut text = seeds[i % seeds.len()].clone();
+        for _ in 0..1 + rng.below(3) {
+            text = mutate(&text, &mut rng);
+        }
+        std::fs::write(&path, &text).unwrap();
+        match std::panic::catch_unwind(|| check_case(&path)) {
+            Ok(Ok(_)) => ok += 1,
+            Ok(Err(e)) => {
+                assert!(e.contains("mutant.toml"), "mutant {i}: unlocated error {e}\n{text}");
+                refused += 1;
+            }
+            Err(_) => panic!("mutant {i} panicked:\n{text}"),
+        }
+    }
+    eprintln!("{n} mutants: {ok} accepted, {refused} refused with a located error, 0 panics");
+    assert!(ok > n / 30 && refused > n / 3, "ok {ok}, refused {refused}");
+    assert_eq!(files(dir.path()).len(), 4, "check_case wrote a file");
+}
