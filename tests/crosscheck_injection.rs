@@ -99,9 +99,15 @@ fn case_names_carrying_code_are_refused_with_a_located_message() {
     for p in PAYLOADS {
         let (dir, path) = stage(&case_text(p, ""), "pair.geo");
         let e = check_case(&path).unwrap_err();
-        assert!(e.contains("case.toml:1:8: error: the case name"), "{p:?}: {e}");
+        assert!(
+            e.contains("case.toml:1:8: error: the case name"),
+            "{p:?}: {e}"
+        );
         assert!(e.contains("it must be letters, digits"), "{p:?}: {e}");
-        assert!(!e.contains('\n') && !e.contains('\r'), "{p:?}: raw control character in {e:?}");
+        assert!(
+            !e.contains('\n') && !e.contains('\r'),
+            "{p:?}: raw control character in {e:?}"
+        );
         let o = esys_rs(dir.path(), &["compare", "case.toml", "--out", "out"]);
         assert!(!o.status.success());
         assert!(!dir.path().join("out").exists(), "{p:?}: --out created");
@@ -112,8 +118,19 @@ fn case_names_carrying_code_are_refused_with_a_located_message() {
 #[test]
 fn traversal_and_odd_names_are_refused() {
     for name in [
-        "../x", "/tmp/x", "a/../../b", "..", ".", ".hidden", "-rf", "a..b", "", "a b", "a\u{0}b",
-        "caf\u{e9}", "a\\b",
+        "../x",
+        "/tmp/x",
+        "a/../../b",
+        "..",
+        ".",
+        ".hidden",
+        "-rf",
+        "a..b",
+        "",
+        "a b",
+        "a\u{0}b",
+        "caf\u{e9}",
+        "a\\b",
     ] {
         let (_dir, path) = stage(&case_text(name, ""), "pair.geo");
         let e = check_case(&path).unwrap_err();
@@ -158,7 +175,10 @@ fn payloads_in_string_fields_are_refused() {
             let (dir, path) = stage(&text, "pair.geo");
             let e = check_case(&path).unwrap_err();
             assert!(want.iter().any(|w| e.contains(w)), "{p:?}: {e}");
-            assert!(!e.contains('\n') && !e.contains('\r'), "{p:?}: raw control character in {e:?}");
+            assert!(
+                !e.contains('\n') && !e.contains('\r'),
+                "{p:?}: raw control character in {e:?}"
+            );
             assert_no_pwned(dir.path());
         }
     }
@@ -185,7 +205,10 @@ fn free_text_case() -> (tempfile::TempDir, PathBuf) {
 fn free_text_never_reaches_a_generated_input() {
     let (dir, path) = free_text_case();
     let summary = check_case(&path).unwrap();
-    assert!(summary.contains("case free_text (pair): 2 particles"), "{summary}");
+    assert!(
+        summary.contains("case free_text (pair): 2 particles"),
+        "{summary}"
+    );
     let (case, cdir) = Case::load(&path).unwrap();
     let parts = codes::particles(&case, &cdir).unwrap();
     let inputs = codes::all_inputs(&case, &parts).unwrap();
@@ -230,13 +253,22 @@ fn generated_inputs_run_in_every_installed_code_and_no_payload_runs() {
         let d = out.join(code);
         assert!(d.join(input).exists(), "{code}: no {input}: {err}");
         let status = std::fs::read_to_string(d.join("esys-rs.status")).unwrap();
-        assert!(status.starts_with("esys-rs run status: complete"), "{code}: {status}");
+        assert!(
+            status.starts_with("esys-rs run status: complete"),
+            "{code}: {status}"
+        );
     }
     assert_no_pwned(dir.path());
     let html = std::fs::read_to_string(out.join("report.html")).unwrap();
     let md = std::fs::read_to_string(out.join("report.md")).unwrap();
-    assert!(!html.contains("open('PWNED'") && !html.contains("<script>"), "{html}");
-    assert!(!md.contains("\nimport os") && !md.contains("\nshell"), "{md}");
+    assert!(
+        !html.contains("open('PWNED'") && !html.contains("<script>"),
+        "{html}"
+    );
+    assert!(
+        !md.contains("\nimport os") && !md.contains("\nshell"),
+        "{md}"
+    );
 }
 
 #[test]
@@ -257,14 +289,24 @@ fn stored_metric_names_are_escaped_in_the_reports() {
     let o = esys_rs(
         dir.path(),
         &[
-            "compare", "case.toml", "--out", "out", "--codes", "esys-rs", "--stored", "esys-rs",
+            "compare",
+            "case.toml",
+            "--out",
+            "out",
+            "--codes",
+            "esys-rs",
+            "--stored",
+            "esys-rs",
         ],
     );
     assert!(o.status.code().is_some());
     let out = dir.path().join("out");
     let html = std::fs::read_to_string(out.join("report.html")).unwrap();
     assert!(!html.contains("<script>") && !html.contains("<b>1") && !html.contains("<i>"));
-    assert!(html.contains("&lt;script&gt;alert(1)&lt;/script&gt;"), "{html}");
+    assert!(
+        html.contains("&lt;script&gt;alert(1)&lt;/script&gt;"),
+        "{html}"
+    );
     let md = std::fs::read_to_string(out.join("report.md")).unwrap();
     assert!(!md.contains("<script>") && !md.contains("<i>"), "{md}");
     assert!(md.contains("&lt;script&gt;alert(1)&lt;/script&gt;"), "{md}");
@@ -283,11 +325,23 @@ fn a_reference_folder_that_leads_outside_reference_data_is_refused() {
         .unwrap();
     let o = esys_rs(
         dir.path(),
-        &["compare", "case.toml", "--out", "out", "--codes", "esys-rs", "--stored", "esys-rs"],
+        &[
+            "compare",
+            "case.toml",
+            "--out",
+            "out",
+            "--codes",
+            "esys-rs",
+            "--stored",
+            "esys-rs",
+        ],
     );
     let err = String::from_utf8_lossy(&o.stderr);
     assert!(!o.status.success());
-    assert!(err.contains("a stored reference must stay inside reference_data/"), "{err}");
+    assert!(
+        err.contains("a stored reference must stay inside reference_data/"),
+        "{err}"
+    );
 }
 
 #[test]
@@ -305,19 +359,36 @@ fn a_run_over_its_time_limit_is_killed_and_marked_incomplete() {
     let err = String::from_utf8_lossy(&o.stderr);
     assert!(!o.status.success());
     assert!(
-        err.contains("esys-rs: still running after its time limit of 0.3 s; its processes were killed"),
+        err.contains(
+            "esys-rs: still running after its time limit of 0.3 s; its processes were killed"
+        ),
         "{err}"
     );
     assert!(t0.elapsed().as_secs_f64() < 30.0);
     let status = std::fs::read_to_string(dir.path().join("out/esys-rs/esys-rs.status")).unwrap();
-    assert!(status.starts_with("esys-rs run status: incomplete: esys-rs: still running"), "{status}");
+    assert!(
+        status.starts_with("esys-rs run status: incomplete: esys-rs: still running"),
+        "{status}"
+    );
     // and --reuse refuses that folder
     let o = esys_rs(
         dir.path(),
-        &["compare", "case.toml", "--out", "out2", "--codes", "esys-rs", "--reuse", "out"],
+        &[
+            "compare",
+            "case.toml",
+            "--out",
+            "out2",
+            "--codes",
+            "esys-rs",
+            "--reuse",
+            "out",
+        ],
     );
     let err = String::from_utf8_lossy(&o.stderr);
-    assert!(err.contains("--reuse: out/esys-rs: the run in this folder is incomplete"), "{err}");
+    assert!(
+        err.contains("--reuse: out/esys-rs: the run in this folder is incomplete"),
+        "{err}"
+    );
     assert!(!dir.path().join("out2").exists());
 }
 
@@ -401,10 +472,15 @@ fn mutate(text: &str, rng: &mut Rng) -> String {
 fn check_case_never_panics_on_mutated_case_files_and_writes_nothing() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("compare/cases");
     let dir = tempfile::tempdir().unwrap();
-    let seeds: Vec<String> = ["two_normal", "two_oblique", "two_oblique_rolling", "column_tiny"]
-        .iter()
-        .map(|n| std::fs::read_to_string(root.join(format!("{n}.toml"))).unwrap())
-        .collect();
+    let seeds: Vec<String> = [
+        "two_normal",
+        "two_oblique",
+        "two_oblique_rolling",
+        "column_tiny",
+    ]
+    .iter()
+    .map(|n| std::fs::read_to_string(root.join(format!("{n}.toml"))).unwrap())
+    .collect();
     for geo in ["two_normal.geo", "two_oblique.geo", "column_tiny.geo"] {
         std::fs::copy(root.join(geo), dir.path().join(geo)).unwrap();
     }
@@ -425,7 +501,10 @@ fn check_case_never_panics_on_mutated_case_files_and_writes_nothing() {
         match std::panic::catch_unwind(|| check_case(&path)) {
             Ok(Ok(_)) => ok += 1,
             Ok(Err(e)) => {
-                assert!(e.contains("mutant.toml"), "mutant {i}: unlocated error {e}\n{text}");
+                assert!(
+                    e.contains("mutant.toml"),
+                    "mutant {i}: unlocated error {e}\n{text}"
+                );
                 refused += 1;
             }
             Err(_) => panic!("mutant {i} panicked:\n{text}"),

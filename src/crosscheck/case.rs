@@ -61,9 +61,7 @@ pub fn check_identifier(s: &str, what: &str) -> Result<(), String> {
         return Err(format!("the {what} is empty; it must be {RULE}"));
     }
     if s.chars().count() > MAX_NAME {
-        return Err(format!(
-            "the {what} is longer than {MAX_NAME} characters"
-        ));
+        return Err(format!("the {what} is longer than {MAX_NAME} characters"));
     }
     if let Some(c) = s
         .chars()
@@ -213,10 +211,7 @@ impl Case {
     pub fn load(path: &Path) -> Result<(Case, PathBuf), String> {
         let text = read_small(path, MAX_CASE_BYTES)?;
         let mut case: Case = toml::from_str(&text).map_err(|e| {
-            let at = e
-                .span()
-                .map(|s| line_col(&text, s.start))
-                .unwrap_or((1, 1));
+            let at = e.span().map(|s| line_col(&text, s.start)).unwrap_or((1, 1));
             format!(
                 "{}:{}:{}: error: {}",
                 path.display(),
@@ -249,7 +244,11 @@ impl Case {
         self.validate_initial()?;
         for (k, v) in &self.tolerance {
             if k.chars().count() > 200 {
-                return Err(self.error(Some("tolerance"), "", "a tolerance name is longer than 200 characters"));
+                return Err(self.error(
+                    Some("tolerance"),
+                    "",
+                    "a tolerance name is longer than 200 characters",
+                ));
             }
             if !(v.is_finite() && *v >= 0.0) {
                 return Err(self.error(
@@ -288,7 +287,10 @@ impl Case {
             }
         }
         if self.description.chars().count() > 10_000 {
-            return top("description", "the description is longer than 10000 characters".into());
+            return top(
+                "description",
+                "the description is longer than 10000 characters".into(),
+            );
         }
         let geo_ok = !self.geo.is_empty()
             && self.geo.len() <= 4096
@@ -314,7 +316,13 @@ impl Case {
             }
         }
         let column = self.kind == "column";
-        self.number(None, "li", self.li, if column { Bound::Positive } else { Bound::Any }, MAX_COORD)?;
+        self.number(
+            None,
+            "li",
+            self.li,
+            if column { Bound::Positive } else { Bound::Any },
+            MAX_COORD,
+        )?;
         self.number(None, "floor_top", self.floor_top, Bound::Any, MAX_COORD)?;
         if let Some(t) = self.time_limit {
             self.number(None, "time_limit", t, Bound::Positive, 1e7)?;
@@ -341,7 +349,10 @@ impl Case {
         }
         let at = |key: &str, msg: String| Err(self.error(Some("physics"), key, &msg));
         if !(1..=MAX_STEPS).contains(&ph.nsteps) {
-            return at("nsteps", format!("nsteps must be 1 to {MAX_STEPS}, found {}", ph.nsteps));
+            return at(
+                "nsteps",
+                format!("nsteps must be 1 to {MAX_STEPS}, found {}", ph.nsteps),
+            );
         }
         if !(1..=ph.nsteps).contains(&ph.every) {
             return at(
@@ -372,7 +383,10 @@ impl Case {
             );
         }
         if ph.width > 2.0 * MAX_COORD {
-            return at("width", format!("width must be at most {} m", 2.0 * MAX_COORD));
+            return at(
+                "width",
+                format!("width must be at most {} m", 2.0 * MAX_COORD),
+            );
         }
         Ok(())
     }
@@ -407,7 +421,14 @@ impl Case {
         Ok(())
     }
 
-    fn number(&self, table: Option<&str>, key: &str, v: f64, b: Bound, max: f64) -> Result<(), String> {
+    fn number(
+        &self,
+        table: Option<&str>,
+        key: &str,
+        v: f64,
+        b: Bound,
+        max: f64,
+    ) -> Result<(), String> {
         let ok = v.is_finite()
             && v.abs() <= max
             && match b {
@@ -498,7 +519,10 @@ pub fn read_small(path: &Path, max: u64) -> Result<String, String> {
     let meta =
         std::fs::metadata(path).map_err(|e| format!("{}: cannot read: {e}", path.display()))?;
     if !meta.is_file() {
-        return Err(format!("{}: cannot read: not a regular file", path.display()));
+        return Err(format!(
+            "{}: cannot read: not a regular file",
+            path.display()
+        ));
     }
     if meta.len() > max {
         return Err(format!(

@@ -92,7 +92,10 @@ pub fn particles(case: &Case, dir: &Path) -> Result<Particles, String> {
         .collect();
     let bad = |msg: String| Err(case.error(None, "geo", &format!("{}: {msg}", path.display())));
     if case.kind == "pair" && list.len() != 2 {
-        return bad(format!("a pair case needs 2 particles, found {}", list.len()));
+        return bad(format!(
+            "a pair case needs 2 particles, found {}",
+            list.len()
+        ));
     }
     if case.kind == "column" && !list.iter().any(|x| !x.3) {
         return bad("a column case needs at least one mobile particle (tag 2)".into());
@@ -121,7 +124,10 @@ pub fn particles(case: &Case, dir: &Path) -> Result<Particles, String> {
             return Err(case.error(
                 Some("initial"),
                 key,
-                &format!("{key}: there is no particle {} in {}", v[0] as i64, case.geo),
+                &format!(
+                    "{key}: there is no particle {} in {}",
+                    v[0] as i64, case.geo
+                ),
             ));
         }
     }
@@ -172,7 +178,10 @@ pub fn peer(code: &str, esys_rs_exe: &Path) -> Option<Box<dyn PeerCode>> {
 }
 
 /// Every code's inputs of a case, in memory: (code, file, text).
-pub fn all_inputs(case: &Case, p: &Particles) -> Result<Vec<(String, &'static str, String)>, String> {
+pub fn all_inputs(
+    case: &Case,
+    p: &Particles,
+) -> Result<Vec<(String, &'static str, String)>, String> {
     let mut out = Vec::new();
     for code in &case.codes {
         let peer = peer(code, Path::new("esys-rs"))
@@ -289,7 +298,11 @@ fn particle_id(f: &Path, v: f64, info: &HashMap<i64, (f64, bool)>) -> Result<i64
 fn frame(f: &Path, step: i64, mut rows: Vec<Row>, n: usize) -> Result<Frame, String> {
     rows.sort_by_key(|r| r.id);
     if let Some(w) = rows.windows(2).find(|w| w[0].id == w[1].id) {
-        return Err(format!("{}: particle {} appears twice", f.display(), w[0].id));
+        return Err(format!(
+            "{}: particle {} appears twice",
+            f.display(),
+            w[0].id
+        ));
     }
     if rows.len() > n {
         return Err(format!(

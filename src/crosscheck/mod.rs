@@ -465,7 +465,11 @@ fn case_notes(case: &Case) -> Vec<String> {
 }
 
 /// A code's stored reference (`metrics.json`, `series.json`), or None when there is none.
-fn load_stored(root: &Path, code: &str, case: &Case) -> Result<Option<(CodeSummary, PathBuf)>, String> {
+fn load_stored(
+    root: &Path,
+    code: &str,
+    case: &Case,
+) -> Result<Option<(CodeSummary, PathBuf)>, String> {
     let rd = reference_dir(root, code, &case.name)?;
     let Ok(t) = case::read_small(&rd.join("metrics.json"), 64 << 20) else {
         return Ok(None);
@@ -568,7 +572,8 @@ fn check_reuse(case: &Case, o: &Options) -> Result<(), String> {
         for code in &case.codes {
             let dir = d.join(code);
             if dir.join("run.log").exists() {
-                crate::output::status::require_complete(&dir).map_err(|e| format!("--reuse: {e}"))?;
+                crate::output::status::require_complete(&dir)
+                    .map_err(|e| format!("--reuse: {e}"))?;
             }
         }
     }
@@ -576,7 +581,13 @@ fn check_reuse(case: &Case, o: &Options) -> Result<(), String> {
 }
 
 /// Write a run as the code's stored reference.
-fn store(root: &Path, code: &str, case: &Case, case_path: &Path, s: &CodeSummary) -> Result<(), String> {
+fn store(
+    root: &Path,
+    code: &str,
+    case: &Case,
+    case_path: &Path,
+    s: &CodeSummary,
+) -> Result<(), String> {
     let rd = reference_dir(root, code, &case.name)?;
     std::fs::create_dir_all(&rd).map_err(|e| format!("{}: {e}", rd.display()))?;
     inside_reference_data(root, &rd)?;

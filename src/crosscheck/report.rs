@@ -149,7 +149,11 @@ pub fn write(s: &Summary, out: &Path) -> Result<(), String> {
     for k in &mkeys {
         let _ = write!(doc, "| {} |", md(k));
         for c in s.codes.values() {
-            let _ = write!(doc, " {} |", c.metrics.get(k).map_or("".into(), |v| num(*v)));
+            let _ = write!(
+                doc,
+                " {} |",
+                c.metrics.get(k).map_or("".into(), |v| num(*v))
+            );
         }
         doc.push('\n');
     }

@@ -106,7 +106,10 @@ pub fn deck(case: &Case, p: &Particles) -> Result<String, String> {
     let periodic = ph.width > 0.0;
     let rmax = p.list.iter().map(|x| x.2).fold(0.0, f64::max);
     let (y0, y1) = y_extent(case, p);
-    let (y0, y1) = (finite("the box's y min", y0)?, finite("the box's y max", y1)?);
+    let (y0, y1) = (
+        finite("the box's y min", y0)?,
+        finite("the box's y max", y1)?,
+    );
     let [x0, x1, z0, z1] = ph.domain;
     let workers = workers(case);
     let mut d = String::new();

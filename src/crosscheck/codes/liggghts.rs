@@ -22,7 +22,10 @@ impl PeerCode for Liggghts {
     }
 
     fn inputs(&self, case: &Case, p: &Particles) -> Result<Vec<(&'static str, String)>, String> {
-        Ok(vec![("in.case", script(case, p)?), ("data.case", data(case, p)?)])
+        Ok(vec![
+            ("in.case", script(case, p)?),
+            ("data.case", data(case, p)?),
+        ])
     }
 
     fn command(&self, _case: &Case) -> Launch {
@@ -53,7 +56,10 @@ fn data(case: &Case, p: &Particles) -> Result<String, String> {
     let ph = &case.physics;
     let [x0, x1, z0, z1] = ph.domain;
     let (y0, y1) = y_extent(case, p);
-    let (y0, y1) = (finite("the box's y min", y0)?, finite("the box's y max", y1)?);
+    let (y0, y1) = (
+        finite("the box's y min", y0)?,
+        finite("the box's y max", y1)?,
+    );
     let mut data = format!(
         "LIGGGHTS data file written by esys-rs compare, case {}\n\n{} atoms\n3 atom types\n\n{x0:e} {x1:e} xlo xhi\n{y0:e} {y1:e} ylo yhi\n{z0:e} {z1:e} zlo zhi\n\nAtoms\n\n",
         case.name,
