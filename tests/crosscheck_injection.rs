@@ -271,6 +271,12 @@ fn generated_inputs_run_in_every_installed_code_and_no_payload_runs() {
     );
 }
 
+/// `compare case.toml` in `dir` with esys-rs's stored reference (`dir/reference_data/`).
+fn compare_stored_esys_rs(dir: &Path) -> Output {
+    let args = "compare case.toml --out out --codes esys-rs --stored esys-rs";
+    esys_rs(dir, &args.split(' ').collect::<Vec<_>>())
+}
+
 #[test]
 fn stored_metric_names_are_escaped_in_the_reports() {
     let (dir, _path) = stage(&case_text("escaped", ""), "pair.geo");
@@ -286,19 +292,7 @@ fn stored_metric_names_are_escaped_in_the_reports() {
         r#"{"scalars": {}, "series": {"<script>s</script>": [[0.0, 1.0], [1.0, 2.0]]}}"#,
     )
     .unwrap();
-    let o = esys_rs(
-        dir.path(),
-        &[
-            "compare",
-            "case.toml",
-            "--out",
-            "out",
-            "--codes",
-            "esys-rs",
-            "--stored",
-            "esys-rs",
-        ],
-    );
+    let o = compare_stored_esys_rs(dir.path());
     assert!(o.status.code().is_some());
     let out = dir.path().join("out");
     let html = std::fs::read_to_string(out.join("report.html")).unwrap();
@@ -323,19 +317,7 @@ fn a_reference_folder_that_leads_outside_reference_data_is_refused() {
     std::fs::create_dir_all(dir.path().join("reference_data/esys-rs")).unwrap();
     std::os::unix::fs::symlink(&elsewhere, dir.path().join("reference_data/esys-rs/linked"))
         .unwrap();
-    let o = esys_rs(
-        dir.path(),
-        &[
-            "compare",
-            "case.toml",
-            "--out",
-            "out",
-            "--codes",
-            "esys-rs",
-            "--stored",
-            "esys-rs",
-        ],
-    );
+    let o = compare_stored_esys_rs(dir.path());
     let err = String::from_utf8_lossy(&o.stderr);
     assert!(!o.status.success());
     assert!(

@@ -11,17 +11,26 @@ use crate::analysis::svg::{Plot, Series};
 use std::fmt::Write as _;
 use std::path::Path;
 
+/// The HTML entity of `c`, for the characters HTML (and Markdown, which passes HTML through)
+/// acts on.
+fn entity(c: char) -> Option<&'static str> {
+    Some(match c {
+        '&' => "&amp;",
+        '<' => "&lt;",
+        '>' => "&gt;",
+        '"' => "&quot;",
+        '\'' => "&#39;",
+        _ => return None,
+    })
+}
+
 /// Text for HTML element content and quoted attribute values.
 pub(crate) fn esc(s: &str) -> String {
     let mut o = String::with_capacity(s.len());
     for c in s.chars() {
-        match c {
-            '&' => o.push_str("&amp;"),
-            '<' => o.push_str("&lt;"),
-            '>' => o.push_str("&gt;"),
-            '"' => o.push_str("&quot;"),
-            '\'' => o.push_str("&#39;"),
-            c => o.push(c),
+        match entity(c) {
+            Some(e) => o.push_str(e),
+            None => o.push(c),
         }
     }
     o
@@ -32,10 +41,11 @@ pub(crate) fn esc(s: &str) -> String {
 pub(crate) fn md(s: &str) -> String {
     let mut o = String::with_capacity(s.len());
     for c in s.chars() {
+        if let Some(e) = entity(c) {
+            o.push_str(e);
+            continue;
+        }
         match c {
-            '&' => o.push_str("&amp;"),
-            '<' => o.push_str("&lt;"),
-            '>' => o.push_str("&gt;"),
             '\\' | '`' | '*' | '_' | '[' | ']' | '|' | '#' | '!' => {
                 o.push('\\');
                 o.push(c);
