@@ -77,3 +77,52 @@ fn a_bad_case_file_names_file_line_and_column() {
     assert!(err.contains("bad.toml:6:6: error:"), "{err}");
     assert!(!dir.path().join("out").exists());
 }
+
+/// In-process: the interrupt flag (set by SIGINT/SIGTERM once `interrupt::install` ran) stops a
+/// running code at once, kills its process group and marks its folder incomplete. The flag is
+/// process-wide and never cleared, which is harmless here: every other test of this file runs
+/// the cross-checker as a child process.
+#[test]
+fn an_interrupt_kills_the_running_code_and_marks_it_incomplete() {
+    let dir = tempfile::tempdir().unwrap();
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let case = std::fs::read_to_string(root.join("compare/cases/two_oblique.toml"))
+        .unwrap()
+        .replace("name = \"two_oblique\"", "name = \"interrupted\"")
+        .replace(
+            "geo = \"two_oblique.geo\"",
+            &format!("geo = {:?}", root.join("compare/cases/two_oblique.geo")),
+        )
+        .replace("nsteps = 400", "nsteps = 900000000")
+        .replace("every = 2", "every = 100000000")
+        .replace("velocities = [[0, 1.0, 0.0, 0.0]]", "velocities = []");
+    let path = dir.path().join("case.toml");
+    std::fs::write(&path, case).unwrap();
+    let exe = Path::new(env!("CARGO_BIN_EXE_esys-rs"));
+    let only = vec!["esys-rs".to_string()];
+    let o = esys_rs::crosscheck::Options {
+        esys_rs_exe: exe,
+        repo_root: dir.path(),
+        store_reference: false,
+        reuse: &[],
+        only: Some(&only),
+        stored: &[],
+        time_limit_s: Some(600.0),
+    };
+    std::thread::spawn(|| {
+        std::thread::sleep(std::time::Duration::from_millis(1500));
+        esys_rs::interrupt::request(libc::SIGINT);
+    });
+    let t0 = std::time::Instant::now();
+    let e = esys_rs::crosscheck::run_case(&path, &dir.path().join("out"), &o).unwrap_err();
+    assert!(t0.elapsed().as_secs() < 60, "not stopped promptly");
+    assert_eq!(
+        e,
+        "esys-rs: stopped by SIGINT (Ctrl-C); its processes were killed"
+    );
+    let status = std::fs::read_to_string(dir.path().join("out/esys-rs/esys-rs.status")).unwrap();
+    assert!(
+        status.starts_with("esys-rs run status: incomplete: esys-rs: stopped by SIGINT"),
+        "{status}"
+    );
+}

@@ -496,3 +496,88 @@ fn check_case_never_panics_on_mutated_case_files_and_writes_nothing() {
     assert!(ok > n / 30 && refused > n / 3, "ok {ok}, refused {refused}");
     assert_eq!(files(dir.path()).len(), 4, "check_case wrote a file");
 }
+
+/// `f` with one mutation: emptied, cut short, a byte changed, a line dropped or doubled.
+fn garble(text: &[u8], rng: &mut Rng) -> Vec<u8> {
+    let mut b = text.to_vec();
+    let n = b.len();
+    match rng.below(5) {
+        0 => b.clear(),
+        1 => b.truncate(rng.below(n)),
+        2 if n > 0 => {
+            let pool = b"0-.e\n nan inf x";
+            b[rng.below(n)] = pool[rng.below(pool.len())];
+        }
+        _ => {
+            let s = String::from_utf8_lossy(text).into_owned();
+            let mut lines: Vec<&str> = s.lines().collect();
+            if !lines.is_empty() {
+                let k = rng.below(lines.len());
+                if rng.below(2) == 0 {
+                    lines.remove(k);
+                } else {
+                    lines.insert(k, lines[k]);
+                }
+            }
+            b = (lines.join("\n") + "\n").into_bytes();
+        }
+    }
+    b
+}
+
+#[test]
+fn garbled_reused_outputs_give_errors_not_panics() {
+    let (dir, path) = stage(&case_text("reused", ""), "pair.geo");
+    let o = esys_rs(
+        dir.path(),
+        &[
+            "compare",
+            "case.toml",
+            "--out",
+            "run",
+            "--codes",
+            "esys-rs,liggghts,yade",
+        ],
+    );
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let (case, cdir) = Case::load(&path).unwrap();
+    let parts = codes::particles(&case, &cdir).unwrap();
+    let mut rng = Rng(0x2545_F491_4F6C_DD1D);
+    for code in ["esys-rs", "liggghts", "yade"] {
+        let run = dir.path().join("run").join(code);
+        if !run.exists() {
+            continue; // not installed: its stored reference was used
+        }
+        let peer = codes::peer(code, Path::new("esys-rs")).unwrap();
+        let whole = codes::reuse(peer.as_ref(), &case, &parts, &run).unwrap();
+        assert!(
+            whole.is_some(),
+            "{code}: the complete run does not read back"
+        );
+        let outputs: Vec<PathBuf> = files(&run)
+            .into_iter()
+            .filter(|p| p.extension().is_some_and(|e| e == "dat" || e == "txt"))
+            .collect();
+        assert!(!outputs.is_empty());
+        let (mut read, mut refused) = (0, 0);
+        for _ in 0..300 {
+            let f = &outputs[rng.below(outputs.len())];
+            let original = std::fs::read(f).unwrap();
+            std::fs::write(f, garble(&original, &mut rng)).unwrap();
+            let r = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+                codes::reuse(peer.as_ref(), &case, &parts, &run).and_then(|r| {
+                    r.map(|r| esys_rs::crosscheck::measure(&case, &r.frames))
+                        .transpose()
+                })
+            }));
+            std::fs::write(f, &original).unwrap();
+            match r {
+                Ok(Ok(_)) => read += 1,
+                Ok(Err(_)) => refused += 1,
+                Err(_) => panic!("{code}: garbled {} panicked", f.display()),
+            }
+        }
+        eprintln!("{code}: 300 garbled outputs: {read} read, {refused} refused");
+        assert!(refused > 0, "{code}: no garbled output was refused");
+    }
+}
