@@ -465,8 +465,8 @@ impl Case {
         self.physics.nsteps / every * every
     }
 
-    /// Each code's time limit (s): the case's, or a minute plus 1e-4 s per particle-step (ten
-    /// times ESyS-Particle's slowest speed here, 4e4 particle-steps/s on column_tiny).
+    /// Each code's time limit (s): the case's, or a minute plus 1e-4 s per particle-step (on
+    /// column_tiny 67 min, about six times ESyS-Particle's 10 min there, the slowest code).
     pub fn time_limit_s(&self, n_particles: usize) -> f64 {
         self.time_limit.unwrap_or_else(|| {
             (60.0 + 1e-4 * n_particles as f64 * self.physics.nsteps as f64).min(1e7)

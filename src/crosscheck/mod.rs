@@ -141,57 +141,54 @@ fn measure_column(case: &Case, fr: &Frames, first: &codes::Frame, last: &codes::
     let mut m = Metrics::default();
     let ph = &case.physics;
     let energies = |f: &codes::Frame| energies(case, f);
-    {
-        let g0 = to_grains(first);
-        let hi = g0.iter().map(|g| g.z + g.r).fold(0.0, f64::max) - case.floor_top;
-        let ts = (hi / ph.g).sqrt();
-        let (ep0, ekt0, ekr0) = energies(first);
-        let e0 = ep0 + ekt0 + ekr0;
-        let li = case.li;
-        let mut peak = (0.0, 0.0);
-        let mut eks = Vec::new();
-        for f in &fr.frames {
-            let t = f.step as f64 * ph.dt / ts;
-            let (ep, ekt, ekr) = energies(f);
-            let g = to_grains(f);
-            let push = |m: &mut Metrics, k: &str, v: f64| {
-                m.series.entry(k.into()).or_default().push((t, v))
-            };
-            push(&mut m, "Ep/E0", ep / e0);
-            push(&mut m, "Ek_trans/E0", ekt / e0);
-            push(&mut m, "Ek_rot/E0", ekr / e0);
-            push(&mut m, "E_diss/E0", (e0 - ep - ekt - ekr) / e0);
-            push(&mut m, "front (x-Li)/Li", (front(&g, 0.99) - li) / li);
-            if ekt + ekr > peak.1 {
-                peak = (t, ekt + ekr);
-            }
-            eks.push((t, ekt + ekr));
+    let g0 = to_grains(first);
+    let hi = g0.iter().map(|g| g.z + g.r).fold(0.0, f64::max) - case.floor_top;
+    let ts = (hi / ph.g).sqrt();
+    let (ep0, ekt0, ekr0) = energies(first);
+    let e0 = ep0 + ekt0 + ekr0;
+    let li = case.li;
+    let mut peak = (0.0, 0.0);
+    let mut eks = Vec::new();
+    for f in &fr.frames {
+        let t = f.step as f64 * ph.dt / ts;
+        let (ep, ekt, ekr) = energies(f);
+        let g = to_grains(f);
+        let push =
+            |m: &mut Metrics, k: &str, v: f64| m.series.entry(k.into()).or_default().push((t, v));
+        push(&mut m, "Ep/E0", ep / e0);
+        push(&mut m, "Ek_trans/E0", ekt / e0);
+        push(&mut m, "Ek_rot/E0", ekr / e0);
+        push(&mut m, "E_diss/E0", (e0 - ep - ekt - ekr) / e0);
+        push(&mut m, "front (x-Li)/Li", (front(&g, 0.99) - li) / li);
+        if ekt + ekr > peak.1 {
+            peak = (t, ekt + ekr);
         }
-        let gl = to_grains(last);
-        let lf = front(&gl, 0.99);
-        let pr = profile(&gl, case.floor_top, 2.0e-3, ph.domain[1]);
-        let hf = pr.iter().map(|p| p.1).fold(0.0, f64::max);
-        m.series.insert("final profile h (m) vs x (m)".into(), pr);
-        let (ep, ekt, ekr) = energies(last);
-        let s = &mut m.scalars;
-        s.insert("runout_normalised".into(), (lf - li) / li);
-        s.insert("aspect_ratio".into(), hi / li);
-        s.insert("hf".into(), hf);
-        s.insert("hf_over_li".into(), hf / li);
-        s.insert("ediss_fraction".into(), (e0 - ep - ekt - ekr) / e0);
-        s.insert("e0".into(), e0);
-        s.insert("t_peak_ek".into(), peak.0);
-        s.insert("ek_peak_fraction".into(), peak.1 / e0);
-        let mut rest = f64::NAN;
-        for &(t, e) in eks.iter().rev() {
-            if e >= 0.01 * peak.1 {
-                break;
-            }
-            rest = t;
-        }
-        s.insert("t_rest".into(), rest);
-        s.insert("t_end".into(), last.step as f64 * ph.dt / ts);
+        eks.push((t, ekt + ekr));
     }
+    let gl = to_grains(last);
+    let lf = front(&gl, 0.99);
+    let pr = profile(&gl, case.floor_top, 2.0e-3, ph.domain[1]);
+    let hf = pr.iter().map(|p| p.1).fold(0.0, f64::max);
+    m.series.insert("final profile h (m) vs x (m)".into(), pr);
+    let (ep, ekt, ekr) = energies(last);
+    let s = &mut m.scalars;
+    s.insert("runout_normalised".into(), (lf - li) / li);
+    s.insert("aspect_ratio".into(), hi / li);
+    s.insert("hf".into(), hf);
+    s.insert("hf_over_li".into(), hf / li);
+    s.insert("ediss_fraction".into(), (e0 - ep - ekt - ekr) / e0);
+    s.insert("e0".into(), e0);
+    s.insert("t_peak_ek".into(), peak.0);
+    s.insert("ek_peak_fraction".into(), peak.1 / e0);
+    let mut rest = f64::NAN;
+    for &(t, e) in eks.iter().rev() {
+        if e >= 0.01 * peak.1 {
+            break;
+        }
+        rest = t;
+    }
+    s.insert("t_rest".into(), rest);
+    s.insert("t_end".into(), last.step as f64 * ph.dt / ts);
     m
 }
 
@@ -211,43 +208,40 @@ fn pair_rows(f: &codes::Frame) -> Result<(&codes::Row, &codes::Row), String> {
 fn measure_pair(case: &Case, fr: &Frames, last: &codes::Frame) -> Result<Metrics, String> {
     let mut m = Metrics::default();
     let ph = &case.physics;
-    {
-        for f in &fr.frames {
-            let t = f.step as f64 * ph.dt;
-            let (a, b) = pair_rows(f)?;
-            let d = ((a.pos[0] - b.pos[0]).powi(2)
-                + (a.pos[1] - b.pos[1]).powi(2)
-                + (a.pos[2] - b.pos[2]).powi(2))
-            .sqrt();
-            let push = |m: &mut Metrics, k: &str, v: f64| {
-                m.series.entry(k.into()).or_default().push((t, v))
-            };
-            push(&mut m, "vx of particle 0 (m/s)", a.v[0]);
-            push(&mut m, "vz of particle 0 (m/s)", a.v[2]);
-            push(&mut m, "wy of particle 0 (rad/s)", a.w[1]);
-            push(&mut m, "overlap (m)", a.r + b.r - d);
-        }
-        let (a, b) = pair_rows(last)?;
-        let s = &mut m.scalars;
-        for (k, v) in [
-            ("final_vx0", a.v[0]),
-            ("final_vz0", a.v[2]),
-            ("final_wy0", a.w[1]),
-            ("final_vx1", b.v[0]),
-            ("final_wy1", b.w[1]),
-        ] {
-            s.insert(k.into(), v);
-        }
-        let ov = m.series.get("overlap (m)").cloned().unwrap_or_default();
-        let maxov = ov.iter().map(|p| p.1).fold(f64::NEG_INFINITY, f64::max);
-        m.scalars.insert("max_overlap".into(), maxov);
-        let touching: Vec<f64> = ov.iter().filter(|p| p.1 > 0.0).map(|p| p.0).collect();
-        if let (Some(t0), Some(t1)) = (touching.first(), touching.last()) {
-            m.scalars.insert(
-                "contact_time_span".into(),
-                t1 - t0 + case.physics.every as f64 * ph.dt,
-            );
-        }
+    for f in &fr.frames {
+        let t = f.step as f64 * ph.dt;
+        let (a, b) = pair_rows(f)?;
+        let d = ((a.pos[0] - b.pos[0]).powi(2)
+            + (a.pos[1] - b.pos[1]).powi(2)
+            + (a.pos[2] - b.pos[2]).powi(2))
+        .sqrt();
+        let push =
+            |m: &mut Metrics, k: &str, v: f64| m.series.entry(k.into()).or_default().push((t, v));
+        push(&mut m, "vx of particle 0 (m/s)", a.v[0]);
+        push(&mut m, "vz of particle 0 (m/s)", a.v[2]);
+        push(&mut m, "wy of particle 0 (rad/s)", a.w[1]);
+        push(&mut m, "overlap (m)", a.r + b.r - d);
+    }
+    let (a, b) = pair_rows(last)?;
+    let s = &mut m.scalars;
+    for (k, v) in [
+        ("final_vx0", a.v[0]),
+        ("final_vz0", a.v[2]),
+        ("final_wy0", a.w[1]),
+        ("final_vx1", b.v[0]),
+        ("final_wy1", b.w[1]),
+    ] {
+        s.insert(k.into(), v);
+    }
+    let ov = m.series.get("overlap (m)").cloned().unwrap_or_default();
+    let maxov = ov.iter().map(|p| p.1).fold(f64::NEG_INFINITY, f64::max);
+    m.scalars.insert("max_overlap".into(), maxov);
+    let touching: Vec<f64> = ov.iter().filter(|p| p.1 > 0.0).map(|p| p.0).collect();
+    if let (Some(t0), Some(t1)) = (touching.first(), touching.last()) {
+        m.scalars.insert(
+            "contact_time_span".into(),
+            t1 - t0 + case.physics.every as f64 * ph.dt,
+        );
     }
     Ok(m)
 }
