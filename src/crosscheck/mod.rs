@@ -609,12 +609,12 @@ fn store(
 }
 
 /// Run a case; returns the summary (the report files are written to `out`). The case, its
-/// particles and every input are checked before `out` is created.
+/// particles, every input and the `--reuse` folders' status are checked before anything is
+/// written; `out/<code>/` is made when the code runs, `out` itself at the latest for the report.
 pub fn run_case(case_path: &Path, out: &Path, o: &Options) -> Result<Summary, String> {
     let (mut case, parts, _) = load_checked(case_path)?;
     select_codes(&mut case, case_path, o)?;
     check_reuse(&case, o)?;
-    std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
     let mut notes = case_notes(&case);
     let mut results: BTreeMap<String, CodeSummary> = BTreeMap::new();
     for code in &case.codes {
@@ -640,6 +640,8 @@ pub fn run_case(case_path: &Path, out: &Path, o: &Options) -> Result<Summary, St
         description: case.description.clone(),
         kind: case.kind.clone(),
     };
+    // made only now when no code ran: a refused stored or reused file leaves no folder behind
+    std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
     report::write(&summary, out)?;
     Ok(summary)
 }
