@@ -31,7 +31,9 @@ enum Cmd {
         #[arg(trailing_var_arg = true, allow_hyphen_values = true)]
         args: Vec<String>,
     },
-    /// Parse and bind the deck without running time steps; report errors with file:line:col.
+    /// Parse and bind the deck without running time steps, writing no file; report errors with
+    /// file:line:col. A `.toml` is a cross-checker case: validated, every code's input generated
+    /// in memory, nothing run.
     Check {
         deck: PathBuf,
         #[arg(trailing_var_arg = true, allow_hyphen_values = true)]
@@ -309,6 +311,17 @@ fn real_main(cli: Cli) -> ExitCode {
             quiet,
             args,
         } => (deck, args, false, threads, quiet),
+        Cmd::Check { deck, .. } if deck.extension().is_some_and(|e| e == "toml") => {
+            // a cross-checker case: validate it and generate every code's inputs in memory
+            return match esys_rs::crosscheck::check_case(&deck) {
+                Ok(line) => {
+                    println!("{line}");
+                    ExitCode::SUCCESS
+                }
+                Err(e) if e.contains(": error: ") => fail(e),
+                Err(e) => fail(format!("esys-rs check: error: {e}")),
+            };
+        }
         Cmd::Check { deck, args } => (deck, args, true, None, true),
     };
     if let Some(n) = threads {
