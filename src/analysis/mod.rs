@@ -3,5 +3,6 @@
 
 pub mod column;
 pub mod laws;
+pub mod rundir;
 pub mod study;
 pub mod svg;

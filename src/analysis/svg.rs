@@ -50,6 +50,9 @@ const COLOURS: &[&str] = &[
 ];
 
 /// A "nice" tick step for a range (1, 2 or 5 times a power of ten, about 5 ticks).
+/// Ticks drawn per axis at most (about 5 are wanted).
+const MAX_TICKS: usize = 50;
+
 fn tick_step(span: f64) -> f64 {
     if span <= 0.0 || !span.is_finite() {
         return 1.0;
@@ -113,7 +116,9 @@ impl Plot {
         if !lo.is_finite() {
             return (0.0, 1.0);
         }
-        if hi - lo < 1e-300 {
+        // a span below the rounding of the values themselves cannot be ticked (and would make
+        // the tick loops step by less than the spacing of f64s there)
+        if hi - lo < 1e-300 || hi - lo < 1e-12 * lo.abs().max(hi.abs()) {
             let d = if lo == 0.0 { 1.0 } else { lo.abs() * 0.1 };
             return (lo - d, hi + d);
         }
@@ -150,7 +155,11 @@ impl Plot {
         );
         // ticks and grid
         let mut v = (x0 / xs).ceil() * xs;
-        while v <= x1 + xs * 1e-9 {
+        // at most MAX_TICKS: a given range (xrange/yrange) need not match the tick step
+        for _ in 0..MAX_TICKS {
+            if v > x1 + xs * 1e-9 {
+                break;
+            }
             let x = sx(v);
             let _ = write!(
                 s,
@@ -162,7 +171,11 @@ impl Plot {
             v += xs;
         }
         let mut v = (y0 / ys).ceil() * ys;
-        while v <= y1 + ys * 1e-9 {
+        // at most MAX_TICKS: a given range (xrange/yrange) need not match the tick step
+        for _ in 0..MAX_TICKS {
+            if v > y1 + ys * 1e-9 {
+                break;
+            }
             let y = sy(v);
             let _ = write!(
                 s,

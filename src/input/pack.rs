@@ -84,7 +84,95 @@ impl ColumnSpec {
     pub fn floor_top(&self) -> f64 {
         2.0 * self.r_max
     }
+
+    /// Every value a usable packing needs, checked before anything is allocated or looped over
+    /// (a NaN length used to make the insertion loop run forever: NaN centres overlap nothing).
+    pub fn validate(&self) -> Result<(), String> {
+        for (name, v) in [
+            ("li", self.li),
+            ("hi", self.hi),
+            ("width", self.width),
+            ("floor_length", self.floor_length),
+            ("r_min", self.r_min),
+            ("r_max", self.r_max),
+        ] {
+            if !(v.is_finite() && v > 0.0) {
+                return Err(format!("{name} must be a finite length > 0 (m), found {v}"));
+            }
+        }
+        if self.r_min > self.r_max {
+            return Err(format!(
+                "radii must satisfy 0 < r_min <= r_max, found r_min = {} and r_max = {}",
+                self.r_min, self.r_max
+            ));
+        }
+        if !(self.phi_settled > 0.0 && self.phi_settled <= MAX_SOLID_FRACTION) {
+            return Err(format!(
+                "the settled solid fraction must lie in (0, {MAX_SOLID_FRACTION}], found {}",
+                self.phi_settled
+            ));
+        }
+        if !(1..=MAX_FAILS).contains(&self.max_fails) {
+            return Err(format!(
+                "max_fails must lie in 1..={MAX_FAILS}, found {}",
+                self.max_fails
+            ));
+        }
+        if self.width < 2.0 * self.r_max || self.li < 2.0 * self.r_max || self.hi < 2.0 * self.r_max
+        {
+            return Err(format!(
+                "the column ({} x {}) and the width {} must each hold at least one sphere of radius {}",
+                self.li, self.hi, self.width, self.r_max
+            ));
+        }
+        let (floor, col) = (self.floor_count(), self.column_estimate());
+        if floor + col > MAX_PARTICLES as f64 {
+            return Err(format!(
+                "this packing would hold about {:.3e} particles ({floor:.3e} floor, {col:.3e} column), more than the limit of {MAX_PARTICLES:.0e}: check the units of the lengths (m) and radii",
+                floor + col
+            ));
+        }
+        Ok(())
+    }
+
+    /// Floor spheres: one per cell of pitch 2 r_max (exact).
+    fn floor_count(&self) -> f64 {
+        let pitch = 2.0 * self.r_max;
+        (self.width / pitch).floor().max(1.0) * (self.floor_length / pitch).ceil()
+    }
+
+    /// Column spheres the insertion box can take at the RSA jamming fraction, with the mean
+    /// sphere volume of radii uniform in [r_min, r_max] (E[r^3] = (b^4 - a^4) / (4 (b - a))).
+    fn column_estimate(&self) -> f64 {
+        let (a, b) = (self.r_min, self.r_max);
+        let r3 = if b > a {
+            (b.powi(4) - a.powi(4)) / (4.0 * (b - a))
+        } else {
+            a.powi(3)
+        };
+        let sphere = 4.0 / 3.0 * std::f64::consts::PI * r3;
+        RSA_JAMMING * self.width * self.box_height() * self.li / sphere
+    }
+
+    /// Height of the insertion box: tall enough for the loose RSA fraction.
+    fn box_height(&self) -> f64 {
+        self.hi * self.phi_settled / PHI_RSA_GUESS
+    }
 }
+
+/// Particles a packing may hold (floor and column): beyond it the lengths are almost surely in
+/// the wrong unit, and the .geo alone would take gigabytes.
+pub const MAX_PARTICLES: usize = 10_000_000;
+/// Consecutive failed insertions allowed at most (the patience of the RSA).
+const MAX_FAILS: usize = 1_000_000;
+/// Densest packing of equal spheres, an upper bound for any settled fraction.
+const MAX_SOLID_FRACTION: f64 = 0.7405;
+/// The RSA fraction the insertion box is sized for, and the fraction it jams at (Torquato).
+const PHI_RSA_GUESS: f64 = 0.25;
+const RSA_JAMMING: f64 = 0.385;
+/// Insertion attempts allowed per sphere the box can take (plus the final `max_fails`): RSA ends
+/// on `max_fails` consecutive misses, which a jammed box reaches long before this.
+const ATTEMPTS_PER_SPHERE: f64 = 1000.0;
 
 /// Spheres kept so far in a uniform grid (cell >= 2 r_max), X' periodic.
 struct Grid {
@@ -163,18 +251,7 @@ impl Grid {
 /// Build the packing; returns the geometry and the RSA solid fraction reached in the column.
 pub fn column(spec: &ColumnSpec) -> Result<(Geometry, f64), String> {
     let s = spec;
-    if !(s.r_min > 0.0 && s.r_max >= s.r_min) {
-        return Err(format!(
-            "radii must satisfy 0 < r_min <= r_max, found {} and {}",
-            s.r_min, s.r_max
-        ));
-    }
-    if s.width < 2.0 * s.r_max || s.li < 2.0 * s.r_max || s.hi < 2.0 * s.r_max {
-        return Err(format!(
-            "the column ({} x {}) and the width {} must each hold at least one sphere of radius {}",
-            s.li, s.hi, s.width, s.r_max
-        ));
-    }
+    s.validate()?;
     let mut rng = Rng::new(s.seed);
     let mut parts: Vec<GeoParticle> = Vec::new();
     let pitch = 2.0 * s.r_max;
@@ -199,15 +276,23 @@ pub fn column(spec: &ColumnSpec) -> Result<(Geometry, f64), String> {
     }
     let n_floor = parts.len();
     // column: RSA above the floor top, against a loose target height
-    let phi_rsa_guess = 0.25;
-    let h0 = s.hi * s.phi_settled / phi_rsa_guess;
+    let h0 = s.box_height();
     let y0 = s.floor_top();
     let lo = Vec3::new(0.0, y0, 0.0);
     let hi = Vec3::new(s.width, y0 + h0, s.li);
     let mut grid = Grid::new(lo, hi, pitch, s.width);
     let mut fails = 0usize;
     let mut vol = 0.0;
+    // a hard bound on the loop, whatever the RNG does: validated sizes keep it far away
+    let max_attempts = (ATTEMPTS_PER_SPHERE * s.column_estimate()) as u64 + s.max_fails as u64;
+    let mut attempts = 0u64;
     while fails < s.max_fails {
+        attempts += 1;
+        if attempts > max_attempts {
+            return Err(format!(
+                "the column packer gave up after {max_attempts} insertion attempts without jamming"
+            ));
+        }
         let r = rng.range(s.r_min, s.r_max);
         let p = Vec3::new(
             rng.range(0.0, s.width),
