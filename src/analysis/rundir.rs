@@ -202,22 +202,22 @@ impl Table {
     }
 
     fn row(&self, at: usize, line: &str) -> Result<Vec<(f64, usize, usize)>> {
-        let mut vals = Vec::with_capacity(self.header.len());
-        for (k, f) in line.split(',').enumerate() {
-            let f = f.trim();
-            let start = at + offset_in(line, f);
-            let name = self.header.get(k).map_or("an extra column", |s| s.as_str());
-            vals.push((number(&self.src, start, f, name)?, start, start + f.len()));
-        }
-        if vals.len() != self.header.len() {
+        let fields: Vec<&str> = line.split(',').map(str::trim).collect();
+        // the count first: a line cut short is the usual way a CSV goes bad
+        if fields.len() != self.header.len() {
             return Err(Error::at(
                 &Span::new(&self.src, at, at + line.len()),
                 format!(
                     "expected {} columns as in the header, found {} (a line cut short?)",
                     self.header.len(),
-                    vals.len()
+                    fields.len()
                 ),
             ));
+        }
+        let mut vals = Vec::with_capacity(fields.len());
+        for (f, name) in fields.iter().zip(&self.header) {
+            let start = at + offset_in(line, f);
+            vals.push((number(&self.src, start, f, name)?, start, start + f.len()));
         }
         Ok(vals)
     }
@@ -448,10 +448,11 @@ struct Particles {
 }
 
 fn particles(dir: &Path, meta: &serde_json::Value, mpath: &Path, rho: f64) -> Result<Particles> {
-    let geo_name = meta
-        .get("geo")
-        .and_then(|v| v.as_str())
-        .ok_or_else(|| bad(mpath, "missing \"geo\" (the .geo file name)"))?;
+    let geo_name = match meta.get("geo") {
+        Some(serde_json::Value::String(s)) => s,
+        None => return Err(bad(mpath, "missing \"geo\" (the .geo file name)")),
+        Some(v) => return Err(bad(mpath, format!("'geo' must be a file name, found {v}"))),
+    };
     let path = dir.join(geo_name);
     let geo = read_geo(&path)?;
     let mut p = Particles {
