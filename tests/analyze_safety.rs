@@ -247,7 +247,8 @@ fn study_refuses_bad_specs_and_stops_on_a_failed_run_or_an_interrupt() {
     let t = tempfile::tempdir().unwrap();
     let exe = PathBuf::from(env!("CARGO_BIN_EXE_esys-rs"));
     let out = t.path().join("study");
-    let cases: [(&str, fn(&mut StudySpec)); 5] = [
+    type Change = fn(&mut StudySpec);
+    let cases: [(&str, Change); 5] = [
         ("jobs must lie in 1..=64, found 0", |s| s.jobs = 0),
         (
             "each aspect ratio must be a finite number > 0, found NaN",

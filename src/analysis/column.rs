@@ -130,6 +130,31 @@ fn section_name(k: usize) -> String {
     ((b'A' + k.min(25) as u8) as char).to_string()
 }
 
+/// Every file an analysis may write in RUN_DIR/analysis.
+const ALL_OUTPUTS: [&str; 21] = [
+    "front.csv",
+    "front.svg",
+    "profiles.csv",
+    "profiles.svg",
+    "final_profile.csv",
+    "final_profile.svg",
+    "failure.csv",
+    "failure.svg",
+    "energy.csv",
+    "energy.svg",
+    "dissipation.svg",
+    "momentum.csv",
+    "momentum.svg",
+    "flux_sections.csv",
+    "flux.svg",
+    "flow_height.svg",
+    "flux_B_layers.csv",
+    "layers_B.svg",
+    "summary.json",
+    "summary.md",
+    "summary.html",
+];
+
 /// The files of one analysis, kept in memory until all are computed, then written together:
 /// a failed analysis leaves RUN_DIR/analysis as it was.
 #[derive(Default)]
@@ -161,6 +186,9 @@ impl Files {
             }
             Ok(())
         });
+        if r.is_ok() {
+            self.remove_stale(out);
+        }
         if r.is_err() {
             for p in &written {
                 let _ = std::fs::remove_file(p);
@@ -170,6 +198,16 @@ impl Files {
             }
         }
         r
+    }
+
+    /// Remove the outputs of an earlier analysis that this one did not write (energy plots
+    /// from a run since re-run without its budget, say): they would not describe this run.
+    fn remove_stale(&self, out: &Path) {
+        for name in ALL_OUTPUTS {
+            if self.get(name).is_none() {
+                let _ = std::fs::remove_file(out.join(name));
+            }
+        }
     }
 
     fn write_parts(&self, out: &Path, written: &mut Vec<PathBuf>) -> Result<Vec<PathBuf>> {
@@ -691,30 +729,33 @@ fn sections(run: &Run, e0: f64, files: &mut Files) -> (Option<String>, Option<f6
             secs.get(k).and_then(|v| v.as_f64()).unwrap_or(f64::NAN) / li
         )
     };
-    let mut p = Plot::new(
-        "Flux of kinetic energy through sections (eq. 13)",
-        "T = t / sqrt(Hi/g)",
-        "P",
+    let title = "Flux of kinetic energy through sections (eq. 13)";
+    files.add("flux.svg", section_plot(title, "P", pser, &label));
+    let title = "Flow height at the sections";
+    files.add(
+        "flow_height.svg",
+        section_plot(title, "h / Hi", hser, &label),
     );
-    for (k, s) in pser.into_iter().enumerate() {
-        p.series.push(Series::line(label(k), s));
-    }
-    files.add("flux.svg", p.render());
-    let mut p = Plot::new(
-        "Flow height at the sections",
-        "T = t / sqrt(Hi/g)",
-        "h / Hi",
-    );
-    for (k, s) in hser.into_iter().enumerate() {
-        p.series.push(Series::line(label(k), s));
-    }
-    files.add("flow_height.svg", p.render());
     layers_b(run, e0, dtn, files);
     if best.1 > 0.0 {
         (Some(section_name(best.0)), Some(best.1))
     } else {
         (None, None)
     }
+}
+
+/// One line per section against T.
+fn section_plot(
+    title: &str,
+    ylabel: &str,
+    series: Vec<Vec<(f64, f64)>>,
+    label: &dyn Fn(usize) -> String,
+) -> String {
+    let mut p = Plot::new(title, "T = t / sqrt(Hi/g)", ylabel);
+    for (k, s) in series.into_iter().enumerate() {
+        p.series.push(Series::line(label(k), s));
+    }
+    p.render()
 }
 
 /// Depth profiles at section B (Fig. 19), at four times spread over the passage of the flow.

@@ -249,6 +249,7 @@ impl Table {
         what: &str,
         limit: u64,
     ) -> Result<usize> {
+        // `c` comes from `col` and every row has the header's length (`Table::row`)
         let (v, s, e) = row[c];
         if v >= 0.0 && v.fract() == 0.0 && v < limit as f64 {
             Ok(v as usize)
@@ -641,6 +642,7 @@ impl Run {
             }
         }
         let snaps = read_snapshots(dir, t0, incr, dt, &parts, rho)?;
+        // read_snapshots returns at least one
         let hi = snaps[0]
             .grains
             .iter()
