@@ -225,6 +225,12 @@ fn prepare(spec: &StudySpec, out: &Path) -> Result<Vec<Job>> {
     std::fs::create_dir_all(out).map_err(io(out))?;
     let mut jobs = Vec::new();
     for (a, cs) in columns {
+        // packing a column takes a moment: stop between columns as between runs
+        if let Some(sig) = crate::interrupt::requested() {
+            return Err(Error::msg(format!(
+                "study interrupted by {sig} while packing the columns; no run was started"
+            )));
+        }
         let (geo, _) = column(&cs).map_err(|m| Error::msg(format!("study: a = {a}: {m}")))?;
         let geo_text = write_geo(&geo);
         for s in &spec.series {
