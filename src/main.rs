@@ -165,11 +165,10 @@ fn real_main(cli: Cli) -> ExitCode {
             );
             return match esys_rs::input::pack::column(&spec) {
                 Ok((g, phi)) => {
-                    if let Err(e) = std::fs::write(&out, esys_rs::input::geo::write_geo(&g)) {
-                        return fail(format!(
-                            "esys-rs: error: cannot write {}: {e}",
-                            out.display()
-                        ));
+                    let text = esys_rs::input::geo::write_geo(&g);
+                    if let Err(e) = esys_rs::output::write_whole(&out, text.as_bytes(), &mut vec![])
+                    {
+                        return fail(e);
                     }
                     let nc = g.particles.iter().filter(|p| p.tag == 2).count();
                     eprintln!(
@@ -288,11 +287,11 @@ fn real_main(cli: Cli) -> ExitCode {
                 Ok(sums) => {
                     if let Some(j) = json {
                         let text = serde_json::to_string_pretty(&sums).expect("plain data");
-                        if let Err(e) = std::fs::write(&j, text + "\n") {
-                            return fail(format!(
-                                "esys-rs: error: cannot write {}: {e}",
-                                j.display()
-                            ));
+                        let text = text + "\n";
+                        if let Err(e) =
+                            esys_rs::output::write_whole(&j, text.as_bytes(), &mut vec![])
+                        {
+                            return fail(e);
                         }
                     }
                     println!(

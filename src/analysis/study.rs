@@ -298,8 +298,8 @@ impl Pool<'_> {
         }
         let lp = job.dir.join("run.log");
         let log = std::fs::File::create(&lp).map_err(io(&lp))?;
-        let child = std::process::Command::new(self.exe)
-            .current_dir(&job.dir)
+        let mut cmd = std::process::Command::new(self.exe);
+        cmd.current_dir(&job.dir)
             .arg("run")
             .arg("--threads")
             .arg("1")
@@ -307,9 +307,11 @@ impl Pool<'_> {
             .arg(self.deck)
             .args(&job.args)
             .stdout(log.try_clone().map_err(io(&lp))?)
-            .stderr(log)
-            .spawn()
-            .map_err(|e| Error::io(self.exe, &e))?;
+            .stderr(log);
+        // the study alone hears Ctrl-C and stops its runs once (SIGTERM: they flush and mark
+        // themselves incomplete); a second signal from the terminal would kill them mid-write
+        crate::crosscheck::process::own_group(&mut cmd);
+        let child = cmd.spawn().map_err(|e| Error::io(self.exe, &e))?;
         self.running.push((idx, child, std::time::Instant::now()));
         Ok(())
     }

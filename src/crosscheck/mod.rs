@@ -16,7 +16,7 @@
 
 pub mod case;
 pub mod codes;
-mod process;
+pub mod process;
 mod report;
 
 use crate::analysis::column::{front, profile, Grain};

@@ -65,29 +65,8 @@ pub fn run_logged(mut cmd: Command, dir: &Path, what: &str, limit_s: f64) -> Res
     cmd.current_dir(dir)
         .stdin(Stdio::null())
         .stdout(log2)
-        .stderr(log)
-        .process_group(0);
-    // SAFETY: getpid before the fork; in the child only async-signal-safe syscalls.
-    let parent = unsafe { libc::getpid() };
-    unsafe {
-        cmd.pre_exec(move || {
-            if libc::prctl(
-                libc::PR_SET_PDEATHSIG,
-                libc::SIGKILL as libc::c_ulong,
-                0,
-                0,
-                0,
-            ) != 0
-            {
-                return Err(std::io::Error::last_os_error());
-            }
-            // the cross-checker died between fork and prctl: nobody would reap or kill us
-            if libc::getppid() != parent {
-                return Err(std::io::Error::from_raw_os_error(libc::ESRCH));
-            }
-            Ok(())
-        });
-    }
+        .stderr(log);
+    own_group(&mut cmd);
     let t0 = Instant::now();
     let child = cmd
         .spawn()
@@ -106,6 +85,34 @@ pub fn run_logged(mut cmd: Command, dir: &Path, what: &str, limit_s: f64) -> Res
         ));
     }
     Ok(wall)
+}
+
+/// Make `cmd`'s child the leader of a new process group (so one `kill(-pgid)` ends it and all it
+/// starts, and a terminal's Ctrl-C reaches only this process, which then stops it once), and have
+/// the kernel kill it should this process die outright (`PR_SET_PDEATHSIG`).
+pub fn own_group(cmd: &mut Command) {
+    cmd.process_group(0);
+    // SAFETY: getpid before the fork; in the child only async-signal-safe syscalls.
+    let parent = unsafe { libc::getpid() };
+    unsafe {
+        cmd.pre_exec(move || {
+            if libc::prctl(
+                libc::PR_SET_PDEATHSIG,
+                libc::SIGKILL as libc::c_ulong,
+                0,
+                0,
+                0,
+            ) != 0
+            {
+                return Err(std::io::Error::last_os_error());
+            }
+            // this process died between fork and prctl: nobody would reap or kill the child
+            if libc::getppid() != parent {
+                return Err(std::io::Error::from_raw_os_error(libc::ESRCH));
+            }
+            Ok(())
+        });
+    }
 }
 
 /// Poll the child until it exits, the limit passes or a stop is requested.
