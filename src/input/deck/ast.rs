@@ -111,3 +111,53 @@ pub struct FuncDef {
     pub body: Vec<Stmt>,
     pub sp: Sp,
 }
+
+impl Expr {
+    /// The direct sub-expressions (operands, items, arguments, lambda defaults and body).
+    pub fn children(&self) -> Vec<&Expr> {
+        use Expr::*;
+        let mut out: Vec<&Expr> = Vec::new();
+        match self {
+            Name(..) | Int(..) | Float(..) | Str(..) => {}
+            List(v, _) | Tuple(v, _) => out.extend(v.iter()),
+            Dict(kv, _) => kv.iter().for_each(|(k, v)| out.extend([k, v])),
+            Attr(a, _, _) | Unary(_, a, _) => out.push(a),
+            Subscript(a, b, _) | Binary(_, a, b, _) | And(a, b, _) | Or(a, b, _) => {
+                out.extend([&**a, &**b])
+            }
+            Slice(a, b, c, _) => out.extend([a, b, c].into_iter().flatten().map(|x| &**x)),
+            Call(f, args, _) => {
+                out.push(f);
+                out.extend(args.iter().map(|a| match a {
+                    Arg::Pos(e) | Arg::Kw(_, e, _) | Arg::Star(e) | Arg::StarStar(e) => e,
+                }));
+            }
+            Compare(a, rest, _) => {
+                out.push(a);
+                out.extend(rest.iter().map(|(_, e)| e));
+            }
+            IfExp(a, b, c, _) => out.extend([&**a, &**b, &**c]),
+            ListComp(a, b, c, d, _) => {
+                out.extend([&**a, &**b, &**c]);
+                out.extend(d.as_deref());
+            }
+            Lambda(ps, body, _) => {
+                out.extend(ps.iter().filter_map(|p| p.default.as_ref()));
+                out.push(body);
+            }
+        }
+        out
+    }
+
+    /// Height of the tree (a leaf is 1), computed without recursion so that any tree can be
+    /// measured.
+    pub fn height(&self) -> usize {
+        let mut best = 0;
+        let mut todo = vec![(self, 1usize)];
+        while let Some((e, h)) = todo.pop() {
+            best = best.max(h);
+            todo.extend(e.children().into_iter().map(|c| (c, h + 1)));
+        }
+        best
+    }
+}

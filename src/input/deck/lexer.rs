@@ -6,7 +6,8 @@
 //! measured with tabs advancing to the next multiple of 8 — Python 2's rule, which legacy ESyS decks
 //! that mix tabs and spaces rely on.
 
-use crate::error::{Error, Result, Source, Span};
+use super::limits::{MAX_BRACKET_DEPTH, MAX_INDENT_LEVELS};
+use crate::error::{Error, Result, Source};
 use nom::branch::alt;
 use nom::bytes::complete::{tag, take_while, take_while1};
 use nom::character::complete::{char, digit1, one_of};
@@ -83,7 +84,7 @@ fn operator(i: &str) -> IResult<&str, &'static str> {
 
 pub fn tokenize(src: &Arc<Source>) -> Result<Vec<Token>> {
     let text = src.text.as_str();
-    let err = |at: usize, end: usize, msg: String| Error::at(&Span::new(src, at, end), msg);
+    let err = |at: usize, end: usize, msg: String| Error::at(&super::span(src, at, end), msg);
     let mut toks: Vec<Token> = Vec::new();
     let mut indents: Vec<usize> = vec![0];
     let mut depth = 0usize; // bracket nesting
@@ -120,6 +121,14 @@ pub fn tokenize(src: &Arc<Source>) -> Result<Vec<Token>> {
             }
             let top = *indents.last().unwrap();
             if col > top {
+                if indents.len() > MAX_INDENT_LEVELS {
+                    // CPython's tokenizer stops at 100 levels (MAXINDENT) with this message
+                    return Err(err(
+                        p,
+                        p + 1,
+                        format!("too many levels of indentation (esys-rs and CPython allow {MAX_INDENT_LEVELS})"),
+                    ));
+                }
                 indents.push(col);
                 toks.push(Token {
                     tok: Tok::Indent,
@@ -252,7 +261,18 @@ pub fn tokenize(src: &Arc<Source>) -> Result<Vec<Token>> {
                 }
                 if let Ok((r, op)) = operator(rest) {
                     match op {
-                        "(" | "[" | "{" => depth += 1,
+                        "(" | "[" | "{" => {
+                            // CPython's tokenizer refuses more than 200 (MAXLEVEL); the parser
+                            // recurses once per bracket, so this also bounds its stack
+                            if depth >= MAX_BRACKET_DEPTH {
+                                return Err(err(
+                                    pos,
+                                    pos + 1,
+                                    format!("too many nested parentheses (esys-rs and CPython allow {MAX_BRACKET_DEPTH})"),
+                                ));
+                            }
+                            depth += 1
+                        }
                         ")" | "]" | "}" => {
                             if depth == 0 {
                                 return Err(err(pos, pos + 1, format!("unmatched '{op}'")));

@@ -7,14 +7,31 @@
 pub mod ast;
 pub mod interp;
 pub mod lexer;
+pub mod limits;
 pub mod parser;
 pub mod value;
 
-use crate::error::{Result, Source};
+use crate::error::{Result, Source, Span};
 use std::sync::Arc;
 
 /// Parse a deck (or helper module) into statements.
 pub fn parse(src: &Arc<Source>) -> Result<Vec<ast::Stmt>> {
     let toks = lexer::tokenize(src)?;
     parser::Parser::new(&toks, src).parse_module()
+}
+
+/// A span of `src` whose ends are moved onto character boundaries (start down, end up), so an
+/// error at a byte offset inside a multi-byte character (a one-byte caret under `é`) can be
+/// quoted without slicing the character apart.
+pub fn span(src: &Arc<Source>, start: usize, end: usize) -> Span {
+    let t = src.text.as_str();
+    let mut a = start.min(t.len());
+    while !t.is_char_boundary(a) {
+        a -= 1;
+    }
+    let mut b = end.clamp(a, t.len());
+    while !t.is_char_boundary(b) {
+        b += 1;
+    }
+    Span::new(src, a, b)
 }

@@ -5,7 +5,8 @@
 
 use super::ast::*;
 use super::lexer::{Tok, Token};
-use crate::error::{Error, Result, Source, Span};
+use super::limits::MAX_EXPR_DEPTH;
+use crate::error::{Error, Result, Source};
 use std::rc::Rc;
 use std::sync::Arc;
 
@@ -13,6 +14,9 @@ pub struct Parser<'a> {
     toks: &'a [Token],
     pos: usize,
     src: &'a Arc<Source>,
+    /// Recursive descents in flight (`expr`, unary operators, `not`), bounded by
+    /// [`MAX_EXPR_DEPTH`] so that no input can overflow the parser's stack.
+    depth: usize,
 }
 
 const UNSUPPORTED: &[(&str, &str)] = &[
@@ -31,7 +35,12 @@ fn sp(a: usize, b: usize) -> Sp {
 
 impl<'a> Parser<'a> {
     pub fn new(toks: &'a [Token], src: &'a Arc<Source>) -> Self {
-        Parser { toks, pos: 0, src }
+        Parser {
+            toks,
+            pos: 0,
+            src,
+            depth: 0,
+        }
     }
 
     fn peek(&self) -> &Tok {
@@ -94,7 +103,37 @@ impl<'a> Parser<'a> {
     }
     fn err_here(&self, msg: String) -> Error {
         let t = &self.toks[self.pos];
-        Error::at(&Span::new(self.src, t.start, t.end.max(t.start + 1)), msg)
+        Error::at(&super::span(self.src, t.start, t.end.max(t.start + 1)), msg)
+    }
+
+    fn too_deep(&self) -> Error {
+        self.err_here(format!(
+            "expression nested too deeply: esys-rs allows {MAX_EXPR_DEPTH} levels (CPython's compiler stops at a few thousand); split it into several statements"
+        ))
+    }
+
+    /// Run one recursive descent, counted against [`MAX_EXPR_DEPTH`].
+    fn nested(&mut self, f: fn(&mut Self) -> Result<Expr>) -> Result<Expr> {
+        if self.depth >= MAX_EXPR_DEPTH {
+            return Err(self.too_deep());
+        }
+        self.depth += 1;
+        let r = f(self);
+        self.depth -= 1;
+        r
+    }
+
+    /// A left-deep chain (`a + b + c`, `a.b.c`, `f()()`) grows its tree without recursing in the
+    /// parser, but the evaluator and the tree's drop recurse on it: keep its height, `h` (of
+    /// `left`, measured on first use), within [`MAX_EXPR_DEPTH`] as it grows by `right`.
+    fn grow(&self, h: &mut Option<usize>, left: &Expr, right: Option<&Expr>) -> Result<()> {
+        let hl = h.unwrap_or_else(|| left.height());
+        let hn = hl.max(right.map_or(0, Expr::height)) + 1;
+        if hn > MAX_EXPR_DEPTH {
+            return Err(self.too_deep());
+        }
+        *h = Some(hn);
+        Ok(())
     }
     fn expected(&self, what: &str) -> Error {
         self.err_here(format!(
@@ -542,6 +581,10 @@ impl<'a> Parser<'a> {
     }
 
     pub fn expr(&mut self) -> Result<Expr> {
+        self.nested(Self::expr_inner)
+    }
+
+    fn expr_inner(&mut self) -> Result<Expr> {
         let s0 = self.start();
         if self.eat_kw("lambda") {
             let params = self.params(":")?;
@@ -574,8 +617,10 @@ impl<'a> Parser<'a> {
     fn or_test(&mut self) -> Result<Expr> {
         let s0 = self.start();
         let mut e = self.and_test()?;
+        let mut h = None;
         while self.eat_kw("or") {
             let r = self.and_test()?;
+            self.grow(&mut h, &e, Some(&r))?;
             e = Expr::Or(Box::new(e), Box::new(r), sp(s0, self.prev_end()));
         }
         Ok(e)
@@ -584,8 +629,10 @@ impl<'a> Parser<'a> {
     fn and_test(&mut self) -> Result<Expr> {
         let s0 = self.start();
         let mut e = self.not_test()?;
+        let mut h = None;
         while self.eat_kw("and") {
             let r = self.not_test()?;
+            self.grow(&mut h, &e, Some(&r))?;
             e = Expr::And(Box::new(e), Box::new(r), sp(s0, self.prev_end()));
         }
         Ok(e)
@@ -594,7 +641,7 @@ impl<'a> Parser<'a> {
     fn not_test(&mut self) -> Result<Expr> {
         let s0 = self.start();
         if self.eat_kw("not") {
-            let e = self.not_test()?;
+            let e = self.nested(Self::not_test)?;
             return Ok(Expr::Unary("not", Box::new(e), sp(s0, self.prev_end())));
         }
         self.comparison()
@@ -652,11 +699,13 @@ impl<'a> Parser<'a> {
     ) -> Result<Expr> {
         let s0 = self.start();
         let mut e = next(self)?;
+        let mut h = None;
         'outer: loop {
             for op in ops {
                 if self.is_op(op) {
                     self.bump();
                     let r = next(self)?;
+                    self.grow(&mut h, &e, Some(&r))?;
                     e = Expr::Binary(op, Box::new(e), Box::new(r), sp(s0, self.prev_end()));
                     continue 'outer;
                 }
@@ -688,7 +737,7 @@ impl<'a> Parser<'a> {
         let s0 = self.start();
         for op in ["-", "+", "~"] {
             if self.eat_op(op) {
-                let e = self.factor()?;
+                let e = self.nested(Self::factor)?;
                 let op: &'static str = match op {
                     "-" => "-",
                     "+" => "+",
@@ -704,7 +753,7 @@ impl<'a> Parser<'a> {
         let s0 = self.start();
         let base = self.primary()?;
         if self.eat_op("**") {
-            let exp = self.factor()?;
+            let exp = self.nested(Self::factor)?;
             return Ok(Expr::Binary(
                 "**",
                 Box::new(base),
@@ -718,7 +767,12 @@ impl<'a> Parser<'a> {
     fn primary(&mut self) -> Result<Expr> {
         let s0 = self.start();
         let mut e = self.atom()?;
+        let mut h = None;
         loop {
+            if self.is_op(".") || self.is_op("(") || self.is_op("[") {
+                // the arguments and index are measured when they are parsed (via `expr`)
+                self.grow(&mut h, &e, None)?;
+            }
             if self.eat_op(".") {
                 let n = match self.peek().clone() {
                     Tok::Name(n) => {
@@ -972,7 +1026,7 @@ fn check_target(e: &Expr, src: &Arc<Source>) -> Result<()> {
         other => {
             let s = other.sp();
             Err(Error::at(
-                &Span::new(src, s.start, s.end),
+                &super::span(src, s.start, s.end),
                 "cannot assign to this expression".to_string(),
             ))
         }

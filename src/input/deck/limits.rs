@@ -1,0 +1,82 @@
+//! The deck language's resource limits, in one place.
+//!
+//! A deck is a program: it can nest, recurse, loop and allocate without bound. esys-rs has no
+//! big integers and evaluates on one thread's stack, so every such axis has a documented limit
+//! that ends the deck with a located error (`file:line:col: error: ...`) instead of a stack
+//! overflow, an allocation abort or a hang. The values follow CPython where it has one (its
+//! parser's 200 nested brackets and 100 indentation levels, its recursion limit of 1,000 calls)
+//! and are otherwise far above what an ESyS deck needs, yet small enough that the deepest
+//! allowed evaluation fits in an 8 MiB stack (the deck thread has `crate::DECK_STACK_BYTES`).
+
+/// Open brackets `( [ {` at once (CPython's tokenizer: "too many nested parentheses" at 200).
+pub const MAX_BRACKET_DEPTH: usize = 200;
+
+/// Indentation levels at once (CPython: "too many levels of indentation" at 100).
+pub const MAX_INDENT_LEVELS: usize = 100;
+
+/// Height of one expression's syntax tree (a chain `1 + 1 + ... + 1` is as high as it is long;
+/// unary minus, `not`, `**`, lambdas and conditional expressions nest too). Both the parser and
+/// the evaluator recurse on it, so it is bounded when the tree is built.
+pub const MAX_EXPR_DEPTH: usize = 1_000;
+
+/// Nested calls of deck functions (CPython's default recursion limit).
+pub const MAX_CALL_DEPTH: usize = 1_000;
+
+/// Nested expression evaluations in flight, counted across calls (each call's expressions add to
+/// the ones of its callers): bounds the evaluator's stack whatever mix of recursion and
+/// expression depth a deck has.
+pub const MAX_EVAL_DEPTH: usize = 20_000;
+
+/// Nesting of lists, tuples and dicts inside one another that `repr`/`print` and `==` walk
+/// (CPython raises RecursionError about here).
+pub const MAX_VALUE_DEPTH: usize = 1_000;
+
+/// Evaluation steps (loop iterations and function calls) that `esys-rs check` allows. check
+/// validates a deck without running it, so a deck that loops longer than this (a `while True:`
+/// waiting for a condition that only time steps would bring) is stopped with an error; `run` has
+/// no such budget and stops on Ctrl-C or SIGTERM instead.
+pub const CHECK_STEP_BUDGET: u64 = 10_000_000;
+
+/// Items of one list, tuple or range materialised at once (a `Value` is up to 56 bytes, so this
+/// is at most ~560 MB; an ESyS deck's largest lists, particle lists, are far shorter).
+pub const MAX_ITEMS: usize = 10_000_000;
+
+/// Bytes of one string built by the deck (repetition, concatenation, join, formatting, repr).
+pub const MAX_STR_BYTES: usize = 256 << 20;
+
+/// Width and precision of one `%` / `str.format` field (C's printf has no practical use beyond
+/// a few dozen; CPython's own limit is far larger but costs memory in proportion).
+pub const MAX_FORMAT_WIDTH: usize = 1_000;
+
+/// Layers of one `FluxPlaneSaverPrms` (each position keeps `layers + 1` accumulators).
+pub const MAX_FLUX_LAYERS: i64 = 100_000;
+
+/// The message for a list or string that would exceed [`MAX_ITEMS`] / [`MAX_STR_BYTES`].
+pub fn too_many_items(what: &str, n: impl std::fmt::Display) -> String {
+    format!("MemoryError: {what} would hold {n} items; esys-rs allows at most {MAX_ITEMS} items in one list, tuple or range")
+}
+
+/// The message for a string longer than [`MAX_STR_BYTES`].
+pub fn string_too_long(n: impl std::fmt::Display) -> String {
+    format!(
+        "MemoryError: this string would be {n} bytes long; esys-rs allows at most {MAX_STR_BYTES} bytes (256 MiB) in one string"
+    )
+}
+
+/// `Err` with [`too_many_items`] unless `n <= MAX_ITEMS`.
+pub fn check_items(what: &str, n: usize) -> std::result::Result<(), String> {
+    if n > MAX_ITEMS {
+        Err(too_many_items(what, n))
+    } else {
+        Ok(())
+    }
+}
+
+/// `Err` with [`string_too_long`] unless `n <= MAX_STR_BYTES`.
+pub fn check_str_len(n: usize) -> std::result::Result<(), String> {
+    if n > MAX_STR_BYTES {
+        Err(string_too_long(n))
+    } else {
+        Ok(())
+    }
+}
