@@ -2,14 +2,16 @@
 //! [`crate::api`] table onto a [`Simulation`]. Anything outside the subset is an error at its
 //! `file:line:col`, never silently skipped.
 
+use super::arith;
 use super::ast::*;
+use super::limits::{self, *};
+use super::repr;
 use super::value::*;
 use crate::api;
 use crate::error::{Error, Source, Span};
 use crate::interactions::registry;
 use crate::math::{v3, Vec3};
 use crate::model::particles::ParticleData;
-use crate::output::fmt::g6;
 use crate::output::savers::{self, Format, Saver};
 use crate::sim::Simulation;
 use std::cell::RefCell;
@@ -54,6 +56,17 @@ pub struct Interp {
     pub check_only: bool,
     pub progress: bool,
     pub ran: bool,
+    /// Deck function calls in flight (limit [`MAX_CALL_DEPTH`]).
+    call_depth: usize,
+    /// Expression evaluations in flight, across calls (limit [`MAX_EVAL_DEPTH`]).
+    eval_depth: usize,
+    /// Loop iterations and calls so far (check's budget, [`CHECK_STEP_BUDGET`]).
+    steps: u64,
+    /// Below this stack address a call or an expression is a RecursionError (see
+    /// [`limits::stack_floor`]); 0 until the deck starts.
+    stack_floor: usize,
+    /// Files the deck opened for writing: flushed, with errors reported, when the deck ends.
+    files: Vec<Rc<RefCell<FileObj>>>,
 }
 
 fn sp_span(src: &Arc<Source>, s: Sp) -> Span {
@@ -74,6 +87,11 @@ impl Interp {
             check_only: false,
             progress: false,
             ran: false,
+            call_depth: 0,
+            eval_depth: 0,
+            steps: 0,
+            stack_floor: 0,
+            files: Vec::new(),
         }
     }
 
@@ -84,8 +102,51 @@ impl Interp {
         ))
     }
 
+    /// One evaluation step (a loop iteration or a call): stop on Ctrl-C/SIGTERM, and under check
+    /// after [`CHECK_STEP_BUDGET`] steps. The interrupt is an error whose message starts with
+    /// `interrupted by ` so the caller can tell it from a deck error.
+    fn tick(&mut self, sp: Sp) -> R<()> {
+        if let Some(sig) = crate::interrupt::requested() {
+            return Err(self.err(sp, format!("interrupted by {sig}")));
+        }
+        if self.check_only {
+            self.steps += 1;
+            if self.steps > CHECK_STEP_BUDGET {
+                return Err(self.err(sp, format!("check stops after {CHECK_STEP_BUDGET} evaluation steps (loop iterations and calls): this deck loops longer than check allows; use `esys-rs run`")));
+            }
+        }
+        Ok(())
+    }
+
+    /// A RecursionError once the stack is within [`STACK_MARGIN_BYTES`] of its end: whatever the
+    /// count limits allow, the thread's stack must not overflow.
+    fn check_stack(&self, sp: Sp) -> R<()> {
+        if limits::stack_here() < self.stack_floor {
+            return Err(self.err(sp, "RecursionError: maximum recursion depth exceeded (the deck's thread has no stack left for deeper calls and expressions)"));
+        }
+        Ok(())
+    }
+
+    /// `str(v)`, with a located error for a value too deep or too large to print.
+    pub fn to_str(&self, v: &Value, sp: Sp) -> R<String> {
+        repr::to_str(v).map_err(|m| self.err(sp, m))
+    }
+
+    /// `repr(v)`, likewise.
+    pub fn repr(&self, v: &Value, sp: Sp) -> R<String> {
+        repr::repr(v).map_err(|m| self.err(sp, m))
+    }
+
+    /// Write deck output to stdout; a closed pipe is an error, not a panic.
+    fn print_out(&self, s: &str, sp: Sp) -> R<()> {
+        let mut o = std::io::stdout().lock();
+        o.write_all(s.as_bytes())
+            .map_err(|e| self.err(sp, format!("cannot write to standard output: {e}")))
+    }
+
     /// Run a deck file as `__main__`.
     pub fn run_main(&mut self, src: Arc<Source>) -> crate::error::Result<i32> {
+        self.stack_floor = limits::stack_floor();
         let stmts = super::parse(&src)?;
         let globals: Dict = Rc::new(RefCell::new(HashMap::new()));
         globals
@@ -97,8 +158,14 @@ impl Interp {
             globals,
             global_names: vec![],
         });
-        let r = self.exec_block(&stmts);
+        let mut r = self.exec_block(&stmts);
         let _ = std::io::stdout().flush();
+        let closed = self.close_files();
+        if matches!(r, Ok(()) | Err(Ctl::Exit(0))) {
+            if let Err(e) = closed {
+                r = Err(Ctl::Err(e));
+            }
+        }
         match r {
             Ok(()) => Ok(0),
             Err(Ctl::Exit(c)) => Ok(c),
@@ -108,6 +175,23 @@ impl Interp {
                 Err(Error::msg("'break' or 'continue' outside a loop"))
             }
         }
+    }
+
+    /// Flush and close every file the deck left open (Python closes them at exit); the first
+    /// failure is reported with its path and the OS reason.
+    fn close_files(&mut self) -> crate::error::Result<()> {
+        let mut first = Ok(());
+        for f in self.files.drain(..) {
+            let mut f = f.borrow_mut();
+            if let Some(mut w) = f.out.take() {
+                if let Err(e) = w.flush() {
+                    if first.is_ok() {
+                        first = Err(Error::io(&f.path, &e));
+                    }
+                }
+            }
+        }
+        first
     }
 
     // ---------------------------------------------------------------- statements
@@ -135,6 +219,7 @@ impl Interp {
                 let rhs = self.eval(value)?;
                 let v = if let (Value::List(l), "+") = (&cur, *op) {
                     let extra = self.iterate(&rhs, *sp)?;
+                    self.check_items("this list", l.borrow().len() + extra.len(), *sp)?;
                     l.borrow_mut().extend(extra);
                     cur.clone()
                 } else {
@@ -154,27 +239,23 @@ impl Interp {
             }
             Stmt::For(target, iter, body, orelse, sp) => {
                 let it = self.eval(iter)?;
-                let items = self.iterate(&it, *sp)?;
-                let mut broke = false;
-                for v in items {
-                    self.assign(target, v)?;
-                    match self.exec_block(body) {
-                        Ok(()) | Err(Ctl::Continue) => {}
-                        Err(Ctl::Break) => {
-                            broke = true;
-                            break;
-                        }
-                        Err(e) => return Err(e),
+                let broke = self.each_item(&it, *sp, &mut |s, v| {
+                    s.assign(target, v)?;
+                    match s.exec_block(body) {
+                        Ok(()) | Err(Ctl::Continue) => Ok(true),
+                        Err(Ctl::Break) => Ok(false),
+                        Err(e) => Err(e),
                     }
-                }
+                })?;
                 if !broke {
                     if let Some(b) = orelse {
                         self.exec_block(b)?;
                     }
                 }
             }
-            Stmt::While(cond, body, _) => {
+            Stmt::While(cond, body, sp) => {
                 while self.eval(cond)?.truthy() {
+                    self.tick(*sp)?;
                     match self.exec_block(body) {
                         Ok(()) | Err(Ctl::Continue) => {}
                         Err(Ctl::Break) => break,
@@ -275,11 +356,11 @@ impl Interp {
                     }
                 }
             }
-            Stmt::Print(items, newline, _) => {
+            Stmt::Print(items, newline, sp) => {
                 let mut parts = Vec::new();
                 for e in items {
                     let v = self.eval(e)?;
-                    parts.push(self.to_str(&v));
+                    parts.push(self.to_str(&v, *sp)?);
                 }
                 let mut out = parts.join(" ");
                 if *newline {
@@ -287,7 +368,7 @@ impl Interp {
                 } else {
                     out.push(' ');
                 }
-                print!("{out}");
+                self.print_out(&out, *sp)?;
             }
             Stmt::Global(names) => {
                 self.frames
@@ -324,7 +405,7 @@ impl Interp {
                     let msg = match m {
                         Some(e) => {
                             let v = self.eval(e)?;
-                            self.to_str(&v)
+                            self.to_str(&v, *sp)?
                         }
                         None => String::new(),
                     };
@@ -344,7 +425,7 @@ impl Interp {
                                                 Value::Int(i) => i as i32,
                                                 Value::None => 0,
                                                 other => {
-                                                    eprintln!("{}", self.to_str(&other));
+                                                    eprintln!("{}", self.to_str(&other, *sp)?);
                                                     1
                                                 }
                                             }
@@ -358,7 +439,7 @@ impl Interp {
                                     .filter_map(
                                         |a| if let Arg::Pos(x) = a { Some(x) } else { None },
                                     )
-                                    .map(|x| self.eval(x).map(|v| self.to_str(&v)))
+                                    .map(|x| self.eval(x).and_then(|v| self.to_str(&v, *sp)))
                                     .collect::<R<_>>()?;
                                 return Err(self.err(
                                     *sp,
@@ -367,7 +448,7 @@ impl Interp {
                             }
                         }
                         let v = self.eval(e)?;
-                        self.to_str(&v)
+                        self.to_str(&v, *sp)?
                     }
                     None => "exception".into(),
                 };
@@ -395,6 +476,44 @@ impl Interp {
                 fr.globals.borrow_mut().insert(name.into(), v);
             }
         }
+    }
+
+    /// Call `body` with each item of `it` (a range without materialising it), one evaluation
+    /// step each; `body` returns `Ok(false)` to stop. Whether it stopped early (`break`).
+    fn each_item(
+        &mut self,
+        it: &Value,
+        sp: Sp,
+        body: &mut dyn FnMut(&mut Self, Value) -> R<bool>,
+    ) -> R<bool> {
+        let mut next: Box<dyn FnMut(u128) -> Option<Value>> = match it {
+            Value::Range(a, b, st) => {
+                let (a, st, n) = (*a, *st, range_len(*a, *b, *st));
+                Box::new(move |k| (k < n).then(|| Value::Int(range_item(a, st, k))))
+            }
+            other => {
+                let items = self.iterate(other, sp)?;
+                let mut items = items.into_iter();
+                Box::new(move |_| items.next())
+            }
+        };
+        let mut k = 0u128;
+        while let Some(v) = next(k) {
+            k += 1;
+            self.tick(sp)?;
+            if !body(self, v)? {
+                return Ok(true);
+            }
+        }
+        Ok(false)
+    }
+
+    fn check_items(&self, what: &str, n: usize, sp: Sp) -> R<()> {
+        limits::check_items(what, n).map_err(|m| self.err(sp, m))
+    }
+
+    fn check_str_len(&self, n: usize, sp: Sp) -> R<()> {
+        limits::check_str_len(n).map_err(|m| self.err(sp, m))
     }
 
     fn assign(&mut self, t: &Expr, v: Value) -> R<()> {
@@ -472,6 +591,7 @@ impl Interp {
 
     // ---------------------------------------------------------------- imports
 
+    #[inline(never)] // keeps its large frame off the recursion path (see limits.rs)
     fn import(&mut self, name: &str, sp: Sp) -> R<Rc<Module>> {
         if let Some(m) = self.modules.get(name) {
             return Ok(m.clone());
@@ -585,7 +705,19 @@ impl Interp {
         Err(self.err(sp, format!("name '{n}' is not defined")))
     }
 
+    /// Evaluate `e`, counted against [`MAX_EVAL_DEPTH`] so the evaluator's stack stays bounded.
     fn eval(&mut self, e: &Expr) -> R<Value> {
+        if self.eval_depth >= MAX_EVAL_DEPTH {
+            return Err(self.err(e.sp(), format!("RecursionError: maximum recursion depth exceeded (esys-rs evaluates at most {MAX_EVAL_DEPTH} nested expressions and calls)")));
+        }
+        self.check_stack(e.sp())?;
+        self.eval_depth += 1;
+        let r = self.eval_inner(e);
+        self.eval_depth -= 1;
+        r
+    }
+
+    fn eval_inner(&mut self, e: &Expr) -> R<Value> {
         Ok(match e {
             Expr::Name(n, sp) => self.lookup(n, *sp)?,
             Expr::Int(i, _) => Value::Int(*i),
@@ -641,7 +773,7 @@ impl Interp {
                             match v {
                                 Value::Dict(d) => {
                                     for (k, v) in d.borrow().iter() {
-                                        kw.push((self.to_str(k), v.clone()));
+                                        kw.push((self.to_str(k, *sp)?, v.clone()));
                                     }
                                 }
                                 _ => return Err(self.err(*sp, "** needs a dict")),
@@ -655,7 +787,9 @@ impl Interp {
                 let v = self.eval(x)?;
                 match (*op, v) {
                     ("not", v) => Value::Bool(!v.truthy()),
-                    ("-", Value::Int(i)) => Value::Int(-i),
+                    ("-", Value::Int(i)) => {
+                        Value::Int(arith::int_neg(i).map_err(|m| self.err(*sp, m))?)
+                    }
                     ("-", Value::Float(f)) => Value::Float(-f),
                     ("-", Value::Bool(b)) => Value::Int(-(b as i64)),
                     ("-", Value::Vec3(a)) => Value::Vec3(-a),
@@ -710,17 +844,18 @@ impl Interp {
             }
             Expr::ListComp(elt, target, iter, cond, sp) => {
                 let it = self.eval(iter)?;
-                let items = self.iterate(&it, *sp)?;
                 let mut out = Vec::new();
-                for v in items {
-                    self.assign(target, v)?;
+                self.each_item(&it, *sp, &mut |s, v| {
+                    s.assign(target, v)?;
                     if let Some(c) = cond {
-                        if !self.eval(c)?.truthy() {
-                            continue;
+                        if !s.eval(c)?.truthy() {
+                            return Ok(true);
                         }
                     }
-                    out.push(self.eval(elt)?);
-                }
+                    s.check_items("this list comprehension", out.len() + 1, *sp)?;
+                    out.push(s.eval(elt)?);
+                    Ok(true)
+                })?;
                 Value::list(out)
             }
             Expr::Lambda(params, body, _) => {
@@ -776,12 +911,21 @@ impl Interp {
                 let k = self.index(&i, 3, sp)?;
                 Ok(Value::Float(v[k]))
             }
+            Value::Range(a, b, st) => {
+                let n = range_len(*a, *b, *st);
+                let n = usize::try_from(n).map_err(|_| self.err(sp, "OverflowError: range too large to index"))?;
+                let k = self.index(&i, n, sp)?;
+                Ok(Value::Int(range_item(*a, *st, k as u128)))
+            }
             Value::Dict(d) => d
                 .borrow()
                 .iter()
                 .find(|(k, _)| values_eq(k, &i))
                 .map(|(_, v)| v.clone())
-                .ok_or_else(|| self.err(sp, format!("KeyError: {}", self.repr(&i)))),
+                .ok_or_else(|| match self.repr(&i, sp) {
+                    Ok(k) => self.err(sp, format!("KeyError: {k}")),
+                    Err(e) => e,
+                }),
             _ => Err(self.err(sp, format!("a {} is not subscriptable", o.type_name()))),
         }
     }
@@ -798,10 +942,16 @@ impl Interp {
             Value::List(l) => l.borrow().clone(),
             Value::Tuple(t) => t.as_ref().clone(),
             Value::Str(s) => s.chars().map(|c| Value::str(&c.to_string())).collect(),
+            Value::Range(..) => self.iterate(&o, sp)?,
             _ => return Err(self.err(sp, format!("a {} cannot be sliced", o.type_name()))),
         };
         let n = items.len() as i64;
-        let step = st.and_then(|v| v.as_i64()).unwrap_or(1);
+        let step = match st {
+            None | Some(Value::None) => 1,
+            Some(v) => v.as_i64().ok_or_else(|| {
+                self.err(sp, format!("slice indices must be integers or None, found {}", v.type_name()))
+            })?,
+        };
         if step == 0 {
             return Err(self.err(sp, "slice step cannot be zero"));
         }
@@ -821,12 +971,20 @@ impl Interp {
         let mut k = a;
         while (step > 0 && k < b) || (step < 0 && k > b) {
             out.push(items[k as usize].clone());
-            k += step;
+            // a step beyond the bounds ends the slice (an overflowing add would wrap into them)
+            let Some(next) = k.checked_add(step) else {
+                break;
+            };
+            k = next;
         }
         Ok(match o {
-            Value::List(_) => Value::list(out),
+            Value::List(_) | Value::Range(..) => Value::list(out),
             Value::Tuple(_) => Value::Tuple(Rc::new(out)),
-            _ => Value::str(&out.iter().map(|v| self.to_str(v)).collect::<String>()),
+            _ => Value::str(
+                &out.iter()
+                    .map(|v| self.to_str(v, sp))
+                    .collect::<R<String>>()?,
+            ),
         })
     }
 
@@ -836,6 +994,11 @@ impl Interp {
             Value::Tuple(t) => Ok(t.as_ref().clone()),
             Value::Str(s) => Ok(s.chars().map(|c| Value::str(&c.to_string())).collect()),
             Value::Dict(d) => Ok(d.borrow().iter().map(|(k, _)| k.clone()).collect()),
+            Value::Range(a, b, st) => {
+                let n = range_len(*a, *b, *st);
+                self.check_items("this range, materialised,", n.min(usize::MAX as u128) as usize, sp)?;
+                Ok((0..n).map(|k| Value::Int(range_item(*a, *st, k))).collect())
+            }
             Value::Vec3(a) => Ok(vec![
                 Value::Float(a.x),
                 Value::Float(a.y),
@@ -861,6 +1024,13 @@ impl Interp {
                         _ => false,
                     },
                     Value::Dict(d) => d.borrow().iter().any(|(k, _)| values_eq(k, a)),
+                    Value::Range(lo, hi, st) => {
+                        let x = match a {
+                            Value::Float(f) => arith::float_to_int(*f).ok().filter(|&i| i as f64 == *f),
+                            other => other.as_i64(),
+                        };
+                        x.is_some_and(|x| range_contains(*lo, *hi, *st, x))
+                    }
                     other => other
                         .seq()
                         .map(|s| s.iter().any(|x| values_eq(x, a)))
@@ -902,26 +1072,39 @@ impl Interp {
                 ),
             )
         };
+        let num = |r: Option<std::result::Result<Value, String>>| match r {
+            Some(r) => r.map_err(|m| self.err(sp, m)),
+            Option::None => Err(bad(self, &a, &b)),
+        };
         Ok(match (op, &a, &b) {
             ("%", Str(f), _) => Value::str(&self.percent_format(f, &b, sp)?),
-            ("+", Str(x), Str(y)) => Value::str(&format!("{x}{y}")),
+            ("+", Str(x), Str(y)) => {
+                self.check_str_len(x.len() + y.len(), sp)?;
+                Value::str(&format!("{x}{y}"))
+            }
             ("*", Str(x), Int(n)) | ("*", Int(n), Str(x)) => {
-                Value::str(&x.repeat((*n).max(0) as usize))
+                let n = (*n).max(0) as usize;
+                self.check_str_len(x.len().saturating_mul(n), sp)?;
+                Value::str(&x.repeat(n))
             }
             ("+", List(x), List(y)) => {
+                self.check_items("this list", x.borrow().len() + y.borrow().len(), sp)?;
                 let mut v = x.borrow().clone();
                 v.extend(y.borrow().iter().cloned());
                 Value::list(v)
             }
             ("+", Tuple(x), Tuple(y)) => {
+                self.check_items("this tuple", x.len() + y.len(), sp)?;
                 let mut v = x.as_ref().clone();
                 v.extend(y.iter().cloned());
                 Tuple(Rc::new(v))
             }
             ("*", List(x), Int(n)) | ("*", Int(n), List(x)) => {
+                let n = (*n).max(0) as usize;
                 let base = x.borrow().clone();
-                let mut v = Vec::new();
-                for _ in 0..(*n).max(0) {
+                self.check_items("this list", base.len().saturating_mul(n), sp)?;
+                let mut v = Vec::with_capacity(base.len() * n);
+                for _ in 0..n {
                     v.extend(base.iter().cloned());
                 }
                 Value::list(v)
@@ -937,63 +1120,9 @@ impl Interp {
                     b.as_i64().filter(|_| !matches!(b, Float(_))),
                 );
                 if let (Some(x), Some(y)) = (ia, ib) {
-                    match op {
-                        "+" => Int(x.wrapping_add(y)),
-                        "-" => Int(x.wrapping_sub(y)),
-                        "*" => Int(x.wrapping_mul(y)),
-                        "/" => {
-                            if y == 0 {
-                                return Err(self.err(sp, "division by zero"));
-                            }
-                            Float(x as f64 / y as f64)
-                        }
-                        "//" => {
-                            if y == 0 {
-                                return Err(self.err(sp, "division by zero"));
-                            }
-                            Int(x.div_euclid(y)
-                                - if (x.rem_euclid(y) != 0) && y < 0 {
-                                    1
-                                } else {
-                                    0
-                                })
-                        }
-                        "%" => {
-                            if y == 0 {
-                                return Err(self.err(sp, "modulo by zero"));
-                            }
-                            Int(((x % y) + y) % y)
-                        }
-                        "**" => {
-                            if y >= 0 {
-                                Int(x.wrapping_pow(y as u32))
-                            } else {
-                                Float((x as f64).powf(y as f64))
-                            }
-                        }
-                        "&" => Int(x & y),
-                        "|" => Int(x | y),
-                        "^" => Int(x ^ y),
-                        "<<" => Int(x << y),
-                        ">>" => Int(x >> y),
-                        _ => return Err(bad(self, &a, &b)),
-                    }
+                    num(arith::int_binop(op, x, y))?
                 } else if let (Some(x), Some(y)) = (a.as_f64(), b.as_f64()) {
-                    match op {
-                        "+" => Float(x + y),
-                        "-" => Float(x - y),
-                        "*" => Float(x * y),
-                        "/" => {
-                            if y == 0.0 {
-                                return Err(self.err(sp, "float division by zero"));
-                            }
-                            Float(x / y)
-                        }
-                        "//" => Float((x / y).floor()),
-                        "%" => Float(x - y * (x / y).floor()),
-                        "**" => Float(x.powf(y)),
-                        _ => return Err(bad(self, &a, &b)),
-                    }
+                    num(arith::float_binop(op, x, y))?
                 } else {
                     return Err(bad(self, &a, &b));
                 }
@@ -1003,70 +1132,8 @@ impl Interp {
 
     // ---------------------------------------------------------------- strings
 
-    pub fn to_str(&self, v: &Value) -> String {
-        match v {
-            Value::Str(s) => s.to_string(),
-            _ => self.repr(v),
-        }
-    }
-
-    pub fn repr(&self, v: &Value) -> String {
-        match v {
-            Value::None => "None".into(),
-            Value::Bool(b) => if *b { "True" } else { "False" }.into(),
-            Value::Int(i) => i.to_string(),
-            Value::Float(f) => py_float(*f),
-            Value::Str(s) => format!("'{s}'"),
-            Value::List(l) => format!(
-                "[{}]",
-                l.borrow()
-                    .iter()
-                    .map(|x| self.repr(x))
-                    .collect::<Vec<_>>()
-                    .join(", ")
-            ),
-            Value::Tuple(t) => {
-                if t.len() == 1 {
-                    format!("({},)", self.repr(&t[0]))
-                } else {
-                    format!(
-                        "({})",
-                        t.iter()
-                            .map(|x| self.repr(x))
-                            .collect::<Vec<_>>()
-                            .join(", ")
-                    )
-                }
-            }
-            Value::Dict(d) => format!(
-                "{{{}}}",
-                d.borrow()
-                    .iter()
-                    .map(|(k, x)| format!("{}: {}", self.repr(k), self.repr(x)))
-                    .collect::<Vec<_>>()
-                    .join(", ")
-            ),
-            // ESyS's Vec3 prints as C++ `<<` does: "x y z"
-            Value::Vec3(a) => format!("{} {} {}", g6(a.x), g6(a.y), g6(a.z)),
-            Value::BBox(a, b) => format!(
-                "{} {} {} {} {} {}",
-                g6(a.x),
-                g6(a.y),
-                g6(a.z),
-                g6(b.x),
-                g6(b.y),
-                g6(b.z)
-            ),
-            Value::Class(c) => format!("<class '{}'>", c.name),
-            Value::Instance(i) => format!("<{} object>", i.class.name),
-            Value::Module(m) => format!("<module '{}'>", m.name),
-            Value::ApiClass(n) => format!("<class 'esys.lsm.{n}'>"),
-            Value::Func(f) => format!("<function {}>", f.def.name),
-            other => format!("<{} object>", other.type_name()),
-        }
-    }
-
     /// printf-style `%` formatting (`%d %i %f %e %g %s %r %x %%` with flags, width, precision).
+    #[inline(never)] // keeps its large frame off the recursion path (see limits.rs)
     fn percent_format(&self, f: &str, args: &Value, sp: Sp) -> R<String> {
         let items: Vec<Value> = match args {
             Value::Tuple(t) => t.as_ref().clone(),
@@ -1088,20 +1155,11 @@ impl Interp {
                 flags.push(cs[k]);
                 k += 1;
             }
-            let mut width = String::new();
-            while k < cs.len() && cs[k].is_ascii_digit() {
-                width.push(cs[k]);
-                k += 1;
-            }
+            let w = self.format_number(&cs, &mut k, "width", sp)?;
             let mut prec: Option<usize> = None;
             if k < cs.len() && cs[k] == '.' {
                 k += 1;
-                let mut p = String::new();
-                while k < cs.len() && cs[k].is_ascii_digit() {
-                    p.push(cs[k]);
-                    k += 1;
-                }
-                prec = Some(p.parse().unwrap_or(0));
+                prec = Some(self.format_number(&cs, &mut k, "precision", sp)?);
             }
             let Some(&conv) = cs.get(k) else {
                 return Err(self.err(sp, "incomplete format"));
@@ -1127,15 +1185,29 @@ impl Interp {
             };
             let body = match conv {
                 'd' | 'i' | 'u' => {
-                    let x = num(self)?;
-                    let i = x.trunc() as i64;
+                    let i = match &v {
+                        Value::Int(i) => *i,
+                        _ => arith::float_to_int(num(self)?).map_err(|m| self.err(sp, m))?,
+                    };
                     if flags.contains('+') && i >= 0 {
                         format!("+{i}")
                     } else {
                         i.to_string()
                     }
                 }
-                'x' => format!("{:x}", num(self)? as i64),
+                'x' => {
+                    let i = match &v {
+                        Value::Int(i) => *i,
+                        _ => arith::float_to_int(num(self)?).map_err(|m| self.err(sp, m))?,
+                    };
+                    // Python prints the sign and the magnitude: '%x' % -255 is '-ff'
+                    let mag = format!("{:x}", i.unsigned_abs());
+                    if i < 0 {
+                        format!("-{mag}")
+                    } else {
+                        mag
+                    }
+                }
                 'f' | 'F' => {
                     let s = format!("{:.*}", prec.unwrap_or(6), num(self)?);
                     if flags.contains('+') && !s.starts_with('-') {
@@ -1154,16 +1226,15 @@ impl Interp {
                 }
                 'g' | 'G' => crate::output::fmt::fmt_g(num(self)?, prec.unwrap_or(6)),
                 's' => {
-                    let s = self.to_str(&v);
+                    let s = self.to_str(&v, sp)?;
                     match prec {
                         Some(p) => s.chars().take(p).collect(),
                         None => s,
                     }
                 }
-                'r' => self.repr(&v),
+                'r' => self.repr(&v, sp)?,
                 c => return Err(self.err(sp, format!("unsupported format character '{c}'"))),
             };
-            let w: usize = width.parse().unwrap_or(0);
             let len = body.chars().count();
             if len < w {
                 if flags.contains('-') {
@@ -1185,6 +1256,7 @@ impl Interp {
             } else {
                 out.push_str(&body);
             }
+            self.check_str_len(out.len(), sp)?;
         }
         if it.next().is_some() {
             return Err(self.err(sp, "not all arguments converted during string formatting"));
@@ -1192,7 +1264,27 @@ impl Interp {
         Ok(out)
     }
 
+    /// The digits of a `%` field's width or precision at `cs[*k..]` (none: 0), at most
+    /// [`MAX_FORMAT_WIDTH`]: `'%.65536f'` would otherwise build a 64 KiB string per value, and
+    /// `'%999999999d'` a gigabyte.
+    fn format_number(&self, cs: &[char], k: &mut usize, what: &str, sp: Sp) -> R<usize> {
+        let start = *k;
+        while *k < cs.len() && cs[*k].is_ascii_digit() {
+            *k += 1;
+        }
+        let digits: String = cs[start..*k].iter().collect();
+        match digits.parse::<usize>() {
+            Err(_) if digits.is_empty() => Ok(0),
+            Ok(n) if n <= MAX_FORMAT_WIDTH => Ok(n),
+            _ => Err(self.err(
+                sp,
+                format!("format {what} {digits} is too large: esys-rs allows at most {MAX_FORMAT_WIDTH}"),
+            )),
+        }
+    }
+
     /// `str.format`: `{}`, `{0}`, `{name}`, with `:spec` of the printf kinds.
+    #[inline(never)] // keeps its large frame off the recursion path (see limits.rs)
     fn str_format(&self, f: &str, pos: &[Value], kw: &[(String, Value)], sp: Sp) -> R<String> {
         let mut out = String::new();
         let cs: Vec<char> = f.chars().collect();
@@ -1231,12 +1323,13 @@ impl Interp {
                         )
                     })?;
                     if spec.is_empty() {
-                        out.push_str(&self.to_str(&v));
+                        out.push_str(&self.to_str(&v, sp)?);
                     } else {
                         let pf = format!("%{}", spec.replace('>', ""));
                         out.push_str(&self.percent_format(&pf, &v, sp)?);
                     }
                     k = end + 1;
+                    self.check_str_len(out.len(), sp)?;
                 }
                 c => {
                     out.push(c);
@@ -1430,13 +1523,23 @@ impl Interp {
                 ));
             }
         }
+        self.check_stack(sp)?;
+        if std::env::var_os("ESYS_STACK_PROBE").is_some() {
+            eprintln!("call {} at {}", self.call_depth, limits::stack_here());
+        }
+        if self.call_depth >= MAX_CALL_DEPTH {
+            return Err(self.err(sp, format!("RecursionError: maximum recursion depth exceeded ({MAX_CALL_DEPTH} nested calls, as CPython's default limit)")));
+        }
+        self.tick(sp)?;
         self.src.push(f.src.clone());
         self.frames.push(Frame {
             locals: Some(locals),
             globals: f.globals.clone(),
             global_names: vec![],
         });
+        self.call_depth += 1;
         let r = self.exec_block(&f.def.body);
+        self.call_depth -= 1;
         self.frames.pop();
         self.src.pop();
         match r {
@@ -1446,6 +1549,7 @@ impl Interp {
         }
     }
 
+    #[inline(never)] // keeps its large frame off the recursion path (see limits.rs)
     fn construct(&mut self, name: &'static str, a: Args, sp: Sp) -> R<Value> {
         Ok(match name {
             "Vec3" => Value::Vec3(v3(a.f64("x"), a.f64("y"), a.f64("z"))),
@@ -1495,6 +1599,7 @@ impl Interp {
     }
 
     #[allow(clippy::too_many_arguments)]
+    #[inline(never)] // keeps its large frame off the recursion path (see limits.rs)
     fn native_method(
         &mut self,
         recv: Value,
@@ -1524,13 +1629,14 @@ impl Interp {
                 "join" => {
                     nargs(self, 1)?;
                     let items = self.iterate(&pos[0], sp)?;
-                    Ok(Value::str(
-                        &items
-                            .iter()
-                            .map(|v| self.to_str(v))
-                            .collect::<Vec<_>>()
-                            .join(s),
-                    ))
+                    let parts = items
+                        .iter()
+                        .map(|v| self.to_str(v, sp))
+                        .collect::<R<Vec<_>>>()?;
+                    let total = parts.iter().map(|p| p.len()).sum::<usize>()
+                        + s.len().saturating_mul(parts.len());
+                    self.check_str_len(total, sp)?;
+                    Ok(Value::str(&parts.join(s)))
                 }
                 "split" => {
                     let parts: Vec<Value> = match pos.first() {
@@ -1545,9 +1651,19 @@ impl Interp {
                 "upper" => Ok(Value::str(&s.to_uppercase())),
                 "lower" => Ok(Value::str(&s.to_lowercase())),
                 "startswith" | "endswith" | "replace" | "find" => {
-                    let a: Vec<String> = pos.iter().map(|v| self.to_str(v)).collect();
+                    let a: Vec<String> = pos
+                        .iter()
+                        .map(|v| self.to_str(v, sp))
+                        .collect::<R<_>>()?;
                     if a.is_empty() {
                         return Err(self.err(sp, format!("{name}() needs an argument")));
+                    }
+                    if name == "replace" {
+                        // the result grows by the difference at every match
+                        let new = a.get(1).map_or(0, |x| x.len());
+                        let grow = new.saturating_sub(a[0].len());
+                        let n = if a[0].is_empty() { s.chars().count() + 1 } else { s.matches(a[0].as_str()).count() };
+                        self.check_str_len(s.len().saturating_add(grow.saturating_mul(n)), sp)?;
                     }
                     Ok(match name {
                         "startswith" => Value::Bool(s.starts_with(&a[0])),
@@ -1566,12 +1682,14 @@ impl Interp {
             Value::List(l) => match name {
                 "append" => {
                     nargs(self, 1)?;
+                    self.check_items("this list", l.borrow().len() + 1, sp)?;
                     l.borrow_mut().push(pos[0].clone());
                     Ok(Value::None)
                 }
                 "extend" => {
                     nargs(self, 1)?;
                     let items = self.iterate(&pos[0], sp)?;
+                    self.check_items("this list", l.borrow().len() + items.len(), sp)?;
                     l.borrow_mut().extend(items);
                     Ok(Value::None)
                 }
@@ -1589,6 +1707,7 @@ impl Interp {
                 "insert" => {
                     nargs(self, 2)?;
                     let n = l.borrow().len() as i64;
+                    self.check_items("this list", n as usize + 1, sp)?;
                     let k = pos[0].as_i64().unwrap_or(0).clamp(0, n) as usize;
                     l.borrow_mut().insert(k, pos[1].clone());
                     Ok(Value::None)
@@ -1715,7 +1834,7 @@ impl Interp {
             Value::File(f) => match name {
                 "write" => {
                     nargs(self, 1)?;
-                    let s = self.to_str(&pos[0]);
+                    let s = self.to_str(&pos[0], sp)?;
                     let mut f = f.borrow_mut();
                     let path = f.path.clone();
                     let w = f
@@ -1737,11 +1856,14 @@ impl Interp {
                         .collect(),
                 )),
                 "close" | "flush" => {
-                    if let Some(w) = f.borrow_mut().out.as_mut() {
-                        let _ = w.flush();
+                    let mut f = f.borrow_mut();
+                    let path = f.path.clone();
+                    if let Some(w) = f.out.as_mut() {
+                        // a full disk shows here (BufWriter's drop would swallow it)
+                        w.flush().map_err(|e| Ctl::Err(Error::io(&path, &e)))?;
                     }
                     if name == "close" {
-                        f.borrow_mut().out = None;
+                        f.out = None;
                     }
                     Ok(Value::None)
                 }
@@ -1788,6 +1910,7 @@ impl Interp {
 
     // ---------------------------------------------------------------- builtins
 
+    #[inline(never)] // keeps its large frame off the recursion path (see limits.rs)
     fn builtin(
         &mut self,
         name: &'static str,
@@ -1836,26 +1959,27 @@ impl Interp {
                 "hypot" => x.hypot(y.unwrap_or(0.0)),
                 "radians" => x.to_radians(),
                 "degrees" => x.to_degrees(),
-                "floor" => return Ok(Value::Int(x.floor() as i64)),
-                "ceil" => return Ok(Value::Int(x.ceil() as i64)),
+                "floor" | "ceil" => {
+                    let r = if m == "floor" { x.floor() } else { x.ceil() };
+                    return Ok(Value::Int(
+                        arith::float_to_int(r).map_err(|e| self.err(sp, e))?,
+                    ));
+                }
                 _ => unreachable!("listed in MATH_FUNCS"),
             };
             return Ok(Value::Float(r));
         }
         match name {
             "print" => {
-                let sep = kw
-                    .iter()
-                    .find(|(k, _)| k == "sep")
-                    .map(|(_, v)| self.to_str(v))
-                    .unwrap_or(" ".into());
-                let end = kw
-                    .iter()
-                    .find(|(k, _)| k == "end")
-                    .map(|(_, v)| self.to_str(v))
-                    .unwrap_or("\n".into());
-                let s: Vec<String> = pos.iter().map(|v| self.to_str(v)).collect();
-                print!("{}{}", s.join(&sep), end);
+                let kwarg = |k: &str, d: &str| -> R<String> {
+                    match kw.iter().find(|(n, _)| n == k) {
+                        Some((_, v)) => self.to_str(v, sp),
+                        None => Ok(d.into()),
+                    }
+                };
+                let (sep, end) = (kwarg("sep", " ")?, kwarg("end", "\n")?);
+                let s: Vec<String> = pos.iter().map(|v| self.to_str(v, sp)).collect::<R<_>>()?;
+                self.print_out(&format!("{}{}", s.join(&sep), end), sp)?;
                 Ok(Value::None)
             }
             "sys.exit" => {
@@ -1863,7 +1987,7 @@ impl Interp {
                     Some(Value::Int(i)) => *i as i32,
                     Some(Value::None) | None => 0,
                     Some(other) => {
-                        eprintln!("{}", self.to_str(other));
+                        eprintln!("{}", self.to_str(other, sp)?);
                         1
                     }
                 };
@@ -1886,13 +2010,7 @@ impl Interp {
                 if s == 0 {
                     return Err(self.err(sp, "range() step must not be zero"));
                 }
-                let mut v = Vec::new();
-                let mut k = a;
-                while (s > 0 && k < b) || (s < 0 && k > b) {
-                    v.push(Value::Int(k));
-                    k += s;
-                }
-                Ok(Value::list(v))
+                Ok(Value::Range(a, b, s))
             }
             "len" => {
                 let v = one(self)?;
@@ -1900,9 +2018,16 @@ impl Interp {
                     Value::Str(s) => s.chars().count(),
                     Value::Dict(d) => d.borrow().len(),
                     Value::Vec3(_) => 3,
-                    other => other.seq().map(|s| s.len()).ok_or_else(|| {
-                        self.err(sp, format!("a {} has no len()", other.type_name()))
-                    })?,
+                    Value::List(l) => l.borrow().len(),
+                    Value::Tuple(t) => t.len(),
+                    // CPython: OverflowError beyond sys.maxsize
+                    Value::Range(a, b, s) => usize::try_from(range_len(*a, *b, *s))
+                        .ok()
+                        .filter(|&n| n <= i64::MAX as usize)
+                        .ok_or_else(|| self.err(sp, "OverflowError: this range has more than 2**63 - 1 items"))?,
+                    other => {
+                        return Err(self.err(sp, format!("a {} has no len()", other.type_name())))
+                    }
                 } as i64))
             }
             "int" => {
@@ -1912,7 +2037,8 @@ impl Interp {
                         .trim()
                         .parse::<i64>()
                         .map_err(|_| self.err(sp, format!("invalid literal for int(): '{s}'")))?,
-                    other => num(self, other)?.trunc() as i64,
+                    Value::Int(i) => *i,
+                    other => arith::float_to_int(num(self, other)?).map_err(|m| self.err(sp, m))?,
                 }))
             }
             "float" => {
@@ -1924,13 +2050,14 @@ impl Interp {
                     other => num(self, other)?,
                 }))
             }
-            "str" => Ok(Value::str(
-                &pos.first().map(|v| self.to_str(v)).unwrap_or_default(),
-            )),
-            "repr" => Ok(Value::str(&self.repr(&one(self)?))),
+            "str" => Ok(Value::str(&match pos.first() {
+                Some(v) => self.to_str(v, sp)?,
+                None => String::new(),
+            })),
+            "repr" => Ok(Value::str(&self.repr(&one(self)?, sp)?)),
             "bool" => Ok(Value::Bool(pos.first().is_some_and(|v| v.truthy()))),
             "abs" => Ok(match one(self)? {
-                Value::Int(i) => Value::Int(i.abs()),
+                Value::Int(i) => Value::Int(arith::int_abs(i).map_err(|m| self.err(sp, m))?),
                 v => Value::Float(num(self, &v)?.abs()),
             }),
             "round" => {
@@ -1938,14 +2065,25 @@ impl Interp {
                 match pos.get(1).and_then(|v| v.as_i64()) {
                     // Python rounds the exact binary value: round(2.675, 2) is 2.67. Rust's
                     // fixed-point formatting is exact too, so go through it.
+                    // Beyond 400 decimals (below the smallest subnormal, 4.9e-324) every float
+                    // is already exact: CPython returns x, and formatting 65536 digits is waste.
+                    Some(nd) if nd > 400 => Ok(Value::Float(x)),
                     Some(nd) if nd >= 0 => Ok(Value::Float(
                         format!("{:.*}", nd as usize, x).parse().unwrap_or(x),
                     )),
+                    // 10**309 and beyond is inf in a float: every finite x rounds to zero
+                    Some(nd) if nd < -308 => Ok(Value::Float(if x.is_finite() {
+                        0.0f64.copysign(x)
+                    } else {
+                        x
+                    })),
                     Some(nd) => {
                         let f = 10f64.powi((-nd) as i32);
                         Ok(Value::Float((x / f).round_ties_even() * f))
                     }
-                    None => Ok(Value::Int(x.round_ties_even() as i64)),
+                    None => Ok(Value::Int(
+                        arith::float_to_int(x.round_ties_even()).map_err(|m| self.err(sp, m))?,
+                    )),
                 }
             }
             "min" | "max" | "sum" | "sorted" | "list" | "tuple" | "reversed" | "enumerate" => {
@@ -2013,7 +2151,10 @@ impl Interp {
             // (`hasattr(esys.lsm, "RollingFrictionPrms")` is False there)
             "hasattr" => {
                 let o = one(self)?;
-                let n = pos.get(1).map(|v| self.to_str(v)).unwrap_or_default();
+                let n = match pos.get(1) {
+                    Some(v) => self.to_str(v, sp)?,
+                    None => String::new(),
+                };
                 Ok(Value::Bool(self.getattr(o, &n, sp).is_ok()))
             }
             "isinstance" => Ok(Value::Bool(match (pos.first(), pos.get(1)) {
@@ -2036,48 +2177,69 @@ impl Interp {
                 Ok(Value::Tuple(Rc::new(vec![q, r])))
             }
             "open" => {
-                let path = self.to_str(&one(self)?);
-                let mode = pos
-                    .get(1)
-                    .map(|v| self.to_str(v))
-                    .or_else(|| {
-                        kw.iter()
-                            .find(|(k, _)| k == "mode")
-                            .map(|(_, v)| self.to_str(v))
-                    })
-                    .unwrap_or("r".into());
-                let full = PathBuf::from(&path);
-                if mode.starts_with('w') || mode.starts_with('a') {
-                    let f = std::fs::OpenOptions::new()
-                        .create(true)
-                        .write(true)
-                        .append(mode.starts_with('a'))
-                        .truncate(mode.starts_with('w'))
-                        .open(&full)
-                        .map_err(|e| Ctl::Err(Error::io(&full, &e)))?;
-                    if let Some(sim) = self.sims.last() {
-                        sim.borrow_mut().created.push(full.clone());
-                    }
-                    Ok(Value::File(Rc::new(RefCell::new(FileObj {
-                        path: full,
-                        out: Some(std::io::BufWriter::new(f)),
-                        content: None,
-                    }))))
-                } else {
-                    let text = std::fs::read_to_string(&full)
-                        .map_err(|e| Ctl::Err(Error::io(&full, &e)))?;
-                    Ok(Value::File(Rc::new(RefCell::new(FileObj {
-                        path: full,
-                        out: None,
-                        content: Some(text),
-                    }))))
-                }
+                let path = self.to_str(&one(self)?, sp)?;
+                let mode = match pos.get(1).or_else(|| kw.iter().find(|(k, _)| k == "mode").map(|(_, v)| v)) {
+                    Some(v) => self.to_str(v, sp)?,
+                    None => "r".into(),
+                };
+                self.open_file(PathBuf::from(&path), &mode, sp)
             }
             _ => Err(self.err(
                 sp,
                 format!("builtin '{name}' is not available in the deck language"),
             )),
         }
+    }
+
+    /// `open(path, mode)`. Writing (`w`, `a`): under check nothing is created or truncated (the
+    /// file object discards what is written, after the same checks the open would make); under
+    /// run the file is recorded for removal on failure only if this open created it or
+    /// truncated it (a pre-existing file opened for appending keeps its content). Reading takes
+    /// at most [`MAX_STR_BYTES`].
+    #[inline(never)] // keeps its large frame off the recursion path (see limits.rs)
+    fn open_file(&mut self, full: PathBuf, mode: &str, sp: Sp) -> R<Value> {
+        let io = |e: std::io::Error| Ctl::Err(Error::io(&full, &e));
+        if !(mode.starts_with('w') || mode.starts_with('a')) {
+            let f = std::fs::File::open(&full).map_err(io)?;
+            let mut text = String::new();
+            std::io::Read::read_to_string(
+                &mut std::io::Read::take(f, MAX_STR_BYTES as u64 + 1),
+                &mut text,
+            )
+            .map_err(io)?;
+            self.check_str_len(text.len(), sp)?;
+            return Ok(Value::File(Rc::new(RefCell::new(FileObj {
+                path: full,
+                out: None,
+                content: Some(text),
+            }))));
+        }
+        let existed = full.exists();
+        let out: Box<dyn std::io::Write> = if self.check_only {
+            check_writable(&full).map_err(io)?;
+            Box::new(std::io::sink())
+        } else {
+            let f = std::fs::OpenOptions::new()
+                .create(true)
+                .write(true)
+                .append(mode.starts_with('a'))
+                .truncate(mode.starts_with('w'))
+                .open(&full)
+                .map_err(io)?;
+            if !existed || mode.starts_with('w') {
+                if let Some(sim) = self.sims.last() {
+                    sim.borrow_mut().created.push(full.clone());
+                }
+            }
+            Box::new(std::io::BufWriter::new(f))
+        };
+        let f = Rc::new(RefCell::new(FileObj {
+            path: full,
+            out: Some(out),
+            content: None,
+        }));
+        self.files.push(f.clone());
+        Ok(Value::File(f))
     }
 
     // ---------------------------------------------------------------- LsmMpi
@@ -2087,6 +2249,7 @@ impl Interp {
     }
 
     #[allow(clippy::too_many_arguments)]
+    #[inline(never)] // keeps its large frame off the recursion path (see limits.rs)
     fn sim_method(
         &mut self,
         sim: Rc<RefCell<Simulation>>,
@@ -2259,8 +2422,7 @@ impl Interp {
                 let best = (0..s.p.len()).min_by(|&i, &j| {
                     (s.p.pos[i] - pt)
                         .norm()
-                        .partial_cmp(&(s.p.pos[j] - pt).norm())
-                        .unwrap()
+                        .total_cmp(&(s.p.pos[j] - pt).norm())
                 });
                 Ok(best
                     .map(|i| Value::Int(s.p.id[i]))
@@ -2329,8 +2491,7 @@ impl Interp {
                 if let Some(i) = (0..s.p.len()).min_by(|&i, &j| {
                     (s.p.pos[i] - pt)
                         .norm()
-                        .partial_cmp(&(s.p.pos[j] - pt).norm())
-                        .unwrap()
+                        .total_cmp(&(s.p.pos[j] - pt).norm())
                 }) {
                     let (t, m) = (a.i64("tag"), a.i64("mask"));
                     s.p.tag[i] = (s.p.tag[i] & !m) | (t & m);
@@ -2523,6 +2684,16 @@ impl Interp {
                         }
                         if a.i64("layers") < 1 || a.i64("timeStepIncr") < 1 {
                             return Err(bad("layers and timeStepIncr must be >= 1".into()));
+                        }
+                        // each position keeps layers + 1 accumulators, allocated now
+                        let layers = a.i64("layers");
+                        if layers > MAX_FLUX_LAYERS
+                            || (layers as usize + 1).saturating_mul(positions.len()) > MAX_ITEMS
+                        {
+                            return Err(bad(format!(
+                                "layers = {layers} with {} positions is more than esys-rs keeps (at most {MAX_FLUX_LAYERS} layers and {MAX_ITEMS} accumulators in all)",
+                                positions.len()
+                            )));
                         }
                         let band = a.f64("band");
                         let f = crate::output::flux::FluxPlanes::new(
@@ -2730,8 +2901,8 @@ impl Interp {
                         .seq()
                         .unwrap_or_default()
                         .iter()
-                        .map(|v| self.to_str(v))
-                        .collect(),
+                        .map(repr::to_str)
+                        .collect::<std::result::Result<_, String>>()?,
                 };
                 for w in &walls {
                     if sim.borrow().wall_index(w).is_none() {
@@ -2911,6 +3082,25 @@ const MATH_FUNCS: &[&str] = &[
     "math.floor",
     "math.ceil",
 ];
+
+/// What opening `p` for writing would refuse, found without creating it: a folder, a missing
+/// parent folder, a read-only file.
+fn check_writable(p: &std::path::Path) -> std::io::Result<()> {
+    use std::io::{Error as E, ErrorKind as K};
+    match std::fs::metadata(p) {
+        Ok(m) if m.is_dir() => Err(E::new(K::Other, "is a directory")),
+        Ok(m) if m.permissions().readonly() => Err(E::from(K::PermissionDenied)),
+        Ok(_) => Ok(()),
+        Err(_) => {
+            let parent = p.parent().filter(|d| !d.as_os_str().is_empty());
+            match parent.map(std::fs::metadata) {
+                Some(Ok(m)) if !m.is_dir() => Err(E::new(K::Other, "not a directory")),
+                Some(Err(e)) => Err(e),
+                _ => Ok(()),
+            }
+        }
+    }
+}
 
 /// Python's ordering: numbers by value, strings lexicographically, lists and tuples element-wise.
 pub fn order(a: &Value, b: &Value) -> Option<std::cmp::Ordering> {

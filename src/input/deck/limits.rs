@@ -80,3 +80,47 @@ pub fn check_str_len(n: usize) -> std::result::Result<(), String> {
         Ok(())
     }
 }
+
+/// Stack the evaluator leaves free below its deepest frame for the work it does without
+/// checking (a builtin, printing, parsing an imported module, a `sim.run()` inside a function).
+/// Past it, a call or an expression is a RecursionError, whatever the thread's stack size.
+pub const STACK_MARGIN_BYTES: usize = 1 << 20;
+
+/// Address of (about) the current stack frame: the address of a local.
+#[inline(always)]
+pub fn stack_here() -> usize {
+    let probe = 0u8;
+    std::hint::black_box(&probe) as *const u8 as usize
+}
+
+/// The lowest address this thread may use before it is within [`STACK_MARGIN_BYTES`] of the end
+/// of its stack (stacks grow down on every platform esys-rs runs on). Where the stack's bounds
+/// cannot be read, a stack of `crate::DECK_STACK_BYTES` below the current frame is assumed.
+pub fn stack_floor() -> usize {
+    let here = stack_here();
+    let low = thread_stack_low().unwrap_or_else(|| here.saturating_sub(crate::DECK_STACK_BYTES));
+    low.saturating_add(STACK_MARGIN_BYTES).min(here)
+}
+
+/// The lowest address of this thread's stack, from the C library.
+#[cfg(target_os = "linux")]
+fn thread_stack_low() -> Option<usize> {
+    // SAFETY: pthread_getattr_np fills `attr` for the calling thread, which is then read and
+    // destroyed; no pointer outlives the call.
+    unsafe {
+        let mut attr: libc::pthread_attr_t = std::mem::zeroed();
+        if libc::pthread_getattr_np(libc::pthread_self(), &mut attr) != 0 {
+            return None;
+        }
+        let mut addr: *mut libc::c_void = std::ptr::null_mut();
+        let mut size: libc::size_t = 0;
+        let ok = libc::pthread_attr_getstack(&attr, &mut addr, &mut size) == 0;
+        libc::pthread_attr_destroy(&mut attr);
+        (ok && !addr.is_null()).then_some(addr as usize)
+    }
+}
+
+#[cfg(not(target_os = "linux"))]
+fn thread_stack_low() -> Option<usize> {
+    None
+}

@@ -4,11 +4,13 @@
 //! decks use) which calls into the `esys.lsm` surface described by [`crate::api`] and drives a
 //! [`crate::sim::Simulation`].
 
+pub mod arith;
 pub mod ast;
 pub mod interp;
 pub mod lexer;
 pub mod limits;
 pub mod parser;
+pub mod repr;
 pub mod value;
 
 use crate::error::{Result, Source, Span};

@@ -20,6 +20,9 @@ pub enum Value {
     Str(Rc<str>),
     List(Rc<RefCell<Vec<Value>>>),
     Tuple(Rc<Vec<Value>>),
+    /// `range(start, stop, step)`, never materialised unless asked (`list(range(n))`), so that
+    /// `for i in range(10**9)` costs no memory, as in Python 3.
+    Range(i64, i64, i64),
     /// Insertion-ordered, like Python 3.7+ dicts.
     Dict(Rc<RefCell<Vec<(Value, Value)>>>),
     Func(Rc<Function>),
@@ -84,7 +87,8 @@ pub struct Module {
 
 pub struct FileObj {
     pub path: std::path::PathBuf,
-    pub out: Option<std::io::BufWriter<std::fs::File>>,
+    /// The open writer: a buffered file, or under `esys-rs check` a sink (check writes nothing).
+    pub out: Option<Box<dyn std::io::Write>>,
     pub content: Option<String>,
 }
 
@@ -134,6 +138,7 @@ impl Value {
             Value::Str(_) => "str",
             Value::List(_) => "list",
             Value::Tuple(_) => "tuple",
+            Value::Range(..) => "range",
             Value::Dict(_) => "dict",
             Value::Func(_) | Value::Builtin(_) => "function",
             Value::NativeMethod(..) | Value::Method(..) => "method",
@@ -163,6 +168,7 @@ impl Value {
             Value::Str(s) => !s.is_empty(),
             Value::List(l) => !l.borrow().is_empty(),
             Value::Tuple(t) => !t.is_empty(),
+            Value::Range(a, b, s) => range_len(*a, *b, *s) > 0,
             Value::Dict(d) => !d.borrow().is_empty(),
             _ => true,
         }
@@ -190,6 +196,28 @@ impl Value {
             _ => None,
         }
     }
+}
+
+/// Items of `range(a, b, s)` (`s != 0`), computed wide so that no bounds overflow.
+pub fn range_len(a: i64, b: i64, s: i64) -> u128 {
+    let (a, b, s) = (a as i128, b as i128, s as i128);
+    let n = if s > 0 {
+        (b - a + s - 1).div_euclid(s)
+    } else {
+        (a - b - s - 1).div_euclid(-s)
+    };
+    n.max(0) as u128
+}
+
+/// Item `k` of `range(a, b, s)` (`k` below its length, so the result fits in an i64).
+pub fn range_item(a: i64, s: i64, k: u128) -> i64 {
+    (a as i128 + s as i128 * k as i128) as i64
+}
+
+/// Whether `x` is an item of `range(a, b, s)`.
+pub fn range_contains(a: i64, b: i64, s: i64, x: i64) -> bool {
+    let d = x as i128 - a as i128;
+    d % s as i128 == 0 && d / s as i128 >= 0 && ((d / s as i128) as u128) < range_len(a, b, s)
 }
 
 /// Arguments bound to one overload of a [`Sig`], in its parameter order.
