@@ -310,52 +310,7 @@ impl Interp {
                 };
                 self.store(name, Value::Class(Rc::new(cls)));
             }
-            Stmt::Import(items, _) => {
-                for (m, alias, sp) in items {
-                    let module = self.import(m, *sp)?;
-                    match alias {
-                        Some(a) => self.store(a, Value::Module(module)),
-                        None => {
-                            let top = m.split('.').next().unwrap();
-                            let v = Value::Module(self.import(top, *sp)?);
-                            self.store(top, v);
-                        }
-                    }
-                }
-            }
-            Stmt::FromImport(m, names, sp) => {
-                if m == "__future__" {
-                    return Ok(());
-                }
-                let module = self.import(m, *sp)?;
-                for (n, alias) in names {
-                    if n == "*" {
-                        let all: Vec<(String, Value)> = module
-                            .dict
-                            .borrow()
-                            .iter()
-                            .filter(|(k, _)| !k.starts_with('_'))
-                            .map(|(k, v)| (k.clone(), v.clone()))
-                            .collect();
-                        for (k, v) in all {
-                            self.store(&k, v);
-                        }
-                    } else {
-                        let v = module.dict.borrow().get(n).cloned();
-                        let v = match v {
-                            Some(v) => v,
-                            None => match self.import(&format!("{m}.{n}"), *sp) {
-                                Ok(sub) => Value::Module(sub),
-                                Err(_) => {
-                                    return Err(self
-                                        .err(*sp, format!("cannot import name '{n}' from '{m}'")))
-                                }
-                            },
-                        };
-                        self.store(alias.as_ref().unwrap_or(n), v);
-                    }
-                }
-            }
+            Stmt::Import(..) | Stmt::FromImport(..) => self.exec_import(s)?,
             Stmt::Print(items, newline, sp) => {
                 let mut parts = Vec::new();
                 for e in items {
@@ -412,48 +367,108 @@ impl Interp {
                     return Err(self.err(*sp, format!("AssertionError: {msg}")));
                 }
             }
-            Stmt::Raise(v, sp) => {
-                let msg = match v {
-                    Some(e) => {
-                        if let Expr::Call(f, args, _) = e {
-                            if let Expr::Name(n, _) = &**f {
-                                if n == "SystemExit" {
-                                    let code = match args.first() {
-                                        Some(Arg::Pos(a)) => {
-                                            let v = self.eval(a)?;
-                                            match v {
-                                                Value::Int(i) => i as i32,
-                                                Value::None => 0,
-                                                other => {
-                                                    eprintln!("{}", self.to_str(&other, *sp)?);
-                                                    1
-                                                }
-                                            }
+            Stmt::Raise(v, sp) => return self.exec_raise(v.as_ref(), *sp),
+        }
+        Ok(())
+    }
+
+    /// `raise`: `SystemExit(code)` ends the deck with that status; anything else is an error.
+    #[inline(never)] // keeps its large frame off the recursion path (see limits.rs)
+    fn exec_raise(&mut self, v: Option<&Expr>, sp: Sp) -> R<()> {
+        let sp = &sp;
+        let msg = match v {
+            Some(e) => {
+                if let Expr::Call(f, args, _) = e {
+                    if let Expr::Name(n, _) = &**f {
+                        if n == "SystemExit" {
+                            let code = match args.first() {
+                                Some(Arg::Pos(a)) => {
+                                    let v = self.eval(a)?;
+                                    match v {
+                                        Value::Int(i) => i as i32,
+                                        Value::None => 0,
+                                        other => {
+                                            eprintln!("{}", self.to_str(&other, *sp)?);
+                                            1
                                         }
-                                        _ => 0,
-                                    };
-                                    return Err(Ctl::Exit(code));
+                                    }
                                 }
-                                let parts: Vec<String> = args
-                                    .iter()
-                                    .filter_map(
-                                        |a| if let Arg::Pos(x) = a { Some(x) } else { None },
-                                    )
-                                    .map(|x| self.eval(x).and_then(|v| self.to_str(&v, *sp)))
-                                    .collect::<R<_>>()?;
-                                return Err(self.err(
-                                    *sp,
-                                    format!("the deck raised {n}: {}", parts.join(", ")),
-                                ));
-                            }
+                                _ => 0,
+                            };
+                            return Err(Ctl::Exit(code));
                         }
-                        let v = self.eval(e)?;
-                        self.to_str(&v, *sp)?
+                        let parts: Vec<String> = args
+                            .iter()
+                            .filter_map(
+                                |a| if let Arg::Pos(x) = a { Some(x) } else { None },
+                            )
+                            .map(|x| self.eval(x).and_then(|v| self.to_str(&v, *sp)))
+                            .collect::<R<_>>()?;
+                        return Err(self.err(
+                            *sp,
+                            format!("the deck raised {n}: {}", parts.join(", ")),
+                        ));
                     }
-                    None => "exception".into(),
-                };
-                return Err(self.err(*sp, format!("the deck raised {msg}")));
+                }
+                let v = self.eval(e)?;
+                self.to_str(&v, *sp)?
             }
+            None => "exception".into(),
+        };
+        return Err(self.err(*sp, format!("the deck raised {msg}")));
+    }
+
+    /// `import m [as a]` and `from m import names`.
+    #[inline(never)] // keeps its large frame off the recursion path (see limits.rs)
+    fn exec_import(&mut self, s: &Stmt) -> R<()> {
+        match s {
+        Stmt::Import(items, _) => {
+            for (m, alias, sp) in items {
+                let module = self.import(m, *sp)?;
+                match alias {
+                    Some(a) => self.store(a, Value::Module(module)),
+                    None => {
+                        let top = m.split('.').next().unwrap();
+                        let v = Value::Module(self.import(top, *sp)?);
+                        self.store(top, v);
+                    }
+                }
+            }
+        }
+        Stmt::FromImport(m, names, sp) => {
+            if m == "__future__" {
+                return Ok(());
+            }
+            let module = self.import(m, *sp)?;
+            for (n, alias) in names {
+                if n == "*" {
+                    let all: Vec<(String, Value)> = module
+                        .dict
+                        .borrow()
+                        .iter()
+                        .filter(|(k, _)| !k.starts_with('_'))
+                        .map(|(k, v)| (k.clone(), v.clone()))
+                        .collect();
+                    for (k, v) in all {
+                        self.store(&k, v);
+                    }
+                } else {
+                    let v = module.dict.borrow().get(n).cloned();
+                    let v = match v {
+                        Some(v) => v,
+                        None => match self.import(&format!("{m}.{n}"), *sp) {
+                            Ok(sub) => Value::Module(sub),
+                            Err(_) => {
+                                return Err(self
+                                    .err(*sp, format!("cannot import name '{n}' from '{m}'")))
+                            }
+                        },
+                    };
+                    self.store(alias.as_ref().unwrap_or(n), v);
+                }
+            }
+        }
+            _ => unreachable!("called for import statements"),
         }
         Ok(())
     }
@@ -756,33 +771,7 @@ impl Interp {
             Expr::Slice(_, _, _, sp) => {
                 return Err(self.err(*sp, "a slice is only allowed inside [...]"))
             }
-            Expr::Call(f, args, sp) => {
-                let fv = self.eval(f)?;
-                let mut pos = Vec::new();
-                let mut kw = Vec::new();
-                for a in args {
-                    match a {
-                        Arg::Pos(x) => pos.push(self.eval(x)?),
-                        Arg::Kw(n, x, _) => kw.push((n.clone(), self.eval(x)?)),
-                        Arg::Star(x) => {
-                            let v = self.eval(x)?;
-                            pos.extend(self.iterate(&v, *sp)?);
-                        }
-                        Arg::StarStar(x) => {
-                            let v = self.eval(x)?;
-                            match v {
-                                Value::Dict(d) => {
-                                    for (k, v) in d.borrow().iter() {
-                                        kw.push((self.to_str(k, *sp)?, v.clone()));
-                                    }
-                                }
-                                _ => return Err(self.err(*sp, "** needs a dict")),
-                            }
-                        }
-                    }
-                }
-                self.call_at(fv, pos, kw, *sp, Some(args))?
-            }
+            Expr::Call(f, args, sp) => self.eval_call(f, args, *sp)?,
             Expr::Unary(op, x, sp) => {
                 let v = self.eval(x)?;
                 match (*op, v) {
@@ -843,38 +832,79 @@ impl Interp {
                 }
             }
             Expr::ListComp(elt, target, iter, cond, sp) => {
-                let it = self.eval(iter)?;
-                let mut out = Vec::new();
-                self.each_item(&it, *sp, &mut |s, v| {
-                    s.assign(target, v)?;
-                    if let Some(c) = cond {
-                        if !s.eval(c)?.truthy() {
-                            return Ok(true);
-                        }
-                    }
-                    s.check_items("this list comprehension", out.len() + 1, *sp)?;
-                    out.push(s.eval(elt)?);
-                    Ok(true)
-                })?;
-                Value::list(out)
+                self.list_comp(elt, target, iter, cond.as_deref(), *sp)?
             }
-            Expr::Lambda(params, body, _) => {
-                let def = lambda_def("<lambda>", params.clone(), (**body).clone());
-                let mut defaults = Vec::new();
-                for p in &def.params {
-                    defaults.push(match &p.default {
-                        Some(d) => Some(self.eval(d)?),
-                        None => None,
-                    });
-                }
-                Value::Func(Rc::new(Function {
-                    def,
-                    defaults,
-                    globals: self.frame().globals.clone(),
-                    src: self.src.last().unwrap().clone(),
-                }))
-            }
+            Expr::Lambda(params, body, _) => self.lambda(params, body)?,
         })
+    }
+
+    /// A call: the callee, then the arguments left to right (`*seq` and `**dict` spread).
+    fn eval_call(&mut self, f: &Expr, args: &Vec<Arg>, sp: Sp) -> R<Value> {
+        let sp = &sp;
+        let fv = self.eval(f)?;
+        let mut pos = Vec::new();
+        let mut kw = Vec::new();
+        for a in args {
+            match a {
+                Arg::Pos(x) => pos.push(self.eval(x)?),
+                Arg::Kw(n, x, _) => kw.push((n.clone(), self.eval(x)?)),
+                Arg::Star(x) => {
+                    let v = self.eval(x)?;
+                    pos.extend(self.iterate(&v, *sp)?);
+                }
+                Arg::StarStar(x) => {
+                    let v = self.eval(x)?;
+                    match v {
+                        Value::Dict(d) => {
+                            for (k, v) in d.borrow().iter() {
+                                kw.push((self.to_str(k, *sp)?, v.clone()));
+                            }
+                        }
+                        _ => return Err(self.err(*sp, "** needs a dict")),
+                    }
+                }
+            }
+        }
+        self.call_at(fv, pos, kw, *sp, Some(args))
+    }
+
+    /// `[elt for target in iter if cond]`.
+    #[inline(never)] // keeps its large frame off the recursion path (see limits.rs)
+    fn list_comp(&mut self, elt: &Expr, target: &Expr, iter: &Expr, cond: Option<&Expr>, sp: Sp) -> R<Value> {
+        let sp = &sp;
+        let it = self.eval(iter)?;
+        let mut out = Vec::new();
+        self.each_item(&it, *sp, &mut |s, v| {
+            s.assign(target, v)?;
+            if let Some(c) = cond {
+                if !s.eval(c)?.truthy() {
+                    return Ok(true);
+                }
+            }
+            s.check_items("this list comprehension", out.len() + 1, *sp)?;
+            out.push(s.eval(elt)?);
+            Ok(true)
+        })?;
+        Ok(Value::list(out))
+    }
+
+    /// `lambda params: body`, its defaults evaluated now.
+    #[inline(never)] // keeps its large frame off the recursion path (see limits.rs)
+    fn lambda(&mut self, params: &[Param], body: &Expr) -> R<Value> {
+        let def = lambda_def("<lambda>", params.to_vec(), body.clone());
+        let mut defaults = Vec::new();
+        for p in &def.params {
+            defaults.push(match &p.default {
+                Some(d) => Some(self.eval(d)?),
+                None => None,
+            });
+        }
+        Ok(Value::Func(Rc::new(Function {
+            def,
+            defaults,
+            globals: self.frame().globals.clone(),
+            src: self.src.last().unwrap().clone(),
+        })))
     }
 
     fn index(&self, i: &Value, n: usize, sp: Sp) -> R<usize> {
@@ -1524,9 +1554,6 @@ impl Interp {
             }
         }
         self.check_stack(sp)?;
-        if std::env::var_os("ESYS_STACK_PROBE").is_some() {
-            eprintln!("call {} at {}", self.call_depth, limits::stack_here());
-        }
         if self.call_depth >= MAX_CALL_DEPTH {
             return Err(self.err(sp, format!("RecursionError: maximum recursion depth exceeded ({MAX_CALL_DEPTH} nested calls, as CPython's default limit)")));
         }
@@ -3103,13 +3130,23 @@ fn check_writable(p: &std::path::Path) -> std::io::Result<()> {
 }
 
 /// Python's ordering: numbers by value, strings lexicographically, lists and tuples element-wise.
+/// `None` for values that do not compare, and for containers nested deeper than
+/// [`MAX_VALUE_DEPTH`] (CPython's RecursionError), so a self-containing list cannot recurse
+/// without end.
 pub fn order(a: &Value, b: &Value) -> Option<std::cmp::Ordering> {
+    order_at(a, b, 0)
+}
+
+fn order_at(a: &Value, b: &Value, depth: usize) -> Option<std::cmp::Ordering> {
     match (a, b) {
         (Value::Str(x), Value::Str(y)) => Some(x.cmp(y)),
         (Value::List(_), Value::List(_)) | (Value::Tuple(_), Value::Tuple(_)) => {
+            if depth >= MAX_VALUE_DEPTH {
+                return None;
+            }
             let (x, y) = (a.seq()?, b.seq()?);
             for (p, q) in x.iter().zip(&y) {
-                match order(p, q)? {
+                match order_at(p, q, depth + 1)? {
                     std::cmp::Ordering::Equal => continue,
                     o => return Some(o),
                 }
@@ -3120,19 +3157,36 @@ pub fn order(a: &Value, b: &Value) -> Option<std::cmp::Ordering> {
     }
 }
 
+/// Python's `==`. A container is equal to itself without a look inside (CPython compares items
+/// by identity first, so `a == a` holds for a list that contains itself); containers nested
+/// deeper than [`MAX_VALUE_DEPTH`] compare unequal rather than recurse without end.
 pub fn values_eq(a: &Value, b: &Value) -> bool {
+    values_eq_at(a, b, 0)
+}
+
+fn values_eq_at(a: &Value, b: &Value, depth: usize) -> bool {
     match (a, b) {
         (Value::None, Value::None) => true,
         (Value::Str(x), Value::Str(y)) => x == y,
         (Value::Vec3(x), Value::Vec3(y)) => x == y,
+        (Value::List(x), Value::List(y)) if Rc::ptr_eq(x, y) => true,
+        (Value::Tuple(x), Value::Tuple(y)) if Rc::ptr_eq(x, y) => true,
+        (Value::Range(a0, a1, a2), Value::Range(b0, b1, b2)) => {
+            let (n, m) = (range_len(*a0, *a1, *a2), range_len(*b0, *b1, *b2));
+            n == m && (n == 0 || (a0 == b0 && (n == 1 || a2 == b2)))
+        }
         (Value::List(_) | Value::Tuple(_), Value::List(_) | Value::Tuple(_)) => {
+            if depth >= MAX_VALUE_DEPTH {
+                return false;
+            }
             let (x, y) = (a.seq().unwrap(), b.seq().unwrap());
             matches!(
                 (a, b),
                 (Value::List(_), Value::List(_)) | (Value::Tuple(_), Value::Tuple(_))
             ) && x.len() == y.len()
-                && x.iter().zip(&y).all(|(p, q)| values_eq(p, q))
+                && x.iter().zip(&y).all(|(p, q)| values_eq_at(p, q, depth + 1))
         }
+        (Value::Dict(x), Value::Dict(y)) if Rc::ptr_eq(x, y) => true,
         _ => match (a.as_f64(), b.as_f64()) {
             (Some(x), Some(y)) => x == y,
             _ => false,
