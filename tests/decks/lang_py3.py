@@ -105,3 +105,23 @@ for i in range(1000):
 print(total, repr(total), "%.15g" % total)
 if __name__ == "__main__":
     print("main")
+# containers that hold themselves print as CPython prints them
+cyc = [1]
+cyc.append(cyc)
+print(cyc, cyc == cyc)
+dcyc = {"k": 1}
+dcyc["self"] = dcyc
+print(dcyc)
+# range is lazy (Python 3): len, index, membership and iteration without a list
+big = range(0, 10 ** 12, 3)
+print(big, len(big), big[-1], 999999999999 in big, 10 in big, 9.0 in big)
+for i in range(10 ** 9):
+    if i >= 3:
+        break
+print(i, list(range(10, 0, -3)), sum(range(101)), range(3)[1], len(range(5, 1)))
+# integers: floor division and modulo round toward -inf; shifts of any count
+print(-7 // 2, -7 % 2, 7 // -2, 7 % -2, -7 // -2, -7 % -2, divmod(-9, 4))
+print(2 ** 62, -(2 ** 62) * 2, -5 >> 100, 5 >> 70, 1 << 62, 3 ** 39, (-2) ** 63)
+print(-9223372036854775807 - 1, (-9223372036854775807 - 1) % -1, abs(-9223372036854775807))
+print("%x %x %d %5d|%-5d|%05d" % (255, -255, -7.9, 42, 42, -42), int(-7.9), int(2 ** 62 + 1))
+print(round(2.5, 65536), round(1e300, -400), round(-1e300, -400), round(123.456, -1), round(0.5), round(1.5))

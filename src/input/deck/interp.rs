@@ -1026,7 +1026,7 @@ impl Interp {
             Value::Dict(d) => Ok(d.borrow().iter().map(|(k, _)| k.clone()).collect()),
             Value::Range(a, b, st) => {
                 let n = range_len(*a, *b, *st);
-                self.check_items("this range, materialised,", n.min(usize::MAX as u128) as usize, sp)?;
+                self.check_items("the list made from this range", n.min(usize::MAX as u128) as usize, sp)?;
                 Ok((0..n).map(|k| Value::Int(range_item(*a, *st, k))).collect())
             }
             Value::Vec3(a) => Ok(vec![

@@ -1,0 +1,4 @@
+a = []
+for i in range(2000):
+    a = [a]
+print(a)

@@ -1,0 +1,3 @@
+# waits for a condition only time steps would bring
+while True:
+    pass

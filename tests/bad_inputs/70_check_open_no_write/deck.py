@@ -1,0 +1,6 @@
+log = open("log.txt", "w")
+log.write("overwritten\n")
+new = open("new.txt", "a")
+new.write("created\n")
+log.close()
+print(undefined_name)
