@@ -83,3 +83,104 @@ fn check_warns_where_real_esys_would_misbehave() {
         .unwrap();
     assert!(!String::from_utf8_lossy(&out.stderr).contains("periodic x with"));
 }
+
+/// A deck in its own folder, with the given extra files.
+fn deck_dir(deck: &str, files: &[(&str, &str)]) -> tempfile::TempDir {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join("deck.py"), deck).unwrap();
+    for (name, text) in files {
+        std::fs::write(dir.path().join(name), text).unwrap();
+    }
+    dir
+}
+
+const SIM: &str = "from esys.lsm import *\nsim = LsmMpi(numWorkerProcesses=1, mpiDimList=[1, 1, 1])\n";
+
+#[test]
+fn a_failed_run_keeps_a_file_it_appended_to_and_removes_one_it_created() {
+    let deck = format!(
+        "{SIM}a = open('notes.txt', 'a')\na.write('appended\\n')\nw = open('made.txt', 'w')\nw.write('new\\n')\nprint(undefined_name)\n"
+    );
+    let dir = deck_dir(&deck, &[("notes.txt", "kept\n")]);
+    let out = common::run(dir.path(), "deck.py", &[], 1);
+    assert!(!out.status.success());
+    // appending does not make the file the run's own: it stays, with what was written
+    let notes = std::fs::read_to_string(dir.path().join("notes.txt")).unwrap();
+    assert_eq!(notes, "kept\nappended\n");
+    assert!(!dir.path().join("made.txt").exists(), "the failed run left made.txt");
+}
+
+#[test]
+fn check_neither_creates_nor_truncates_files_opened_for_writing() {
+    let deck = format!(
+        "{SIM}w = open('old.txt', 'w')\nw.write('new\\n')\nw.close()\na = open('fresh.txt', 'a')\na.write('x')\nprint(open('old.txt').read())\n"
+    );
+    let dir = deck_dir(&deck, &[("old.txt", "old\n")]);
+    let out = common::esys_rs(dir.path(), &["check", "deck.py"]);
+    common::check_ok(&out, "check of a deck that writes files");
+    assert_eq!(String::from_utf8_lossy(&out.stdout), "old\n\n");
+    assert_eq!(
+        std::fs::read_to_string(dir.path().join("old.txt")).unwrap(),
+        "old\n"
+    );
+    assert!(!dir.path().join("fresh.txt").exists(), "check created fresh.txt");
+    // what a real open would refuse, check refuses too
+    let dir = deck_dir("open('no/such/folder/x.txt', 'w')\n", &[]);
+    let out = common::esys_rs(dir.path(), &["check", "deck.py"]);
+    assert!(!out.status.success());
+    assert_eq!(
+        String::from_utf8_lossy(&out.stderr),
+        "error: cannot open 'no/such/folder/x.txt': no such file or directory\n"
+    );
+}
+
+#[test]
+#[cfg(target_os = "linux")]
+fn write_errors_are_reported_with_the_path_and_the_reason() {
+    // /dev/full accepts the open and fails every write: a full disk
+    for deck in [
+        "f = open('/dev/full', 'w')\nf.write('x')\nf.close()\n",
+        "f = open('/dev/full', 'w')\nf.write('x')\n",
+    ] {
+        let dir = deck_dir(deck, &[]);
+        let out = common::run(dir.path(), "deck.py", &[], 1);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(!out.status.success(), "{deck}: exit 0 on a full disk");
+        assert!(
+            err.contains("'/dev/full'") && err.contains("No space left on device"),
+            "{deck}: {err}"
+        );
+    }
+}
+
+#[test]
+#[cfg(unix)]
+fn an_endless_loop_stops_on_sigint() {
+    use std::time::{Duration, Instant};
+    let dir = deck_dir("n = 0\nwhile True:\n    n += 1\n", &[]);
+    let mut child = Command::new(env!("CARGO_BIN_EXE_esys-rs"))
+        .current_dir(dir.path())
+        .args(["run", "--quiet", "deck.py"])
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    std::thread::sleep(Duration::from_millis(500));
+    // SAFETY: kill(2) on our own child's pid.
+    unsafe {
+        libc::kill(child.id() as i32, libc::SIGINT);
+    }
+    let t0 = Instant::now();
+    let out = loop {
+        if child.try_wait().unwrap().is_some() {
+            break child.wait_with_output().unwrap();
+        }
+        assert!(
+            t0.elapsed() < Duration::from_secs(10),
+            "the deck did not stop within 10 s of SIGINT"
+        );
+        std::thread::sleep(Duration::from_millis(20));
+    };
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("interrupted by SIGINT (Ctrl-C)"), "{err}");
+}

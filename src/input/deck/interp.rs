@@ -166,6 +166,15 @@ impl Interp {
                 r = Err(Ctl::Err(e));
             }
         }
+        // the deck's values go without a recursive drop (see `dismantle`)
+        for fr in self.frames.drain(..) {
+            let globals = std::mem::take(&mut *fr.globals.borrow_mut());
+            globals.into_values().for_each(dismantle);
+        }
+        for (_, m) in self.modules.drain() {
+            let globals = std::mem::take(&mut *m.dict.borrow_mut());
+            globals.into_values().for_each(dismantle);
+        }
         match r {
             Ok(()) => Ok(0),
             Err(Ctl::Exit(c)) => Ok(c),
@@ -479,18 +488,15 @@ impl Interp {
 
     fn store(&mut self, name: &str, v: Value) {
         let fr = self.frames.last_mut().unwrap();
-        if fr.global_names.iter().any(|g| g == name) {
-            fr.globals.borrow_mut().insert(name.into(), v);
-            return;
-        }
-        match &mut fr.locals {
-            Some(l) => {
-                l.insert(name.into(), v);
+        let old = if fr.global_names.iter().any(|g| g == name) {
+            fr.globals.borrow_mut().insert(name.into(), v)
+        } else {
+            match &mut fr.locals {
+                Some(l) => l.insert(name.into(), v),
+                None => fr.globals.borrow_mut().insert(name.into(), v),
             }
-            None => {
-                fr.globals.borrow_mut().insert(name.into(), v);
-            }
-        }
+        };
+        old.into_iter().for_each(dismantle);
     }
 
     /// Call `body` with each item of `it` (a range without materialising it), one evaluation
@@ -1567,7 +1573,9 @@ impl Interp {
         self.call_depth += 1;
         let r = self.exec_block(&f.def.body);
         self.call_depth -= 1;
-        self.frames.pop();
+        if let Some(fr) = self.frames.pop() {
+            fr.locals.into_iter().flatten().for_each(|(_, v)| dismantle(v));
+        }
         self.src.pop();
         match r {
             Ok(()) => Ok(Value::None),
@@ -1918,19 +1926,36 @@ impl Interp {
         }
     }
 
-    fn sort_values(&self, v: &mut [Value], sp: Sp) -> R<()> {
-        let mut bad = false;
-        v.sort_by(|a, b| {
-            order(a, b).unwrap_or_else(|| {
-                bad = true;
-                std::cmp::Ordering::Equal
-            })
-        });
-        if bad {
-            return Err(self.err(
-                sp,
-                "cannot sort values that do not compare ('<' is not defined between them)",
-            ));
+    /// Python's `list.sort()`: stable, by `<` alone (a NaN is only not less than anything), an
+    /// error for values `<` is not defined between. A bottom-up merge sort of its own: Rust's
+    /// sort may panic when the comparison is not a total order, and a NaN makes it none.
+    fn sort_values(&self, v: &mut Vec<Value>, sp: Sp) -> R<()> {
+        let lt = |a: &Value, b: &Value| match order(a, b) {
+            Some(o) => Some(o == std::cmp::Ordering::Less),
+            None if a.as_f64().is_some() && b.as_f64().is_some() => Some(false),
+            None => None,
+        };
+        let n = v.len();
+        let mut width = 1;
+        while width < n {
+            let mut merged = Vec::with_capacity(n);
+            for lo in (0..n).step_by(2 * width) {
+                let (mid, hi) = ((lo + width).min(n), (lo + 2 * width).min(n));
+                let (mut i, mut j) = (lo, mid);
+                while i < mid && j < hi {
+                    // the right run's item goes first only if strictly less: stable
+                    let right = lt(&v[j], &v[i]).ok_or_else(|| {
+                        self.err(sp, "cannot sort values that do not compare ('<' is not defined between them)")
+                    })?;
+                    let k = if right { &mut j } else { &mut i };
+                    merged.push(v[*k].clone());
+                    *k += 1;
+                }
+                merged.extend_from_slice(&v[i..mid]);
+                merged.extend_from_slice(&v[j..hi]);
+            }
+            *v = merged;
+            width *= 2;
         }
         Ok(())
     }

@@ -198,6 +198,39 @@ impl Value {
     }
 }
 
+/// Drop `v` without recursion. A deck can nest containers a million deep (`a = [a]` in a
+/// loop), and Rust's drop of such a value recurses once per level, beyond any stack: take apart
+/// every container this is the last owner of, iteratively (CPython's "trashcan" does the same).
+pub fn dismantle(v: Value) {
+    let mut todo = vec![v];
+    while let Some(v) = todo.pop() {
+        match v {
+            Value::List(l) => {
+                if let Ok(cell) = Rc::try_unwrap(l) {
+                    todo.extend(cell.into_inner());
+                }
+            }
+            Value::Tuple(t) => {
+                if let Ok(items) = Rc::try_unwrap(t) {
+                    todo.extend(items);
+                }
+            }
+            Value::Dict(d) => {
+                if let Ok(cell) = Rc::try_unwrap(d) {
+                    todo.extend(cell.into_inner().into_iter().flat_map(|(k, x)| [k, x]));
+                }
+            }
+            Value::Instance(i) => {
+                if let Ok(inst) = Rc::try_unwrap(i) {
+                    todo.extend(inst.attrs.into_inner().into_values());
+                }
+            }
+            Value::NativeMethod(recv, _) | Value::Method(recv, _) => todo.push(*recv),
+            _ => {}
+        }
+    }
+}
+
 /// Items of `range(a, b, s)` (`s != 0`), computed wide so that no bounds overflow.
 pub fn range_len(a: i64, b: i64, s: i64) -> u128 {
     let (a, b, s) = (a as i128, b as i128, s as i128);
