@@ -591,7 +591,12 @@ impl Simulation {
         }
         self.p.rebuild_pos.clone_from(&self.p.pos);
         let rmax = self.p.radius.iter().cloned().fold(0.0, f64::max);
-        let grid = Grid::new(&dom, self.grid_spacing, 2.0 * rmax + self.skin, self.p.len());
+        let grid = Grid::new(
+            &dom,
+            self.grid_spacing,
+            2.0 * rmax + self.skin,
+            self.p.len(),
+        );
         let cands = grid.pairs(&self.p.pos, &self.p.radius, self.skin);
         let old_ids = if self.ids_at_rebuild.is_empty() {
             None

@@ -48,7 +48,10 @@ fn status(dir: &Path) -> String {
 }
 
 fn lines(dir: &Path, f: &str) -> usize {
-    std::fs::read_to_string(dir.join(f)).unwrap().lines().count()
+    std::fs::read_to_string(dir.join(f))
+        .unwrap()
+        .lines()
+        .count()
 }
 
 #[test]
@@ -85,7 +88,10 @@ fn an_error_after_run_keeps_the_completed_outputs() {
     let o = common::run(dir.path(), "long_savers.py", &["fail"], 2);
     assert_eq!(o.status.code(), Some(1));
     let err = String::from_utf8_lossy(&o.stderr);
-    assert!(err.contains("name 'undefined_after_run' is not defined"), "{err}");
+    assert!(
+        err.contains("name 'undefined_after_run' is not defined"),
+        "{err}"
+    );
     // 200 steps saved every step, plus t = 0
     for f in ["ekin.dat", "vel.dat", "pos_max.dat"] {
         assert_eq!(lines(dir.path(), f), 201, "{f}");

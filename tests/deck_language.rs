@@ -94,7 +94,8 @@ fn deck_dir(deck: &str, files: &[(&str, &str)]) -> tempfile::TempDir {
     dir
 }
 
-const SIM: &str = "from esys.lsm import *\nsim = LsmMpi(numWorkerProcesses=1, mpiDimList=[1, 1, 1])\n";
+const SIM: &str =
+    "from esys.lsm import *\nsim = LsmMpi(numWorkerProcesses=1, mpiDimList=[1, 1, 1])\n";
 
 #[test]
 fn a_failed_run_keeps_a_file_it_appended_to_and_removes_one_it_created() {
@@ -107,7 +108,10 @@ fn a_failed_run_keeps_a_file_it_appended_to_and_removes_one_it_created() {
     // appending does not make the file the run's own: it stays, with what was written
     let notes = std::fs::read_to_string(dir.path().join("notes.txt")).unwrap();
     assert_eq!(notes, "kept\nappended\n");
-    assert!(!dir.path().join("made.txt").exists(), "the failed run left made.txt");
+    assert!(
+        !dir.path().join("made.txt").exists(),
+        "the failed run left made.txt"
+    );
 }
 
 #[test]
@@ -123,7 +127,10 @@ fn check_neither_creates_nor_truncates_files_opened_for_writing() {
         std::fs::read_to_string(dir.path().join("old.txt")).unwrap(),
         "old\n"
     );
-    assert!(!dir.path().join("fresh.txt").exists(), "check created fresh.txt");
+    assert!(
+        !dir.path().join("fresh.txt").exists(),
+        "check created fresh.txt"
+    );
     // what a real open would refuse, check refuses too
     let dir = deck_dir("open('no/such/folder/x.txt', 'w')\n", &[]);
     let out = common::esys_rs(dir.path(), &["check", "deck.py"]);

@@ -136,7 +136,8 @@ pub fn float_to_int(x: f64) -> Result<i64, String> {
     }
     let t = x.trunc();
     // -2^63 is representable, 2^63 is not
-    if !(-9.223_372_036_854_775_808e18..9.223_372_036_854_775_808e18).contains(&t) {
+    const TWO_63: f64 = 9_223_372_036_854_775_808.0;
+    if !(-TWO_63..TWO_63).contains(&t) {
         return Err(format!("OverflowError: {} does not fit in an integer: esys-rs integers are 64-bit (Python's are unbounded)", super::interp::py_float(x)));
     }
     Ok(t as i64)

@@ -66,7 +66,9 @@ pub struct Interp {
     /// [`limits::stack_floor`]); 0 until the deck starts.
     stack_floor: usize,
     /// Files the deck opened for writing: flushed, with errors reported, when the deck ends.
-    files: Vec<Rc<RefCell<FileObj>>>,
+    files: Vec<std::rc::Weak<RefCell<FileObj>>>,
+    /// The first write error of a file dropped unclosed (see [`FileObj`]'s drop).
+    write_failed: Rc<RefCell<Option<Error>>>,
 }
 
 fn sp_span(src: &Arc<Source>, s: Sp) -> Span {
@@ -92,6 +94,7 @@ impl Interp {
             steps: 0,
             stack_floor: 0,
             files: Vec::new(),
+            write_failed: Rc::new(RefCell::new(None)),
         }
     }
 
@@ -191,16 +194,20 @@ impl Interp {
     fn close_files(&mut self) -> crate::error::Result<()> {
         let mut first = Ok(());
         for f in self.files.drain(..) {
+            let Some(f) = f.upgrade() else { continue };
             let mut f = f.borrow_mut();
             if let Some(mut w) = f.out.take() {
                 if let Err(e) = w.flush() {
                     if first.is_ok() {
-                        first = Err(Error::io(&f.path, &e));
+                        first = Err(Error::write(&f.path, &e));
                     }
                 }
             }
         }
-        first
+        match self.write_failed.borrow_mut().take() {
+            Some(e) => Err(e),
+            None => first,
+        }
     }
 
     // ---------------------------------------------------------------- statements
@@ -408,15 +415,12 @@ impl Interp {
                         }
                         let parts: Vec<String> = args
                             .iter()
-                            .filter_map(
-                                |a| if let Arg::Pos(x) = a { Some(x) } else { None },
-                            )
+                            .filter_map(|a| if let Arg::Pos(x) = a { Some(x) } else { None })
                             .map(|x| self.eval(x).and_then(|v| self.to_str(&v, *sp)))
                             .collect::<R<_>>()?;
-                        return Err(self.err(
-                            *sp,
-                            format!("the deck raised {n}: {}", parts.join(", ")),
-                        ));
+                        return Err(
+                            self.err(*sp, format!("the deck raised {n}: {}", parts.join(", ")))
+                        );
                     }
                 }
                 let v = self.eval(e)?;
@@ -424,59 +428,59 @@ impl Interp {
             }
             None => "exception".into(),
         };
-        return Err(self.err(*sp, format!("the deck raised {msg}")));
+        Err(self.err(*sp, format!("the deck raised {msg}")))
     }
 
     /// `import m [as a]` and `from m import names`.
     #[inline(never)] // keeps its large frame off the recursion path (see limits.rs)
     fn exec_import(&mut self, s: &Stmt) -> R<()> {
         match s {
-        Stmt::Import(items, _) => {
-            for (m, alias, sp) in items {
+            Stmt::Import(items, _) => {
+                for (m, alias, sp) in items {
+                    let module = self.import(m, *sp)?;
+                    match alias {
+                        Some(a) => self.store(a, Value::Module(module)),
+                        None => {
+                            let top = m.split('.').next().unwrap();
+                            let v = Value::Module(self.import(top, *sp)?);
+                            self.store(top, v);
+                        }
+                    }
+                }
+            }
+            Stmt::FromImport(m, names, sp) => {
+                if m == "__future__" {
+                    return Ok(());
+                }
                 let module = self.import(m, *sp)?;
-                match alias {
-                    Some(a) => self.store(a, Value::Module(module)),
-                    None => {
-                        let top = m.split('.').next().unwrap();
-                        let v = Value::Module(self.import(top, *sp)?);
-                        self.store(top, v);
+                for (n, alias) in names {
+                    if n == "*" {
+                        let all: Vec<(String, Value)> = module
+                            .dict
+                            .borrow()
+                            .iter()
+                            .filter(|(k, _)| !k.starts_with('_'))
+                            .map(|(k, v)| (k.clone(), v.clone()))
+                            .collect();
+                        for (k, v) in all {
+                            self.store(&k, v);
+                        }
+                    } else {
+                        let v = module.dict.borrow().get(n).cloned();
+                        let v = match v {
+                            Some(v) => v,
+                            None => match self.import(&format!("{m}.{n}"), *sp) {
+                                Ok(sub) => Value::Module(sub),
+                                Err(_) => {
+                                    return Err(self
+                                        .err(*sp, format!("cannot import name '{n}' from '{m}'")))
+                                }
+                            },
+                        };
+                        self.store(alias.as_ref().unwrap_or(n), v);
                     }
                 }
             }
-        }
-        Stmt::FromImport(m, names, sp) => {
-            if m == "__future__" {
-                return Ok(());
-            }
-            let module = self.import(m, *sp)?;
-            for (n, alias) in names {
-                if n == "*" {
-                    let all: Vec<(String, Value)> = module
-                        .dict
-                        .borrow()
-                        .iter()
-                        .filter(|(k, _)| !k.starts_with('_'))
-                        .map(|(k, v)| (k.clone(), v.clone()))
-                        .collect();
-                    for (k, v) in all {
-                        self.store(&k, v);
-                    }
-                } else {
-                    let v = module.dict.borrow().get(n).cloned();
-                    let v = match v {
-                        Some(v) => v,
-                        None => match self.import(&format!("{m}.{n}"), *sp) {
-                            Ok(sub) => Value::Module(sub),
-                            Err(_) => {
-                                return Err(self
-                                    .err(*sp, format!("cannot import name '{n}' from '{m}'")))
-                            }
-                        },
-                    };
-                    self.store(alias.as_ref().unwrap_or(n), v);
-                }
-            }
-        }
             _ => unreachable!("called for import statements"),
         }
         Ok(())
@@ -876,7 +880,14 @@ impl Interp {
 
     /// `[elt for target in iter if cond]`.
     #[inline(never)] // keeps its large frame off the recursion path (see limits.rs)
-    fn list_comp(&mut self, elt: &Expr, target: &Expr, iter: &Expr, cond: Option<&Expr>, sp: Sp) -> R<Value> {
+    fn list_comp(
+        &mut self,
+        elt: &Expr,
+        target: &Expr,
+        iter: &Expr,
+        cond: Option<&Expr>,
+        sp: Sp,
+    ) -> R<Value> {
         let sp = &sp;
         let it = self.eval(iter)?;
         let mut out = Vec::new();
@@ -949,7 +960,8 @@ impl Interp {
             }
             Value::Range(a, b, st) => {
                 let n = range_len(*a, *b, *st);
-                let n = usize::try_from(n).map_err(|_| self.err(sp, "OverflowError: range too large to index"))?;
+                let n = usize::try_from(n)
+                    .map_err(|_| self.err(sp, "OverflowError: range too large to index"))?;
                 let k = self.index(&i, n, sp)?;
                 Ok(Value::Int(range_item(*a, *st, k as u128)))
             }
@@ -985,7 +997,13 @@ impl Interp {
         let step = match st {
             None | Some(Value::None) => 1,
             Some(v) => v.as_i64().ok_or_else(|| {
-                self.err(sp, format!("slice indices must be integers or None, found {}", v.type_name()))
+                self.err(
+                    sp,
+                    format!(
+                        "slice indices must be integers or None, found {}",
+                        v.type_name()
+                    ),
+                )
             })?,
         };
         if step == 0 {
@@ -1032,7 +1050,11 @@ impl Interp {
             Value::Dict(d) => Ok(d.borrow().iter().map(|(k, _)| k.clone()).collect()),
             Value::Range(a, b, st) => {
                 let n = range_len(*a, *b, *st);
-                self.check_items("the list made from this range", n.min(usize::MAX as u128) as usize, sp)?;
+                self.check_items(
+                    "the list made from this range",
+                    n.min(usize::MAX as u128) as usize,
+                    sp,
+                )?;
                 Ok((0..n).map(|k| Value::Int(range_item(*a, *st, k))).collect())
             }
             Value::Vec3(a) => Ok(vec![
@@ -1062,7 +1084,9 @@ impl Interp {
                     Value::Dict(d) => d.borrow().iter().any(|(k, _)| values_eq(k, a)),
                     Value::Range(lo, hi, st) => {
                         let x = match a {
-                            Value::Float(f) => arith::float_to_int(*f).ok().filter(|&i| i as f64 == *f),
+                            Value::Float(f) => {
+                                arith::float_to_int(*f).ok().filter(|&i| i as f64 == *f)
+                            }
                             other => other.as_i64(),
                         };
                         x.is_some_and(|x| range_contains(*lo, *hi, *st, x))
@@ -1574,7 +1598,10 @@ impl Interp {
         let r = self.exec_block(&f.def.body);
         self.call_depth -= 1;
         if let Some(fr) = self.frames.pop() {
-            fr.locals.into_iter().flatten().for_each(|(_, v)| dismantle(v));
+            fr.locals
+                .into_iter()
+                .flatten()
+                .for_each(|(_, v)| dismantle(v));
         }
         self.src.pop();
         match r {
@@ -1686,10 +1713,8 @@ impl Interp {
                 "upper" => Ok(Value::str(&s.to_uppercase())),
                 "lower" => Ok(Value::str(&s.to_lowercase())),
                 "startswith" | "endswith" | "replace" | "find" => {
-                    let a: Vec<String> = pos
-                        .iter()
-                        .map(|v| self.to_str(v, sp))
-                        .collect::<R<_>>()?;
+                    let a: Vec<String> =
+                        pos.iter().map(|v| self.to_str(v, sp)).collect::<R<_>>()?;
                     if a.is_empty() {
                         return Err(self.err(sp, format!("{name}() needs an argument")));
                     }
@@ -1697,7 +1722,11 @@ impl Interp {
                         // the result grows by the difference at every match
                         let new = a.get(1).map_or(0, |x| x.len());
                         let grow = new.saturating_sub(a[0].len());
-                        let n = if a[0].is_empty() { s.chars().count() + 1 } else { s.matches(a[0].as_str()).count() };
+                        let n = if a[0].is_empty() {
+                            s.chars().count() + 1
+                        } else {
+                            s.matches(a[0].as_str()).count()
+                        };
                         self.check_str_len(s.len().saturating_add(grow.saturating_mul(n)), sp)?;
                     }
                     Ok(match name {
@@ -1877,7 +1906,7 @@ impl Interp {
                         .as_mut()
                         .ok_or_else(|| self.err(sp, "file is not open for writing"))?;
                     w.write_all(s.as_bytes())
-                        .map_err(|e| Ctl::Err(Error::io(&path, &e)))?;
+                        .map_err(|e| Ctl::Err(Error::write(&path, &e)))?;
                     Ok(Value::None)
                 }
                 "read" => Ok(Value::str(f.borrow().content.as_deref().unwrap_or(""))),
@@ -1895,7 +1924,7 @@ impl Interp {
                     let path = f.path.clone();
                     if let Some(w) = f.out.as_mut() {
                         // a full disk shows here (BufWriter's drop would swallow it)
-                        w.flush().map_err(|e| Ctl::Err(Error::io(&path, &e)))?;
+                        w.flush().map_err(|e| Ctl::Err(Error::write(&path, &e)))?;
                     }
                     if name == "close" {
                         f.out = None;
@@ -2076,7 +2105,12 @@ impl Interp {
                     Value::Range(a, b, s) => usize::try_from(range_len(*a, *b, *s))
                         .ok()
                         .filter(|&n| n <= i64::MAX as usize)
-                        .ok_or_else(|| self.err(sp, "OverflowError: this range has more than 2**63 - 1 items"))?,
+                        .ok_or_else(|| {
+                            self.err(
+                                sp,
+                                "OverflowError: this range has more than 2**63 - 1 items",
+                            )
+                        })?,
                     other => {
                         return Err(self.err(sp, format!("a {} has no len()", other.type_name())))
                     }
@@ -2230,7 +2264,10 @@ impl Interp {
             }
             "open" => {
                 let path = self.to_str(&one(self)?, sp)?;
-                let mode = match pos.get(1).or_else(|| kw.iter().find(|(k, _)| k == "mode").map(|(_, v)| v)) {
+                let mode = match pos
+                    .get(1)
+                    .or_else(|| kw.iter().find(|(k, _)| k == "mode").map(|(_, v)| v))
+                {
                     Some(v) => self.to_str(v, sp)?,
                     None => "r".into(),
                 };
@@ -2264,6 +2301,7 @@ impl Interp {
                 path: full,
                 out: None,
                 content: Some(text),
+                failed: self.write_failed.clone(),
             }))));
         }
         let existed = full.exists();
@@ -2289,8 +2327,10 @@ impl Interp {
             path: full,
             out: Some(out),
             content: None,
+            failed: self.write_failed.clone(),
         }));
-        self.files.push(f.clone());
+        self.files.retain(|w| w.strong_count() > 0);
+        self.files.push(Rc::downgrade(&f));
         Ok(Value::File(f))
     }
 
@@ -3139,14 +3179,15 @@ const MATH_FUNCS: &[&str] = &[
 /// parent folder, a read-only file.
 fn check_writable(p: &std::path::Path) -> std::io::Result<()> {
     use std::io::{Error as E, ErrorKind as K};
+    // (the messages are the OS's own words for these cases)
     match std::fs::metadata(p) {
-        Ok(m) if m.is_dir() => Err(E::new(K::Other, "is a directory")),
+        Ok(m) if m.is_dir() => Err(E::other("is a directory")),
         Ok(m) if m.permissions().readonly() => Err(E::from(K::PermissionDenied)),
         Ok(_) => Ok(()),
         Err(_) => {
             let parent = p.parent().filter(|d| !d.as_os_str().is_empty());
             match parent.map(std::fs::metadata) {
-                Some(Ok(m)) if !m.is_dir() => Err(E::new(K::Other, "not a directory")),
+                Some(Ok(m)) if !m.is_dir() => Err(E::other("not a directory")),
                 Some(Err(e)) => Err(e),
                 _ => Ok(()),
             }

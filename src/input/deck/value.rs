@@ -90,6 +90,22 @@ pub struct FileObj {
     /// The open writer: a buffered file, or under `esys-rs check` a sink (check writes nothing).
     pub out: Option<Box<dyn std::io::Write>>,
     pub content: Option<String>,
+    /// Where a flush that fails when the object is dropped (a file the deck never closed) is
+    /// reported: the interpreter's first write error, shown when the deck ends.
+    pub failed: Rc<RefCell<Option<crate::error::Error>>>,
+}
+
+impl Drop for FileObj {
+    fn drop(&mut self) {
+        if let Some(mut w) = self.out.take() {
+            if let Err(e) = w.flush() {
+                let mut failed = self.failed.borrow_mut();
+                if failed.is_none() {
+                    *failed = Some(crate::error::Error::write(&self.path, &e));
+                }
+            }
+        }
+    }
 }
 
 /// A `*Prms` object: the class it was built from and its arguments in signature order.
