@@ -1628,6 +1628,16 @@ impl Interp {
                         ),
                     ));
                 }
+                // the worker grid scales cell indices (an overflow beyond this); 0 is ESyS's
+                // "choose for me"
+                if let Some(bad) = d.iter().find(|&&k| !(0..=MAX_MPI_DIM).contains(&k)) {
+                    return Err(self.err(
+                        sp,
+                        format!(
+                            "LsmMpi(): mpiDimList entries must be 0 to {MAX_MPI_DIM}, found {bad}"
+                        ),
+                    ));
+                }
                 let sim = Rc::new(RefCell::new(Simulation::new(
                     a.i64("numWorkerProcesses"),
                     [d[0], d[1], d[2]],
@@ -1702,6 +1712,9 @@ impl Interp {
                 }
                 "split" => {
                     let parts: Vec<Value> = match pos.first() {
+                        Some(Value::Str(d)) if d.is_empty() => {
+                            return Err(self.err(sp, "ValueError: empty separator"))
+                        }
                         Some(Value::Str(d)) => s.split(&**d).map(Value::str).collect(),
                         _ => s.split_whitespace().map(Value::str).collect(),
                     };
@@ -1732,7 +1745,12 @@ impl Interp {
                     Ok(match name {
                         "startswith" => Value::Bool(s.starts_with(&a[0])),
                         "endswith" => Value::Bool(s.ends_with(&a[0])),
-                        "find" => Value::Int(s.find(&a[0]).map(|i| i as i64).unwrap_or(-1)),
+                        // Python counts characters, not UTF-8 bytes
+                        "find" => Value::Int(
+                            s.find(&a[0])
+                                .map(|i| s[..i].chars().count() as i64)
+                                .unwrap_or(-1),
+                        ),
                         _ => Value::str(
                             &s.replace(&a[0], a.get(1).map(|x| x.as_str()).unwrap_or("")),
                         ),
@@ -2489,7 +2507,8 @@ impl Interp {
             "getParticleList" => {
                 let s = sim.borrow();
                 let rot = s.rotational();
-                let ids: Option<Vec<i64>> = a
+                // a set: a long idList against many particles stays linear
+                let ids: Option<std::collections::HashSet<i64>> = a
                     .get("idList")
                     .seq()
                     .map(|l| l.iter().filter_map(|v| v.as_i64()).collect());

@@ -209,6 +209,12 @@ impl Value {
         match self {
             Value::List(l) => Some(l.borrow().clone()),
             Value::Tuple(t) => Some(t.as_ref().clone()),
+            // a Python 2 deck's range() is a list; one too long to make is no sequence here
+            Value::Range(a, b, s) => {
+                let n = range_len(*a, *b, *s);
+                (n <= super::limits::MAX_ITEMS as u128)
+                    .then(|| (0..n).map(|k| Value::Int(range_item(*a, *s, k))).collect())
+            }
             _ => None,
         }
     }
@@ -330,10 +336,15 @@ fn type_ok(ty: Ty, v: &Value) -> bool {
         Ty::Bool => matches!(v, Value::Bool(_) | Value::Int(_)),
         Ty::Vec3 => matches!(v, Value::Vec3(_)),
         Ty::BBox => matches!(v, Value::BBox(..)),
-        Ty::Seq => matches!(v, Value::List(_) | Value::Tuple(_)),
-        Ty::Names => matches!(v, Value::Str(_) | Value::List(_) | Value::Tuple(_)),
+        Ty::Seq => matches!(v, Value::List(_) | Value::Tuple(_)) || range_fits(v),
+        Ty::Names => matches!(v, Value::Str(_) | Value::List(_) | Value::Tuple(_)) || range_fits(v),
         Ty::Any => true,
     }
+}
+
+/// A range short enough to stand for the list a Python 2 deck's `range()` was.
+fn range_fits(v: &Value) -> bool {
+    matches!(v, Value::Range(a, b, s) if range_len(*a, *b, *s) <= super::limits::MAX_ITEMS as u128)
 }
 
 fn ty_name(ty: Ty) -> &'static str {
@@ -440,6 +451,9 @@ fn bind_one(
                 let v = match (p.ty, &v) {
                     (Ty::Float, Value::Int(i)) => Value::Float(*i as f64),
                     (Ty::Bool, Value::Int(i)) => Value::Bool(*i != 0),
+                    (Ty::Seq | Ty::Names, Value::Range(..)) => {
+                        Value::list(v.seq().unwrap_or_default())
+                    }
                     _ => v,
                 };
                 out.push(v);
