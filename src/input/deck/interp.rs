@@ -1,6 +1,11 @@
 //! The deck evaluator: runs the parsed Python subset, binding `esys.lsm` calls through the
 //! [`crate::api`] table onto a [`Simulation`]. Anything outside the subset is an error at its
 //! `file:line:col`, never silently skipped.
+//!
+//! Whatever the deck, the evaluator ends with such an error rather than a panic, an abort or a
+//! hang: recursion, nesting, sizes and (under `check`) evaluation steps are bounded by the
+//! constants of [`super::limits`], integers overflow into an error (`super::arith`), and loops
+//! and calls stop on Ctrl-C/SIGTERM with an error whose message starts with `interrupted by `.
 
 use super::arith;
 use super::ast::*;
@@ -2140,7 +2145,7 @@ impl Interp {
                     Value::Str(s) => s
                         .trim()
                         .parse::<i64>()
-                        .map_err(|_| self.err(sp, format!("invalid literal for int(): '{s}'")))?,
+                        .map_err(|_| self.err(sp, int_literal_error(s)))?,
                     Value::Int(i) => *i,
                     other => arith::float_to_int(num(self, other)?).map_err(|m| self.err(sp, m))?,
                 }))
@@ -2268,10 +2273,13 @@ impl Interp {
                 (Some(v), Some(Value::Builtin(t))) => v.type_name() == *t,
                 _ => false,
             })),
+            // pow(x, y) is x ** y: an int for ints, as in Python
             "pow" => {
-                let x = num(self, &one(self)?)?;
-                let y = num(self, pos.get(1).unwrap_or(&Value::Int(1)))?;
-                Ok(Value::Float(x.powf(y)))
+                let x = one(self)?;
+                num(self, &x)?;
+                let y = pos.get(1).cloned().unwrap_or(Value::Int(1));
+                num(self, &y)?;
+                self.binop("**", x, y, sp)
             }
             "divmod" => {
                 let a = one(self)?;
@@ -3193,6 +3201,17 @@ const MATH_FUNCS: &[&str] = &[
     "math.floor",
     "math.ceil",
 ];
+
+/// Why `int(s)` failed: digits too many for 64 bits (CPython makes a big integer) or no number.
+fn int_literal_error(s: &str) -> String {
+    let t = s.trim();
+    let digits = t.strip_prefix(['-', '+']).unwrap_or(t);
+    if !digits.is_empty() && digits.bytes().all(|b| b.is_ascii_digit()) {
+        format!("OverflowError: int('{t}') does not fit in 64 bits: esys-rs integers are 64-bit (Python's are unbounded)")
+    } else {
+        format!("invalid literal for int(): '{s}'")
+    }
+}
 
 /// What opening `p` for writing would refuse, found without creating it: a folder, a missing
 /// parent folder, a read-only file.
