@@ -117,12 +117,13 @@ fn a_failed_run_keeps_a_file_it_appended_to_and_removes_one_it_created() {
 #[test]
 fn check_neither_creates_nor_truncates_files_opened_for_writing() {
     let deck = format!(
-        "{SIM}w = open('old.txt', 'w')\nw.write('new\\n')\nw.close()\na = open('fresh.txt', 'a')\na.write('x')\nprint(open('old.txt').read())\n"
+        "{SIM}w = open('old.txt', 'w')\nw.write('new\\n')\nw.close()\na = open('fresh.txt', 'a')\na.write('x')\na.close()\nprint(open('old.txt').read() + open('fresh.txt').read())\n"
     );
     let dir = deck_dir(&deck, &[("old.txt", "old\n")]);
     let out = common::esys_rs(dir.path(), &["check", "deck.py"]);
     common::check_ok(&out, "check of a deck that writes files");
-    assert_eq!(String::from_utf8_lossy(&out.stdout), "old\n\n");
+    // the deck reads back what it wrote, as under run, from memory
+    assert_eq!(String::from_utf8_lossy(&out.stdout), "new\nx\n");
     assert_eq!(
         std::fs::read_to_string(dir.path().join("old.txt")).unwrap(),
         "old\n"

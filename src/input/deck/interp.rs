@@ -72,6 +72,8 @@ pub struct Interp {
     stack_floor: usize,
     /// Files the deck opened for writing: flushed, with errors reported, when the deck ends.
     files: Vec<std::rc::Weak<RefCell<FileObj>>>,
+    /// Under check: the files the deck wrote, in memory.
+    dry: super::dryfs::DryFiles,
     /// The first write error of a file dropped unclosed (see [`FileObj`]'s drop).
     write_failed: Rc<RefCell<Option<Error>>>,
 }
@@ -100,6 +102,7 @@ impl Interp {
             stack_floor: 0,
             files: Vec::new(),
             write_failed: Rc::new(RefCell::new(None)),
+            dry: Default::default(),
         }
     }
 
@@ -2306,8 +2309,8 @@ impl Interp {
         }
     }
 
-    /// `open(path, mode)`. Writing (`w`, `a`): under check nothing is created or truncated (the
-    /// file object discards what is written, after the same checks the open would make); under
+    /// `open(path, mode)`. Writing (`w`, `a`): under check nothing is created or truncated (what
+    /// is written stays in memory, after the same checks the open would make); under
     /// run the file is recorded for removal on failure only if this open created it or
     /// truncated it (a pre-existing file opened for appending keeps its content). Reading takes
     /// at most [`MAX_STR_BYTES`].
@@ -2315,6 +2318,9 @@ impl Interp {
     fn open_file(&mut self, full: PathBuf, mode: &str, sp: Sp) -> R<Value> {
         let io = |e: std::io::Error| Ctl::Err(Error::io(&full, &e));
         if !(mode.starts_with('w') || mode.starts_with('a')) {
+            if let Some(text) = self.dry.read(&full) {
+                return Ok(self.file_obj(full, None, Some(text)));
+            }
             let f = std::fs::File::open(&full).map_err(io)?;
             let mut text = String::new();
             std::io::Read::read_to_string(
@@ -2323,17 +2329,13 @@ impl Interp {
             )
             .map_err(io)?;
             self.check_str_len(text.len(), sp)?;
-            return Ok(Value::File(Rc::new(RefCell::new(FileObj {
-                path: full,
-                out: None,
-                content: Some(text),
-                failed: self.write_failed.clone(),
-            }))));
+            return Ok(self.file_obj(full, None, Some(text)));
         }
         let existed = full.exists();
         let out: Box<dyn std::io::Write> = if self.check_only {
-            check_writable(&full).map_err(io)?;
-            Box::new(std::io::sink())
+            self.dry
+                .open_write(&full, mode.starts_with('a'))
+                .map_err(io)?
         } else {
             let f = std::fs::OpenOptions::new()
                 .create(true)
@@ -2349,15 +2351,26 @@ impl Interp {
             }
             Box::new(std::io::BufWriter::new(f))
         };
-        let f = Rc::new(RefCell::new(FileObj {
-            path: full,
-            out: Some(out),
-            content: None,
+        let f = self.file_obj(full, Some(out), None);
+        if let Value::File(f) = &f {
+            self.files.retain(|w| w.strong_count() > 0);
+            self.files.push(Rc::downgrade(f));
+        }
+        Ok(f)
+    }
+
+    fn file_obj(
+        &self,
+        path: PathBuf,
+        out: Option<Box<dyn std::io::Write>>,
+        content: Option<String>,
+    ) -> Value {
+        Value::File(Rc::new(RefCell::new(FileObj {
+            path,
+            out,
+            content,
             failed: self.write_failed.clone(),
-        }));
-        self.files.retain(|w| w.strong_count() > 0);
-        self.files.push(Rc::downgrade(&f));
-        Ok(Value::File(f))
+        })))
     }
 
     // ---------------------------------------------------------------- LsmMpi
@@ -3210,26 +3223,6 @@ fn int_literal_error(s: &str) -> String {
         format!("OverflowError: int('{t}') does not fit in 64 bits: esys-rs integers are 64-bit (Python's are unbounded)")
     } else {
         format!("invalid literal for int(): '{s}'")
-    }
-}
-
-/// What opening `p` for writing would refuse, found without creating it: a folder, a missing
-/// parent folder, a read-only file.
-fn check_writable(p: &std::path::Path) -> std::io::Result<()> {
-    use std::io::{Error as E, ErrorKind as K};
-    // (the messages are the OS's own words for these cases)
-    match std::fs::metadata(p) {
-        Ok(m) if m.is_dir() => Err(E::other("is a directory")),
-        Ok(m) if m.permissions().readonly() => Err(E::from(K::PermissionDenied)),
-        Ok(_) => Ok(()),
-        Err(_) => {
-            let parent = p.parent().filter(|d| !d.as_os_str().is_empty());
-            match parent.map(std::fs::metadata) {
-                Some(Ok(m)) if !m.is_dir() => Err(E::other("not a directory")),
-                Some(Err(e)) => Err(e),
-                _ => Ok(()),
-            }
-        }
     }
 }
 

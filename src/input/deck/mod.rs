@@ -6,6 +6,7 @@
 
 pub mod arith;
 pub mod ast;
+pub mod dryfs;
 pub mod interp;
 pub mod lexer;
 pub mod limits;
