@@ -72,6 +72,9 @@ pub struct Interp {
     stack_floor: usize,
     /// Files the deck opened for writing: flushed, with errors reported, when the deck ends.
     files: Vec<std::rc::Weak<RefCell<FileObj>>>,
+    /// Files the deck created with `open()` before any `LsmMpi` existed to record them in its
+    /// `created` list: the caller removes them too if the deck fails.
+    pub created_early: Vec<PathBuf>,
     /// Under check: the files the deck wrote, in memory.
     dry: super::dryfs::DryFiles,
     /// The first write error of a file dropped unclosed (see [`FileObj`]'s drop).
@@ -103,6 +106,7 @@ impl Interp {
             files: Vec::new(),
             write_failed: Rc::new(RefCell::new(None)),
             dry: Default::default(),
+            created_early: Vec::new(),
         }
     }
 
@@ -2345,8 +2349,9 @@ impl Interp {
                 .open(&full)
                 .map_err(io)?;
             if !existed || mode.starts_with('w') {
-                if let Some(sim) = self.sims.last() {
-                    sim.borrow_mut().created.push(full.clone());
+                match self.sims.last() {
+                    Some(sim) => sim.borrow_mut().created.push(full.clone()),
+                    None => self.created_early.push(full.clone()),
                 }
             }
             Box::new(std::io::BufWriter::new(f))
