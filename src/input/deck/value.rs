@@ -20,6 +20,9 @@ pub enum Value {
     Str(Rc<str>),
     List(Rc<RefCell<Vec<Value>>>),
     Tuple(Rc<Vec<Value>>),
+    /// `range(start, stop, step)`, never materialised unless asked (`list(range(n))`), so that
+    /// `for i in range(10**9)` costs no memory, as in Python 3.
+    Range(i64, i64, i64),
     /// Insertion-ordered, like Python 3.7+ dicts.
     Dict(Rc<RefCell<Vec<(Value, Value)>>>),
     Func(Rc<Function>),
@@ -84,8 +87,25 @@ pub struct Module {
 
 pub struct FileObj {
     pub path: std::path::PathBuf,
-    pub out: Option<std::io::BufWriter<std::fs::File>>,
+    /// The open writer: a buffered file, or under `esys-rs check` a sink (check writes nothing).
+    pub out: Option<Box<dyn std::io::Write>>,
     pub content: Option<String>,
+    /// Where a flush that fails when the object is dropped (a file the deck never closed) is
+    /// reported: the interpreter's first write error, shown when the deck ends.
+    pub failed: Rc<RefCell<Option<crate::error::Error>>>,
+}
+
+impl Drop for FileObj {
+    fn drop(&mut self) {
+        if let Some(mut w) = self.out.take() {
+            if let Err(e) = w.flush() {
+                let mut failed = self.failed.borrow_mut();
+                if failed.is_none() {
+                    *failed = Some(crate::error::Error::write(&self.path, &e));
+                }
+            }
+        }
+    }
 }
 
 /// A `*Prms` object: the class it was built from and its arguments in signature order.
@@ -134,6 +154,7 @@ impl Value {
             Value::Str(_) => "str",
             Value::List(_) => "list",
             Value::Tuple(_) => "tuple",
+            Value::Range(..) => "range",
             Value::Dict(_) => "dict",
             Value::Func(_) | Value::Builtin(_) => "function",
             Value::NativeMethod(..) | Value::Method(..) => "method",
@@ -163,6 +184,7 @@ impl Value {
             Value::Str(s) => !s.is_empty(),
             Value::List(l) => !l.borrow().is_empty(),
             Value::Tuple(t) => !t.is_empty(),
+            Value::Range(a, b, s) => range_len(*a, *b, *s) > 0,
             Value::Dict(d) => !d.borrow().is_empty(),
             _ => true,
         }
@@ -187,9 +209,70 @@ impl Value {
         match self {
             Value::List(l) => Some(l.borrow().clone()),
             Value::Tuple(t) => Some(t.as_ref().clone()),
+            // a Python 2 deck's range() is a list; one too long to make is no sequence here
+            Value::Range(a, b, s) => {
+                let n = range_len(*a, *b, *s);
+                (n <= super::limits::MAX_ITEMS as u128)
+                    .then(|| (0..n).map(|k| Value::Int(range_item(*a, *s, k))).collect())
+            }
             _ => None,
         }
     }
+}
+
+/// Drop `v` without recursion. A deck can nest containers a million deep (`a = [a]` in a
+/// loop), and Rust's drop of such a value recurses once per level, beyond any stack: take apart
+/// every container this is the last owner of, iteratively (CPython's "trashcan" does the same).
+pub fn dismantle(v: Value) {
+    let mut todo = vec![v];
+    while let Some(v) = todo.pop() {
+        match v {
+            Value::List(l) => {
+                if let Ok(cell) = Rc::try_unwrap(l) {
+                    todo.extend(cell.into_inner());
+                }
+            }
+            Value::Tuple(t) => {
+                if let Ok(items) = Rc::try_unwrap(t) {
+                    todo.extend(items);
+                }
+            }
+            Value::Dict(d) => {
+                if let Ok(cell) = Rc::try_unwrap(d) {
+                    todo.extend(cell.into_inner().into_iter().flat_map(|(k, x)| [k, x]));
+                }
+            }
+            Value::Instance(i) => {
+                if let Ok(inst) = Rc::try_unwrap(i) {
+                    todo.extend(inst.attrs.into_inner().into_values());
+                }
+            }
+            Value::NativeMethod(recv, _) | Value::Method(recv, _) => todo.push(*recv),
+            _ => {}
+        }
+    }
+}
+
+/// Items of `range(a, b, s)` (`s != 0`), computed wide so that no bounds overflow.
+pub fn range_len(a: i64, b: i64, s: i64) -> u128 {
+    let (a, b, s) = (a as i128, b as i128, s as i128);
+    let n = if s > 0 {
+        (b - a + s - 1).div_euclid(s)
+    } else {
+        (a - b - s - 1).div_euclid(-s)
+    };
+    n.max(0) as u128
+}
+
+/// Item `k` of `range(a, b, s)` (`k` below its length, so the result fits in an i64).
+pub fn range_item(a: i64, s: i64, k: u128) -> i64 {
+    (a as i128 + s as i128 * k as i128) as i64
+}
+
+/// Whether `x` is an item of `range(a, b, s)`.
+pub fn range_contains(a: i64, b: i64, s: i64, x: i64) -> bool {
+    let d = x as i128 - a as i128;
+    d % s as i128 == 0 && d / s as i128 >= 0 && ((d / s as i128) as u128) < range_len(a, b, s)
 }
 
 /// Arguments bound to one overload of a [`Sig`], in its parameter order.
@@ -253,10 +336,15 @@ fn type_ok(ty: Ty, v: &Value) -> bool {
         Ty::Bool => matches!(v, Value::Bool(_) | Value::Int(_)),
         Ty::Vec3 => matches!(v, Value::Vec3(_)),
         Ty::BBox => matches!(v, Value::BBox(..)),
-        Ty::Seq => matches!(v, Value::List(_) | Value::Tuple(_)),
-        Ty::Names => matches!(v, Value::Str(_) | Value::List(_) | Value::Tuple(_)),
+        Ty::Seq => matches!(v, Value::List(_) | Value::Tuple(_)) || range_fits(v),
+        Ty::Names => matches!(v, Value::Str(_) | Value::List(_) | Value::Tuple(_)) || range_fits(v),
         Ty::Any => true,
     }
+}
+
+/// A range short enough to stand for the list a Python 2 deck's `range()` was.
+fn range_fits(v: &Value) -> bool {
+    matches!(v, Value::Range(a, b, s) if range_len(*a, *b, *s) <= super::limits::MAX_ITEMS as u128)
 }
 
 fn ty_name(ty: Ty) -> &'static str {
@@ -363,6 +451,9 @@ fn bind_one(
                 let v = match (p.ty, &v) {
                     (Ty::Float, Value::Int(i)) => Value::Float(*i as f64),
                     (Ty::Bool, Value::Int(i)) => Value::Bool(*i != 0),
+                    (Ty::Seq | Ty::Names, Value::Range(..)) => {
+                        Value::list(v.seq().unwrap_or_default())
+                    }
                     _ => v,
                 };
                 out.push(v);
