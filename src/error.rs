@@ -72,11 +72,14 @@ pub struct Span {
 }
 
 impl Span {
+    /// Offsets are snapped back to character boundaries (a caller's offset inside a multi-byte
+    /// UTF-8 character must never reach a slice).
     pub fn new(src: &Arc<Source>, start: usize, end: usize) -> Span {
+        let start = src.boundary(start);
         Span {
             src: src.clone(),
             start,
-            end: end.max(start),
+            end: src.boundary(end).max(start),
         }
     }
 

@@ -63,7 +63,7 @@ pub fn run_deck(
     it.progress = progress && std::io::IsTerminal::is_terminal(&std::io::stderr());
     let r = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| it.run_main(src)))
         .unwrap_or_else(|payload| Err(internal_error(&deck.display().to_string(), payload)));
-    let sims: Vec<_> = it.sims.iter().cloned().collect();
+    let sims = it.sims.clone();
     match (r, status) {
         (r, None) => {
             for s in &sims {
@@ -83,6 +83,10 @@ pub fn run_deck(
                 s.borrow_mut().discard_outputs();
             }
             let kept = sims.iter().any(|s| !s.borrow().kept.is_empty());
+            if !kept {
+                // files the deck opened for writing before any LsmMpi existed
+                output::remove_created(&it.created_early);
+            }
             st.failed(kept, &e)?;
             Err(e)
         }

@@ -993,11 +993,7 @@ impl Simulation {
             let _ = s.flush();
         }
         self.savers.clear();
-        for f in self.created.drain(..) {
-            // only regular files: whatever else is there now was not written by this run
-            if f.symlink_metadata().is_ok_and(|m| m.is_file()) {
-                let _ = std::fs::remove_file(f);
-            }
-        }
+        crate::output::remove_created(&self.created);
+        self.created.clear();
     }
 }

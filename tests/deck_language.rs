@@ -19,7 +19,9 @@ fn python3_subset_prints_what_cpython_prints() {
         "CPython failed: {}",
         String::from_utf8_lossy(&py.stderr)
     );
-    let out = common::run(&dir, "lang_py3.py", &[], 1);
+    // (in a copy: a run writes its status file into its folder)
+    let staged = common::stage(&dir);
+    let out = common::run(staged.path(), "lang_py3.py", &[], 1);
     common::check_ok(&out, "esys-rs on lang_py3.py");
     assert_eq!(
         String::from_utf8_lossy(&out.stdout),
@@ -30,7 +32,8 @@ fn python3_subset_prints_what_cpython_prints() {
 #[test]
 fn legacy_python2_deck_runs() {
     let dir = common::root().join("tests/decks");
-    let out = common::run(&dir, "lang_py2.py", &[], 1);
+    let staged = common::stage(&dir);
+    let out = common::run(staged.path(), "lang_py2.py", &[], 1);
     common::check_ok(&out, "esys-rs on lang_py2.py");
     let expected = std::fs::read_to_string(dir.join("lang_py2.expected")).unwrap();
     assert_eq!(String::from_utf8_lossy(&out.stdout), expected);

@@ -42,3 +42,13 @@ pub fn record_new(path: &Path, existed: bool, created: &mut Vec<PathBuf>) {
         created.push(path.to_path_buf());
     }
 }
+
+/// Remove files a failed run created: only regular files (whatever else is at such a path now,
+/// a device or a folder, was not written by this run).
+pub fn remove_created(paths: &[PathBuf]) {
+    for f in paths {
+        if f.symlink_metadata().is_ok_and(|m| m.is_file()) {
+            let _ = std::fs::remove_file(f);
+        }
+    }
+}
