@@ -62,7 +62,15 @@ pub fn run_deck(
     it.check_only = check_only;
     it.progress = progress && std::io::IsTerminal::is_terminal(&std::io::stderr());
     let r = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| it.run_main(src)))
-        .unwrap_or_else(|payload| Err(internal_error(&deck.display().to_string(), payload)));
+        .unwrap_or_else(|payload| {
+            let at = it
+                .last_location()
+                .unwrap_or_else(|| deck.display().to_string());
+            Err(internal_error(
+                &format!("the deck (last call or loop at {at})"),
+                payload,
+            ))
+        });
     let sims = it.sims.clone();
     match (r, status) {
         (r, None) => {

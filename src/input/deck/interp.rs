@@ -75,6 +75,9 @@ pub struct Interp {
     /// Files the deck created with `open()` before any `LsmMpi` existed to record them in its
     /// `created` list: the caller removes them too if the deck fails.
     pub created_early: Vec<PathBuf>,
+    /// The last call or loop iteration evaluated (its source and span), so an internal error
+    /// can say where in the deck it happened.
+    last_step: Option<(Arc<Source>, Sp)>,
     /// Under check: the files the deck wrote, in memory.
     dry: super::dryfs::DryFiles,
     /// The first write error of a file dropped unclosed (see [`FileObj`]'s drop).
@@ -107,6 +110,7 @@ impl Interp {
             write_failed: Rc::new(RefCell::new(None)),
             dry: Default::default(),
             created_early: Vec::new(),
+            last_step: None,
         }
     }
 
@@ -121,6 +125,17 @@ impl Interp {
     /// after [`CHECK_STEP_BUDGET`] steps. The interrupt is an error whose message starts with
     /// `interrupted by ` so the caller can tell it from a deck error.
     fn tick(&mut self, sp: Sp) -> R<()> {
+        if let Some(src) = self.src.last() {
+            if !self
+                .last_step
+                .as_ref()
+                .is_some_and(|(s, _)| Arc::ptr_eq(s, src))
+            {
+                self.last_step = Some((src.clone(), sp));
+            } else if let Some(l) = self.last_step.as_mut() {
+                l.1 = sp;
+            }
+        }
         if let Some(sig) = crate::interrupt::requested() {
             return Err(self.err(sp, format!("interrupted by {sig}")));
         }
@@ -131,6 +146,13 @@ impl Interp {
             }
         }
         Ok(())
+    }
+
+    /// `file:line:col` of the last call or loop iteration evaluated.
+    pub fn last_location(&self) -> Option<String> {
+        self.last_step
+            .as_ref()
+            .map(|(src, sp)| sp_span(src, *sp).location())
     }
 
     /// A RecursionError once the stack is within [`STACK_MARGIN_BYTES`] of its end: whatever the

@@ -23,18 +23,9 @@ pub fn parse(src: &Arc<Source>) -> Result<Vec<ast::Stmt>> {
     parser::Parser::new(&toks, src).parse_module()
 }
 
-/// A span of `src` whose ends are moved onto character boundaries (start down, end up), so an
+/// A span of `src` whose ends lie on character boundaries ([`Span::new`] snaps them), so an
 /// error at a byte offset inside a multi-byte character (a one-byte caret under `é`) can be
 /// quoted without slicing the character apart.
 pub fn span(src: &Arc<Source>, start: usize, end: usize) -> Span {
-    let t = src.text.as_str();
-    let mut a = start.min(t.len());
-    while !t.is_char_boundary(a) {
-        a -= 1;
-    }
-    let mut b = end.clamp(a, t.len());
-    while !t.is_char_boundary(b) {
-        b += 1;
-    }
-    Span::new(src, a, b)
+    Span::new(src, start, end)
 }
