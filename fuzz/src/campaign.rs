@@ -1,7 +1,7 @@
 //! A fuzz campaign: seeds checked first, then mutants run one at a time until the budget is
 //! spent, each in a fresh folder; outcomes counted and crash classes kept in a [`Store`].
 
-use crate::classify::{self, Outcome, Verdict};
+use crate::classify::{self, FilesRule, Outcome, Verdict};
 use crate::corpus::Seed;
 use crate::exec::{self, Limits, RunResult};
 use crate::minimize;
@@ -15,7 +15,11 @@ use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
 /// Paths outside the run folder that mutants aim at (absolute names, `..` escapes).
-const OUTSIDE: &[&str] = &["/tmp/esys_fuzz_escape", "/tmp/esys_fuzz_abs", "/tmp/esys_fuzz_abs.txt"];
+const OUTSIDE: &[&str] = &[
+    "/tmp/esys_fuzz_escape",
+    "/tmp/esys_fuzz_abs",
+    "/tmp/esys_fuzz_abs.txt",
+];
 
 #[derive(Clone, Copy, Debug)]
 pub enum Budget {
@@ -53,7 +57,11 @@ impl Stats {
     }
 
     pub fn failures(&self) -> u64 {
-        Outcome::ALL.iter().filter(|o| o.is_failure()).map(|&o| self.count(o)).sum()
+        Outcome::ALL
+            .iter()
+            .filter(|o| o.is_failure())
+            .map(|&o| self.count(o))
+            .sum()
     }
 
     /// One line per outcome, then the classes kept.
@@ -67,7 +75,10 @@ impl Stats {
             s.push('\n');
         }
         for (sig, c) in &self.classes {
-            let at = c.folder.as_ref().map_or("-".into(), |p| p.display().to_string());
+            let at = c
+                .folder
+                .as_ref()
+                .map_or("-".into(), |p| p.display().to_string());
             s += &format!("class [{}x] {sig}\n    {}\n    {at}\n", c.hits, c.detail);
         }
         for d in &self.dropped {
@@ -78,8 +89,15 @@ impl Stats {
 
     /// The classes of the outcomes that count as bugs.
     pub fn failure_classes(&self) -> Vec<(&String, &Class)> {
-        let bad: Vec<&str> = Outcome::ALL.iter().filter(|o| o.is_failure()).map(|o| o.name()).collect();
-        self.classes.iter().filter(|(_, c)| bad.contains(&c.outcome)).collect()
+        let bad: Vec<&str> = Outcome::ALL
+            .iter()
+            .filter(|o| o.is_failure())
+            .map(|o| o.name())
+            .collect();
+        self.classes
+            .iter()
+            .filter(|(_, c)| bad.contains(&c.outcome))
+            .collect()
     }
 }
 
@@ -114,23 +132,117 @@ pub fn trial(cfg: &Config, seed: &Seed, data: &[u8], tag: &str) -> std::io::Resu
     let before = snapshot::list(&dir);
     let args = cfg.target.args_for(&seed.file);
     let env = [("RUST_BACKTRACE", "0")];
-    let result = exec::run(&cfg.exe, &args, &dir, &cfg.limits, &env)?;
+    let result = exec::run(&cfg.exe, &args, &dir, &limits_for(cfg), &env)?;
     let after = snapshot::list(&dir);
     let mut changes = snapshot::diff(&before, &after, &cfg.target.ignore);
     let status = std::fs::read_to_string(dir.join("esys-rs.status")).ok();
     let _ = std::fs::remove_dir_all(&dir);
     let escapes = escapes(tag, &changes);
     let mut verdict = classify::classify(&result, &changes, cfg.target.files, status.as_deref());
-    if !escapes.is_empty() && !matches!(verdict.outcome, Outcome::Panic | Outcome::Abort | Outcome::Hang) {
+    if verdict.outcome == Outcome::Panic && verdict.signature.contains("/rustc/") {
+        verdict.signature = refine_panic(cfg, seed, data, &args).unwrap_or(verdict.signature);
+    }
+    if matches!(verdict.outcome, Outcome::Abort | Outcome::Hang) {
+        // no backtrace for these: what the mutation changed tells the classes apart
+        verdict.signature = format!("{} [{}]", verdict.signature, change_label(&seed.data, data));
+    }
+    // a deck may write outside its folder when it runs and succeeds; nowhere else
+    let judged = cfg.target.files == FilesRule::Never || verdict.outcome != Outcome::Ok;
+    let escapes: Vec<String> = escapes
+        .into_iter()
+        .filter(|e| judged || e.ends_with("pwned"))
+        .collect();
+    let crashed = matches!(
+        verdict.outcome,
+        Outcome::Panic | Outcome::Abort | Outcome::Hang
+    );
+    if !escapes.is_empty() && !crashed {
         verdict = Verdict {
             outcome: Outcome::FilesLeft,
             located: false,
-            signature: format!("files_left outside the run folder or injected ({})", escapes[0]),
+            signature: format!(
+                "files_left outside the run folder or injected ({})",
+                escapes[0]
+            ),
             detail: format!("{}; {}", escapes.join(", "), verdict.detail),
         };
         changes.extend(escapes);
     }
-    Ok(Trial { verdict, result, changes, args })
+    Ok(Trial {
+        verdict,
+        result,
+        changes,
+        args,
+    })
+}
+
+/// A target that must be bounded gets no grace after its time limit: any time-out is a hang.
+fn limits_for(cfg: &Config) -> Limits {
+    let mut l = cfg.limits.clone();
+    if !cfg.target.may_run_long {
+        l.grace = Duration::ZERO;
+    }
+    l
+}
+
+/// The first line the mutant changed or added, normalised (digits `N`, runs of one character
+/// shortened, cut at 48 characters): `_z = ((((1` of any depth is one class.
+pub fn change_label(seed: &[u8], mutant: &[u8]) -> String {
+    let a: Vec<&[u8]> = seed.split(|&b| b == b'\n').collect();
+    let b: Vec<&[u8]> = mutant.split(|&b| b == b'\n').collect();
+    let same = a.iter().zip(&b).take_while(|(x, y)| x == y).count();
+    let Some(line) = b.get(same) else {
+        return "lines deleted".into();
+    };
+    let text = String::from_utf8_lossy(line);
+    let mut out = String::new();
+    let mut run = 0;
+    for c in classify::normalise(text.trim()).chars() {
+        run = if out.ends_with(c) { run + 1 } else { 0 };
+        if run < 3 {
+            out.push(c);
+        }
+        if out.chars().count() >= 48 {
+            break;
+        }
+    }
+    out
+}
+
+/// A panic inside the standard library (capacity overflow, slicing) is located by the first
+/// frame of esys-rs's own source in a backtrace: run again with RUST_BACKTRACE=1.
+fn refine_panic(cfg: &Config, seed: &Seed, data: &[u8], args: &[String]) -> Option<String> {
+    let text = backtrace(cfg, seed, data, args)?;
+    let std_loc = text
+        .split("panicked at ")
+        .nth(1)?
+        .split(":\n")
+        .next()?
+        .to_string();
+    let own = first_own_frame(&text)?;
+    Some(format!(
+        "panic at {own} (in {})",
+        std_loc.rsplit('/').next().unwrap_or("")
+    ))
+}
+
+/// Stderr of a run with RUST_BACKTRACE=1 (in a folder of its own).
+pub fn backtrace(cfg: &Config, seed: &Seed, data: &[u8], args: &[String]) -> Option<String> {
+    let dir = stage(seed, data, "backtrace").ok()?;
+    let env = [("RUST_BACKTRACE", "1")];
+    let r = exec::run(&cfg.exe, args, &dir, &cfg.limits, &env).ok();
+    let _ = std::fs::remove_dir_all(&dir);
+    Some(r?.stderr_text())
+}
+
+/// The first backtrace line `at .../src/...` that is esys-rs's and not the toolchain's or a
+/// crate's.
+fn first_own_frame(text: &str) -> Option<String> {
+    text.lines()
+        .map(str::trim)
+        .filter_map(|l| l.strip_prefix("at "))
+        .find(|l| l.contains("src/") && !l.starts_with("/rustc/") && !l.contains(".cargo/"))
+        .map(|l| l.trim_start_matches("./").to_string())
 }
 
 /// Files a run made outside its folder (removed again) or an injected payload's file inside it.
@@ -144,7 +256,8 @@ fn escapes(tag: &str, changes: &[String]) -> Vec<String> {
         for e in rd.flatten() {
             if e.file_name() != tag {
                 found.push(format!("+ ../{}", e.file_name().to_string_lossy()));
-                let _ = std::fs::remove_dir_all(e.path()).or_else(|_| std::fs::remove_file(e.path()));
+                let _ =
+                    std::fs::remove_dir_all(e.path()).or_else(|_| std::fs::remove_file(e.path()));
             }
         }
     }
@@ -164,7 +277,9 @@ fn calibrate(cfg: &Config, stats: &mut Stats) -> std::io::Result<Vec<Seed>> {
         let t = trial(cfg, s, &s.data, "seed")?;
         let o = t.verdict.outcome;
         if o.is_failure() || o == Outcome::Slow {
-            stats.dropped.push(format!("{} ({}: {})", s.origin, o.name(), t.verdict.detail));
+            stats
+                .dropped
+                .push(format!("{} ({}: {})", s.origin, o.name(), t.verdict.detail));
         } else {
             keep.push(s.clone());
         }
@@ -194,7 +309,8 @@ pub fn run(cfg: &Config) -> std::io::Result<Stats> {
         let seed = rng.pick(&seeds);
         let mut data = seed.data.clone();
         let ops = mutate::mutate(&mut rng, &mut data, cfg.target.grammar, &ctx);
-        let t = trial(cfg, seed, &data, &format!("{}-{i}", cfg.target.kind.name()))?;
+        let tag = format!("{}-{i}", cfg.target.kind.name());
+        let t = trial(cfg, seed, &data, &tag)?;
         tally(&mut stats, &t.verdict);
         if t.verdict.outcome.is_kept() {
             let notes = format!(
@@ -217,13 +333,27 @@ pub fn run(cfg: &Config) -> std::io::Result<Stats> {
                 notes,
             };
             if let Some(dir) = store.keep(&f)? {
-                if cfg.minimize && matches!(t.verdict.outcome, Outcome::Panic | Outcome::Abort | Outcome::FilesLeft) {
+                if t.verdict.outcome == Outcome::Panic {
+                    let bt = backtrace(cfg, seed, &data, &t.args).unwrap_or_default();
+                    std::fs::write(dir.join("backtrace.txt"), bt)?;
+                }
+                if cfg.minimize
+                    && matches!(
+                        t.verdict.outcome,
+                        Outcome::Panic | Outcome::Abort | Outcome::FilesLeft
+                    )
+                {
                     minimise_into(cfg, seed, &data, &t.verdict, &dir)?;
                 }
             }
         }
         if cfg.progress && (i + 1) % 500 == 0 {
-            eprintln!("esys-fuzz: {} mutants, {} failures, {:.0?}", i + 1, stats.failures(), start.elapsed());
+            eprintln!(
+                "esys-fuzz: {} mutants, {} failures, {:.0?}",
+                i + 1,
+                stats.failures(),
+                start.elapsed()
+            );
         }
     }
     stats.classes = store.classes;
@@ -254,9 +384,18 @@ fn staged_files(seed: &Seed, data: &[u8]) -> Vec<(String, Vec<u8>)> {
 
 /// Shrink a crashing input line by line while it crashes the same way; written beside `input/`
 /// as `minimal/`.
-fn minimise_into(cfg: &Config, seed: &Seed, data: &[u8], v: &Verdict, dir: &Path) -> std::io::Result<()> {
+fn minimise_into(
+    cfg: &Config,
+    seed: &Seed,
+    data: &[u8],
+    v: &Verdict,
+    dir: &Path,
+) -> std::io::Result<()> {
+    // the part of the signature that does not depend on where the input differs from its seed
+    let base = |v: &Verdict| v.signature.split(" [").next().unwrap_or("").to_string();
     let still = |cand: &[u8]| {
-        trial(cfg, seed, cand, "min").is_ok_and(|t| t.verdict.outcome == v.outcome && t.verdict.signature == v.signature)
+        trial(cfg, seed, cand, "min")
+            .is_ok_and(|t| t.verdict.outcome == v.outcome && base(&t.verdict) == base(v))
     };
     let small = minimize::lines(data, still, 300);
     let min = dir.join("minimal");

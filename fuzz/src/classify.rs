@@ -112,7 +112,11 @@ fn verdict(outcome: Outcome, signature: String, detail: &str) -> Verdict {
 fn crash(r: &RunResult, text: &str) -> Option<Verdict> {
     if let Some(i) = text.find("panicked at ") {
         let rest = &text[i + "panicked at ".len()..];
-        let loc = rest.split([':', '\n']).take(3).collect::<Vec<_>>().join(":");
+        let loc = rest
+            .split([':', '\n'])
+            .take(3)
+            .collect::<Vec<_>>()
+            .join(":");
         let msg = rest.lines().nth(1).unwrap_or("").trim();
         let loc = loc.trim_end_matches(':').to_string();
         return Some(verdict(
@@ -121,7 +125,10 @@ fn crash(r: &RunResult, text: &str) -> Option<Verdict> {
             &format!("{loc}: {msg}"),
         ));
     }
-    if let Some(l) = text.lines().find(|l| l.contains("has overflowed its stack")) {
+    if let Some(l) = text
+        .lines()
+        .find(|l| l.contains("has overflowed its stack"))
+    {
         return Some(verdict(Outcome::Abort, "stack overflow".into(), l));
     }
     if let Some(l) = text
@@ -132,11 +139,7 @@ fn crash(r: &RunResult, text: &str) -> Option<Verdict> {
     }
     match r.ending {
         Ending::Exited(101) => Some(verdict(Outcome::Panic, "exit 101".into(), last_line(text))),
-        Ending::Signalled(sig) => Some(verdict(
-            Outcome::Abort,
-            signal_name(sig),
-            last_line(text),
-        )),
+        Ending::Signalled(sig) => Some(verdict(Outcome::Abort, signal_name(sig), last_line(text))),
         Ending::TimedOut { stopped: false } => {
             Some(verdict(Outcome::Hang, "hang".into(), last_line(text)))
         }
@@ -159,11 +162,7 @@ fn by_exit(r: &RunResult, text: &str) -> Verdict {
         },
         (l, e) => {
             let l = l.unwrap_or_else(|| text.lines().next().unwrap_or(""));
-            verdict(
-                Outcome::OtherError,
-                format!("{e:?}: {}", normalise(l)),
-                l,
-            )
+            verdict(Outcome::OtherError, format!("{e:?}: {}", normalise(l)), l)
         }
     }
 }
@@ -197,7 +196,11 @@ fn files_left(
     };
     Some(verdict(
         Outcome::FilesLeft,
-        format!("files_left {kinds} after {} ({})", v.outcome.name(), normalise(first)),
+        format!(
+            "files_left {kinds} after {} ({})",
+            v.outcome.name(),
+            normalise(first)
+        ),
         &format!("{} change(s), first {first}; {}", bad.len(), v.detail),
     ))
 }
@@ -212,11 +215,17 @@ pub fn is_located(l: &str) -> bool {
         return false;
     };
     let parts: Vec<&str> = head.rsplitn(3, ':').collect();
-    parts.len() == 3 && parts[..2].iter().all(|p| !p.is_empty() && p.bytes().all(|b| b.is_ascii_digit()))
+    parts.len() == 3
+        && parts[..2]
+            .iter()
+            .all(|p| !p.is_empty() && p.bytes().all(|b| b.is_ascii_digit()))
 }
 
 fn last_line(text: &str) -> &str {
-    text.lines().rev().find(|l| !l.trim().is_empty()).unwrap_or("")
+    text.lines()
+        .rev()
+        .find(|l| !l.trim().is_empty())
+        .unwrap_or("")
 }
 
 /// Digit runs become `N` and quoted text `'…'`, so one error with other values is one class.

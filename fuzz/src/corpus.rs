@@ -57,7 +57,11 @@ pub fn siblings(path: &Path) -> Vec<(String, Vec<u8>)> {
 /// A seed read from `path`, named `file` in the run folder, with `staged` beside it.
 pub fn seed(root: &Path, path: &Path, file: &str, staged: Vec<(String, Vec<u8>)>) -> Option<Seed> {
     let data = std::fs::read(path).ok()?;
-    let origin = path.strip_prefix(root).unwrap_or(path).to_string_lossy().into_owned();
+    let origin = path
+        .strip_prefix(root)
+        .unwrap_or(path)
+        .to_string_lossy()
+        .into_owned();
     Some(Seed {
         origin,
         file: file.to_string(),

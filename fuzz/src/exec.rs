@@ -38,7 +38,9 @@ pub enum Ending {
     Exited(i32),
     Signalled(i32),
     /// Past the time limit; `stopped` says whether SIGINT ended it within the grace period.
-    TimedOut { stopped: bool },
+    TimedOut {
+        stopped: bool,
+    },
 }
 
 #[derive(Clone, Debug)]

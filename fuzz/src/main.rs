@@ -53,7 +53,10 @@ struct Cli {
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let Some(kind) = Kind::parse(&cli.target) else {
-        eprintln!("esys-fuzz: error: unknown target '{}' (check, run, geo, case)", cli.target);
+        eprintln!(
+            "esys-fuzz: error: unknown target '{}' (check, run, geo, case)",
+            cli.target
+        );
         return ExitCode::from(2);
     };
     let root = cli

@@ -1,8 +1,6 @@
 //! Line-level delta debugging: the smallest set of lines (to a local minimum) for which a test
 //! still holds, so a crash's reproducer shows only what matters.
 
-
-
 /// Remove chunks of lines from `data` while `still` holds, halving the chunk size down to one
 /// line; at most `max_tries` calls of `still`.
 pub fn lines(data: &[u8], mut still: impl FnMut(&[u8]) -> bool, max_tries: usize) -> Vec<u8> {
@@ -14,7 +12,12 @@ pub fn lines(data: &[u8], mut still: impl FnMut(&[u8]) -> bool, max_tries: usize
         let mut start = 0;
         while start < cur.len() && tries < max_tries {
             let end = (start + chunk).min(cur.len());
-            let candidate: Vec<u8> = cur[..start].iter().chain(&cur[end..]).flatten().copied().collect();
+            let candidate: Vec<u8> = cur[..start]
+                .iter()
+                .chain(&cur[end..])
+                .flatten()
+                .copied()
+                .collect();
             tries += 1;
             if still(&candidate) {
                 cur.drain(start..end);
@@ -33,5 +36,7 @@ pub fn lines(data: &[u8], mut still: impl FnMut(&[u8]) -> bool, max_tries: usize
 
 /// `data`'s lines, each with its newline.
 fn split_lines(data: &[u8]) -> Vec<Vec<u8>> {
-    data.split_inclusive(|&b| b == b'\n').map(<[u8]>::to_vec).collect()
+    data.split_inclusive(|&b| b == b'\n')
+        .map(<[u8]>::to_vec)
+        .collect()
 }

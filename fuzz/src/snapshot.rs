@@ -20,7 +20,11 @@ fn walk(root: &Path, dir: &Path, out: &mut Listing) {
     };
     for e in rd.flatten() {
         let p = e.path();
-        let rel = p.strip_prefix(root).unwrap_or(&p).to_string_lossy().into_owned();
+        let rel = p
+            .strip_prefix(root)
+            .unwrap_or(&p)
+            .to_string_lossy()
+            .into_owned();
         // symlink_metadata: a link a deck made is a change in itself, not a way out of the folder
         match std::fs::symlink_metadata(&p) {
             Ok(m) if m.is_dir() => {

@@ -106,7 +106,9 @@ pub fn write_folder(dir: &Path, f: &Finding) -> std::io::Result<()> {
 /// `exe args` quoted for sh.
 pub fn shell_line(exe: &Path, args: &[String]) -> String {
     let q = |s: &str| {
-        if s.bytes().all(|b| b.is_ascii_alphanumeric() || b"-_./=".contains(&b)) {
+        if s.bytes()
+            .all(|b| b.is_ascii_alphanumeric() || b"-_./=".contains(&b))
+        {
             s.to_string()
         } else {
             format!("'{}'", s.replace('\'', "'\\''"))

@@ -96,7 +96,10 @@ impl Target {
 
     /// The arguments for a mutant named `file`.
     pub fn args_for(&self, file: &str) -> Vec<String> {
-        self.argv.iter().map(|a| a.replace("{file}", file)).collect()
+        self.argv
+            .iter()
+            .map(|a| a.replace("{file}", file))
+            .collect()
     }
 }
 
@@ -165,7 +168,11 @@ fn case_target(root: &Path, exe: &Path) -> Target {
 
 /// Does `esys-rs check CASE.toml` accept the first seed case that should pass?
 fn check_reads_cases(t: &Target, exe: &Path) -> bool {
-    let Some(s) = t.seeds.iter().find(|s| s.origin.ends_with("two_normal.toml")) else {
+    let Some(s) = t
+        .seeds
+        .iter()
+        .find(|s| s.origin.ends_with("two_normal.toml"))
+    else {
         return false;
     };
     let Ok(dir) = crate::campaign::stage(s, &s.data, "probe") else {

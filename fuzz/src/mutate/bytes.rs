@@ -6,7 +6,9 @@ use crate::rng::Rng;
 /// Bytes that mean something to a lexer.
 const SPECIAL: &[u8] = b"()[]{}\"'\\\n\r\t :,.=#%*+-0123456789eE\x00\xff";
 
-const MULTIBYTE: &[&str] = &["é", "€", "😀", "\u{200b}", "e\u{301}", "ﬁ", "中文", "\u{feff}"];
+const MULTIBYTE: &[&str] = &[
+    "é", "€", "😀", "\u{200b}", "e\u{301}", "ﬁ", "中文", "\u{feff}",
+];
 
 pub fn flip_bit(rng: &mut Rng, d: &mut Vec<u8>, _: &Ctx) -> bool {
     if d.is_empty() {
@@ -49,7 +51,14 @@ pub fn truncate(rng: &mut Rng, d: &mut Vec<u8>, _: &Ctx) -> bool {
 
 /// Bytes that are not UTF-8: a lone continuation byte, a cut multi-byte sequence, Latin-1.
 pub fn non_utf8(rng: &mut Rng, d: &mut Vec<u8>, _: &Ctx) -> bool {
-    let bad: &[&[u8]] = &[b"\xff", b"\x80", b"\xc3", b"\xe2\x82", b"\xe9t\xe9", b"\xed\xa0\x80"];
+    let bad: &[&[u8]] = &[
+        b"\xff",
+        b"\x80",
+        b"\xc3",
+        b"\xe2\x82",
+        b"\xe9t\xe9",
+        b"\xed\xa0\x80",
+    ];
     let i = rng.below(d.len() + 1);
     let b = rng.pick(bad);
     d.splice(i..i, b.iter().copied());
@@ -63,7 +72,8 @@ pub fn multibyte(rng: &mut Rng, d: &mut Vec<u8>, _: &Ctx) -> bool {
     let mut ins = rng.pick(MULTIBYTE).as_bytes().to_vec();
     if rng.chance(1, 2) {
         let stray: &[&[u8]] = &[b"$", b"?", b" (", b"\"", b" = ", b"\n"];
-        ins.extend_from_slice(*rng.pick(stray));
+        let s = *rng.pick(stray);
+        ins.extend_from_slice(s);
     }
     d.splice(i..i, ins);
     true

@@ -15,14 +15,31 @@ pub const MUTATORS: &[Mutator] = &[
 ];
 
 const COUNTS: &[&str] = &[
-    "0", "-1", "1", "3", "1000000000", "4294967297", "9223372036854775807",
-    "18446744073709551615", "99999999999999999999", "1e9", "nan", "", "2 2",
+    "0",
+    "-1",
+    "1",
+    "3",
+    "1000000000",
+    "4294967297",
+    "9223372036854775807",
+    "18446744073709551615",
+    "99999999999999999999",
+    "1e9",
+    "nan",
+    "",
+    "2 2",
 ];
 
 fn text_lines(d: &[u8]) -> Vec<(usize, usize, String)> {
     line_spans(d)
         .into_iter()
-        .map(|(s, e)| (s, e, String::from_utf8_lossy(&d[s..e]).trim_end().to_string()))
+        .map(|(s, e)| {
+            (
+                s,
+                e,
+                String::from_utf8_lossy(&d[s..e]).trim_end().to_string(),
+            )
+        })
         .collect()
 }
 
@@ -47,7 +64,8 @@ fn count(rng: &mut Rng, d: &mut Vec<u8>, _: &Ctx) -> bool {
         return false;
     }
     let i = *rng.pick(&heads);
-    set_line(d, (l[i].0, l[i].1), *rng.pick(COUNTS));
+    let c = *rng.pick(COUNTS);
+    set_line(d, (l[i].0, l[i].1), c);
     true
 }
 
@@ -71,7 +89,11 @@ fn field(rng: &mut Rng, d: &mut Vec<u8>, _: &Ctx) -> bool {
     let i = *rng.pick(&ps);
     let mut f: Vec<String> = l[i].2.split_whitespace().map(String::from).collect();
     // radius (index 3) gets most attention: NaN and zero radii reach the grid and the contacts
-    let k = if rng.chance(1, 3) { 3 } else { rng.below(f.len()) };
+    let k = if rng.chance(1, 3) {
+        3
+    } else {
+        rng.below(f.len())
+    };
     f[k] = rng.pick(values::GEO_NUMBERS).to_string();
     set_line(d, (l[i].0, l[i].1), &f.join(" "));
     true
@@ -148,7 +170,15 @@ fn connection(rng: &mut Rng, d: &mut Vec<u8>, _: &Ctx) -> bool {
     let Some(end) = l.iter().position(|x| x.2 == "EndConnect") else {
         return false;
     };
-    let ids = ["0", "1", "-1", "99999999", "9223372036854775807", "nan", "0.5"];
+    let ids = [
+        "0",
+        "1",
+        "-1",
+        "99999999",
+        "9223372036854775807",
+        "nan",
+        "0.5",
+    ];
     let line = format!("{} {} {}\n", rng.pick(&ids), rng.pick(&ids), rng.pick(&ids));
     let at = l[end].0;
     d.splice(at..at, line.into_bytes());

@@ -27,7 +27,11 @@ pub fn dup_line(rng: &mut Rng, d: &mut Vec<u8>, _: &Ctx) -> bool {
     }
     let (s, e) = *rng.pick(&l);
     let copy = d[s..e].to_vec();
-    let times = if rng.chance(1, 8) { 1 + rng.below(200) } else { 1 };
+    let times = if rng.chance(1, 8) {
+        1 + rng.below(200)
+    } else {
+        1
+    };
     for _ in 0..times {
         d.splice(e..e, copy.iter().copied());
     }

@@ -3,6 +3,9 @@
 //! generic ones work on bytes and lines; the per-grammar ones know enough of a deck, a `.geo` or a
 //! TOML case to get past the lexer and reach the evaluator, the reader or the cross-checker.
 
+// Every mutator has the one signature of `Op`, so those that only edit in place still take a Vec.
+#![allow(clippy::ptr_arg)]
+
 mod bytes;
 mod deck;
 mod geo;

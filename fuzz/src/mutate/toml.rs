@@ -64,7 +64,8 @@ fn string(rng: &mut Rng, d: &mut Vec<u8>, _: &Ctx) -> bool {
         return false;
     }
     let x = *rng.pick(&a);
-    set_value(d, x, *rng.pick(STRINGS));
+    let v = *rng.pick(STRINGS);
+    set_value(d, x, v);
     true
 }
 
@@ -94,7 +95,8 @@ fn array(rng: &mut Rng, d: &mut Vec<u8>, _: &Ctx) -> bool {
     let Some(&x) = (!a.is_empty()).then(|| rng.pick(&a)) else {
         return false;
     };
-    set_value(d, x, *rng.pick(ARRAYS));
+    let v = *rng.pick(ARRAYS);
+    set_value(d, x, v);
     true
 }
 
@@ -112,8 +114,18 @@ fn key(rng: &mut Rng, d: &mut Vec<u8>, _: &Ctx) -> bool {
             d.splice(e..e, line);
         }
         _ => {
-            let keys = ["every = 0", "nsteps = 0", "dt = 0.0", "kn = -1", "rho = 0", "every = -1",
-                "nsteps = 9223372036854775807", "geo = \"\"", "kind = \"nope\"", "analytic = \"nope\""];
+            let keys = [
+                "every = 0",
+                "nsteps = 0",
+                "dt = 0.0",
+                "kn = -1",
+                "rho = 0",
+                "every = -1",
+                "nsteps = 9223372036854775807",
+                "geo = \"\"",
+                "kind = \"nope\"",
+                "analytic = \"nope\"",
+            ];
             let ins = format!("{}\n", rng.pick(&keys));
             d.splice(e..e, ins.into_bytes());
         }
@@ -127,8 +139,18 @@ fn wrong_type(rng: &mut Rng, d: &mut Vec<u8>, _: &Ctx) -> bool {
         return false;
     }
     let x = *rng.pick(&a);
-    let v = ["\"1\"", "true", "[]", "{}", "{ a = 1 }", "1979-05-27", "0", "nan"];
-    set_value(d, x, *rng.pick(&v));
+    let v = [
+        "\"1\"",
+        "true",
+        "[]",
+        "{}",
+        "{ a = 1 }",
+        "1979-05-27",
+        "0",
+        "nan",
+    ];
+    let v = *rng.pick(&v);
+    set_value(d, x, v);
     true
 }
 
