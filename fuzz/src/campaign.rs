@@ -235,14 +235,21 @@ pub fn backtrace(cfg: &Config, seed: &Seed, data: &[u8], args: &[String]) -> Opt
     Some(r?.stderr_text())
 }
 
-/// The first backtrace line `at .../src/...` that is esys-rs's and not the toolchain's or a
-/// crate's.
+/// The first frame of esys-rs's own code in a backtrace: its function, and the first source
+/// location of esys-rs's at or below it (an inlined frame has none of its own).
 fn first_own_frame(text: &str) -> Option<String> {
-    text.lines()
-        .map(str::trim)
+    let lines: Vec<&str> = text.lines().map(str::trim).collect();
+    let i = lines.iter().position(|l| l.contains(": esys_rs::"))?;
+    let func = lines[i].split_once(": ")?.1;
+    let own = |l: &&str| l.contains("src/") && !l.starts_with("/rustc/") && !l.contains(".cargo/");
+    let at = lines[i..]
+        .iter()
         .filter_map(|l| l.strip_prefix("at "))
-        .find(|l| l.contains("src/") && !l.starts_with("/rustc/") && !l.contains(".cargo/"))
-        .map(|l| l.trim_start_matches("./").to_string())
+        .find(own);
+    Some(match at {
+        Some(a) => format!("{func} ({})", a.find("/src/").map_or(a, |k| &a[k + 1..])),
+        None => func.to_string(),
+    })
 }
 
 /// Files a run made outside its folder (removed again) or an injected payload's file inside it.

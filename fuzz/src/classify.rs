@@ -274,3 +274,86 @@ fn signal_name(sig: i32) -> String {
     };
     n.to_string()
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::time::Duration;
+
+    fn result(ending: Ending, stderr: &str) -> RunResult {
+        RunResult {
+            ending,
+            stdout: vec![],
+            stderr: stderr.as_bytes().to_vec(),
+            elapsed: Duration::ZERO,
+        }
+    }
+
+    fn outcome(ending: Ending, stderr: &str) -> Verdict {
+        classify(&result(ending, stderr), &[], FilesRule::Never, None)
+    }
+
+    #[test]
+    fn located_clean_error() {
+        let v = outcome(
+            Ending::Exited(1),
+            "deck.py:3:7: error: name 'x' is not defined\n",
+        );
+        assert_eq!(v.outcome, Outcome::CleanError);
+        assert!(v.located);
+        let v = outcome(Ending::Exited(1), "esys-rs: error: cannot open 'a.geo'\n");
+        assert_eq!(v.outcome, Outcome::CleanError);
+        assert!(!v.located);
+    }
+
+    #[test]
+    fn panics_aborts_hangs() {
+        let p = "thread 'main' panicked at src/a.rs:12:5:\nattempt to divide with overflow\n";
+        let v = outcome(Ending::Exited(101), p);
+        assert_eq!(
+            (v.outcome, v.signature.as_str()),
+            (Outcome::Panic, "panic at src/a.rs:12:5")
+        );
+        let so = "\nthread 'main' has overflowed its stack\nfatal runtime error: stack overflow\n";
+        assert_eq!(
+            outcome(Ending::Signalled(libc::SIGABRT), so).signature,
+            "stack overflow"
+        );
+        let v = outcome(Ending::Signalled(libc::SIGSEGV), "");
+        assert_eq!(
+            (v.outcome, v.signature.as_str()),
+            (Outcome::Abort, "SIGSEGV")
+        );
+        assert_eq!(
+            outcome(Ending::TimedOut { stopped: false }, "").outcome,
+            Outcome::Hang
+        );
+        assert_eq!(
+            outcome(Ending::TimedOut { stopped: true }, "").outcome,
+            Outcome::Slow
+        );
+    }
+
+    #[test]
+    fn files_left_rules() {
+        let ok = result(Ending::Exited(0), "");
+        let created = ["+ out.dat".to_string()];
+        let v = classify(&ok, &created, FilesRule::Never, None);
+        assert_eq!(v.outcome, Outcome::FilesLeft, "check must write nothing");
+        let v = classify(&ok, &created, FilesRule::OnlyMarked, None);
+        assert_eq!(v.outcome, Outcome::Ok, "a successful run keeps its outputs");
+        let failed = result(Ending::Exited(1), "error: x\n");
+        let v = classify(&failed, &created, FilesRule::OnlyMarked, None);
+        assert_eq!(v.outcome, Outcome::FilesLeft);
+        let marked = Some("esys-rs run status: incomplete: error");
+        let v = classify(&failed, &created, FilesRule::OnlyMarked, marked);
+        assert_eq!(
+            v.outcome,
+            Outcome::CleanError,
+            "marked incomplete outputs may stay"
+        );
+        let changed = ["~ deck.py".to_string()];
+        let v = classify(&failed, &changed, FilesRule::OnlyMarked, marked);
+        assert_eq!(v.outcome, Outcome::FilesLeft, "inputs may never change");
+    }
+}

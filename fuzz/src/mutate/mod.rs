@@ -93,3 +93,47 @@ pub fn mutate(rng: &mut Rng, data: &mut Vec<u8>, g: Grammar, ctx: &Ctx) -> Vec<&
     }
     applied
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const DECK: &[u8] = b"sim = LsmMpi(numWorkerProcesses=1, mpiDimList=[1, 1, 1])\nsim.setNumTimeSteps(300)\nx = 'a'\n";
+
+    fn mutant(seed: u64, g: Grammar) -> (Vec<u8>, Vec<&'static str>) {
+        let mut rng = Rng::for_iteration(seed, 3);
+        let mut d = DECK.to_vec();
+        let donors: Vec<&[u8]> = vec![DECK];
+        let ops = mutate(&mut rng, &mut d, g, &Ctx { donors: &donors });
+        (d, ops)
+    }
+
+    #[test]
+    fn same_seed_same_mutant() {
+        for seed in 0..200 {
+            assert_eq!(mutant(seed, Grammar::Deck), mutant(seed, Grammar::Deck));
+        }
+    }
+
+    #[test]
+    fn every_mutator_survives_odd_inputs() {
+        let inputs: [&[u8]; 5] = [
+            b"",
+            b"\n",
+            b"(",
+            b"LSMGeometry 1.2\nSimple\n",
+            b"a = [\"x\"]\n[",
+        ];
+        for m in table(Grammar::Deck)
+            .iter()
+            .chain(&table(Grammar::Geo))
+            .chain(&table(Grammar::Toml))
+        {
+            for (i, input) in inputs.iter().enumerate() {
+                let mut rng = Rng::new(i as u64);
+                let mut d = input.to_vec();
+                (m.op)(&mut rng, &mut d, &Ctx { donors: &[] });
+            }
+        }
+    }
+}
