@@ -344,7 +344,9 @@ pub fn run(cfg: &Config) -> std::io::Result<Stats> {
                     let bt = backtrace(cfg, seed, &data, &t.args).unwrap_or_default();
                     std::fs::write(dir.join("backtrace.txt"), bt)?;
                 }
+                let quick = t.result.elapsed < Duration::from_secs(1);
                 if cfg.minimize
+                    && quick
                     && matches!(
                         t.verdict.outcome,
                         Outcome::Panic | Outcome::Abort | Outcome::FilesLeft
@@ -400,9 +402,13 @@ fn minimise_into(
 ) -> std::io::Result<()> {
     // the part of the signature that does not depend on where the input differs from its seed
     let base = |v: &Verdict| v.signature.split(" [").next().unwrap_or("").to_string();
+    // a bound in time as well as in tries: a crash that takes seconds to show would otherwise
+    // hold the campaign for many minutes
+    let deadline = Instant::now() + Duration::from_secs(60);
     let still = |cand: &[u8]| {
-        trial(cfg, seed, cand, "min")
-            .is_ok_and(|t| t.verdict.outcome == v.outcome && base(&t.verdict) == base(v))
+        Instant::now() < deadline
+            && trial(cfg, seed, cand, "min")
+                .is_ok_and(|t| t.verdict.outcome == v.outcome && base(&t.verdict) == base(v))
     };
     let small = minimize::lines(data, still, 300);
     let min = dir.join("minimal");
