@@ -150,7 +150,7 @@ pub fn trial(cfg: &Config, seed: &Seed, data: &[u8], tag: &str) -> std::io::Resu
     let judged = cfg.target.files == FilesRule::Never || verdict.outcome != Outcome::Ok;
     let escapes: Vec<String> = escapes
         .into_iter()
-        .filter(|e| judged || e.ends_with("pwned"))
+        .filter(|e| judged || e.as_str() == "+ pwned" || e.ends_with("/pwned"))
         .collect();
     let crashed = matches!(
         verdict.outcome,
@@ -256,7 +256,7 @@ fn first_own_frame(text: &str) -> Option<String> {
 fn escapes(tag: &str, changes: &[String]) -> Vec<String> {
     let mut found: Vec<String> = changes
         .iter()
-        .filter(|c| c.starts_with("+ ") && c.ends_with("pwned"))
+        .filter(|c| c.as_str() == "+ pwned" || (c.starts_with("+ ") && c.ends_with("/pwned")))
         .cloned()
         .collect();
     if let Ok(rd) = std::fs::read_dir(work_root()) {
