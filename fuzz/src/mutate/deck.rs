@@ -231,6 +231,7 @@ fn kwarg_value(rng: &mut Rng, d: &mut Vec<u8>, _: &Ctx) -> bool {
     if spans.is_empty() {
         return false;
     }
+    // the span is drawn before the pool, as it always was, so a seed keeps making its mutants
     let (s, e) = *rng.pick(&spans);
     let v = if rng.chance(1, 3) {
         rng.pick(values::COUNTS)
@@ -265,11 +266,16 @@ fn string_spans(d: &[u8]) -> Vec<(usize, usize)> {
 
 fn string_value(rng: &mut Rng, d: &mut Vec<u8>, _: &Ctx) -> bool {
     let spans = string_spans(d);
+    replace_one(rng, d, &spans, values::STRINGS)
+}
+
+/// Replace one of `spans` (drawn at random) with one of `pool`; false if there is none.
+fn replace_one(rng: &mut Rng, d: &mut Vec<u8>, spans: &[(usize, usize)], pool: &[&str]) -> bool {
     if spans.is_empty() {
         return false;
     }
-    let (s, e) = *rng.pick(&spans);
-    d.splice(s..e, rng.pick(values::STRINGS).bytes());
+    let (s, e) = *rng.pick(spans);
+    d.splice(s..e, rng.pick(pool).bytes());
     true
 }
 
@@ -279,12 +285,7 @@ fn huge_count(rng: &mut Rng, d: &mut Vec<u8>, _: &Ctx) -> bool {
         .into_iter()
         .filter(|&(s, e)| d[s..e].iter().all(u8::is_ascii_digit))
         .collect();
-    if ints.is_empty() {
-        return false;
-    }
-    let (s, e) = *rng.pick(&ints);
-    d.splice(s..e, rng.pick(values::COUNTS).bytes());
-    true
+    replace_one(rng, d, &ints, values::COUNTS)
 }
 
 /// One identifier made another of the deck's: type and arity errors deep in the evaluator.
