@@ -133,9 +133,10 @@ pub enum Error {
     /// A run that had to stop (blow-up, NaN, ...); nothing half-written is left behind.
     #[error("error: run stopped at time step {step}: {msg}")]
     Run { step: u64, msg: String },
-    /// Ctrl-C or SIGTERM: the run stopped between steps; its outputs end at `step`.
-    #[error("error: interrupted by {signal} after time step {step}: the outputs end at that step and the run is marked incomplete ({})", crate::output::status::STATUS_FILE)]
-    Interrupted { step: u64, signal: String },
+    /// Ctrl-C or SIGTERM: the run stopped between steps; its outputs end at `step` (`None`: no
+    /// time step had been taken).
+    #[error("error: interrupted by {signal}{}", interrupted_at(*.step))]
+    Interrupted { step: Option<u64>, signal: String },
     /// Anything else the user did that cannot be placed in a file.
     #[error("error: {0}")]
     Msg(String),
@@ -162,6 +163,16 @@ impl Error {
             path: path.display().to_string(),
             msg: io_reason(e),
         }
+    }
+}
+
+fn interrupted_at(step: Option<u64>) -> String {
+    let file = crate::output::status::STATUS_FILE;
+    match step {
+        Some(t) => format!(
+            " after time step {t}: the outputs end at that step and the run is marked incomplete ({file})"
+        ),
+        None => format!(" before any time step; the run is marked incomplete ({file})"),
     }
 }
 

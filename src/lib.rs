@@ -111,15 +111,18 @@ fn stop_interrupted(
     signal: &str,
     e: error::Error,
 ) -> error::Error {
-    let mut step = 0;
+    let mut step = None;
     for s in sims {
         let mut s = s.borrow_mut();
         if let Err(w) = s.finish_interrupted() {
             eprintln!("{w}");
         }
-        step = s.t.max(0) as u64;
+        step = Some(s.t.max(0) as u64);
     }
-    let why = format!("interrupted by {signal} after time step {step}");
+    let why = match step {
+        Some(t) => format!("interrupted by {signal} after time step {t}"),
+        None => format!("interrupted by {signal} before any time step"),
+    };
     if let Err(w) = st.status.incomplete(&why) {
         eprintln!("esys-rs: error: {w}");
     }

@@ -26,7 +26,7 @@ use crate::output::flux::FluxPlanes;
 use crate::output::fmt::fmt_e;
 use crate::output::savers::{Saver, View};
 use rayon::prelude::*;
-use std::collections::HashSet;
+use std::collections::HashMap;
 use std::path::PathBuf;
 
 /// `createInteractionGroupTagged` arguments: (tag1, mask1, and for pair groups (tag2, mask2)).
@@ -73,7 +73,9 @@ pub struct Simulation {
     ids_at_rebuild: Vec<i64>,
     pub rebuilds: u64,
     /// Ids of all particles, to reject duplicates in O(1).
-    ids: HashSet<i64>,
+    /// (Before the first step, also each id's index: particles are only appended until then, so
+    /// a deck setting velocities one by one does not scan the list each time.)
+    ids: HashMap<i64, usize>,
     rebuild_pending: bool,
     /// Per particle: wrapped across a periodic boundary since the last rebuild.
     wrapped: Vec<bool>,
@@ -128,7 +130,7 @@ impl Simulation {
             grid: None,
             ids_at_rebuild: Vec::new(),
             rebuilds: 0,
-            ids: HashSet::new(),
+            ids: HashMap::new(),
             rebuild_pending: false,
             wrapped: Vec::new(),
             cell_order: CellOrder::default(),
@@ -155,7 +157,7 @@ impl Simulation {
         if self.started {
             self.p.id.binary_search(&id).ok()
         } else {
-            self.p.id.iter().position(|&x| x == id)
+            self.ids.get(&id).copied()
         }
     }
 
@@ -180,9 +182,10 @@ impl Simulation {
                 d.id, d.radius
             ));
         }
-        if !self.ids.insert(d.id) {
+        if self.ids.contains_key(&d.id) {
             return Err(format!("a particle with id {} exists already", d.id));
         }
+        self.ids.insert(d.id, self.p.len());
         self.p.push(d);
         self.started_guard();
         Ok(())
@@ -661,7 +664,7 @@ impl Simulation {
         self.start()?;
         if let Some(signal) = crate::interrupt::requested() {
             return Err(Error::Interrupted {
-                step: self.t as u64,
+                step: Some(self.t as u64),
                 signal: signal.into(),
             });
         }

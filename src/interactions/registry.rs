@@ -42,6 +42,22 @@ fn nonneg(a: &Args, k: &str) -> Result<f64, String> {
     Ok(v)
 }
 
+/// The most fixed-point iterations a viscous damping may take per particle and step (ESyS's
+/// default is 100; it converges in a handful): more is a typo, and would stall the time step,
+/// which cannot be interrupted inside a step.
+const MAX_DAMPING_ITERATIONS: i64 = 1_000_000;
+
+fn iterations(a: &Args) -> Result<i64, String> {
+    let m = a.i64("maxIterations");
+    // (0 or less, like 1, gives no damping at all in ESyS: kept)
+    if m > MAX_DAMPING_ITERATIONS {
+        return Err(format!(
+            "maxIterations must be at most {MAX_DAMPING_ITERATIONS}, found {m}"
+        ));
+    }
+    Ok(m)
+}
+
 /// `rigid=True` (Wang's rigid-body friction update) is not implemented yet.
 fn no_rigid(a: &Args) -> Result<(), String> {
     if a.bool("rigid") {
@@ -284,7 +300,7 @@ pub const ROWS: &[Row] = &[
                 "LinDampingPrms",
                 DampingKind::Linear {
                     viscosity: nonneg(a, "viscosity")?,
-                    max_iter: a.i64("maxIterations"),
+                    max_iter: iterations(a)?,
                 },
             )
         },
@@ -300,7 +316,7 @@ pub const ROWS: &[Row] = &[
                 "RotDampingPrms",
                 DampingKind::Rotational {
                     viscosity: nonneg(a, "viscosity")?,
-                    max_iter: a.i64("maxIterations"),
+                    max_iter: iterations(a)?,
                 },
             )
         },
@@ -317,7 +333,7 @@ pub const ROWS: &[Row] = &[
         },
         build: |a| {
             let v = nonneg(a, "viscosity")?;
-            let m = a.i64("maxIterations");
+            let m = iterations(a)?;
             match a.string("type").as_str() {
                 "Damping" => damping(
                     a,

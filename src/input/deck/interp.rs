@@ -66,7 +66,9 @@ pub struct Interp {
     /// Expression evaluations in flight, across calls (limit [`MAX_EVAL_DEPTH`]).
     eval_depth: usize,
     /// Loop iterations and calls so far (check's budget, [`CHECK_STEP_BUDGET`]).
-    steps: u64,
+    /// Evaluation work done under check (expressions, loop iterations, calls, items built or
+    /// copied): a `Cell` so the size checks, which take `&self`, can charge it.
+    steps: std::cell::Cell<u64>,
     /// Below this stack address a call or an expression is a RecursionError (see
     /// [`limits::stack_floor`]); 0 until the deck starts.
     stack_floor: usize,
@@ -104,7 +106,7 @@ impl Interp {
             ran: false,
             call_depth: 0,
             eval_depth: 0,
-            steps: 0,
+            steps: std::cell::Cell::new(0),
             stack_floor: 0,
             files: Vec::new(),
             write_failed: Rc::new(RefCell::new(None)),
@@ -139,10 +141,19 @@ impl Interp {
         if let Some(sig) = crate::interrupt::requested() {
             return Err(self.err(sp, format!("interrupted by {sig}")));
         }
+        self.charge(1, sp)
+    }
+
+    /// Under check, count `n` units of evaluation work against [`CHECK_STEP_BUDGET`]: each
+    /// expression, loop iteration and call is one, and building, copying or iterating over a
+    /// sequence costs its length, so neither an endless loop nor a deep expression inside one
+    /// nor a huge `sorted`/`join` can keep check busy for long.
+    fn charge(&self, n: usize, sp: Sp) -> R<()> {
         if self.check_only {
-            self.steps += 1;
-            if self.steps > CHECK_STEP_BUDGET {
-                return Err(self.err(sp, format!("check stops after {CHECK_STEP_BUDGET} evaluation steps (loop iterations and calls): this deck loops longer than check allows; use `esys-rs run`")));
+            let used = self.steps.get().saturating_add(n as u64);
+            self.steps.set(used);
+            if used > CHECK_STEP_BUDGET {
+                return Err(self.err(sp, format!("check stops after {CHECK_STEP_BUDGET} evaluation steps (expressions, loop iterations, calls and items built): this deck computes longer than check allows; use `esys-rs run`")));
             }
         }
         Ok(())
@@ -568,11 +579,13 @@ impl Interp {
     }
 
     fn check_items(&self, what: &str, n: usize, sp: Sp) -> R<()> {
-        limits::check_items(what, n).map_err(|m| self.err(sp, m))
+        limits::check_items(what, n).map_err(|m| self.err(sp, m))?;
+        self.charge(n.saturating_mul(limits::CHECK_ITEM_COST), sp)
     }
 
     fn check_str_len(&self, n: usize, sp: Sp) -> R<()> {
-        limits::check_str_len(n).map_err(|m| self.err(sp, m))
+        limits::check_str_len(n).map_err(|m| self.err(sp, m))?;
+        self.charge(n / 8, sp)
     }
 
     fn assign(&mut self, t: &Expr, v: Value) -> R<()> {
@@ -770,6 +783,7 @@ impl Interp {
             return Err(self.err(e.sp(), format!("RecursionError: maximum recursion depth exceeded (esys-rs evaluates at most {MAX_EVAL_DEPTH} nested expressions and calls)")));
         }
         self.check_stack(e.sp())?;
+        self.charge(1, e.sp())?;
         self.eval_depth += 1;
         let r = self.eval_inner(e);
         self.eval_depth -= 1;
@@ -1077,6 +1091,16 @@ impl Interp {
     }
 
     pub fn iterate(&mut self, v: &Value, sp: Sp) -> R<Vec<Value>> {
+        if let Value::List(_) | Value::Tuple(_) | Value::Str(_) | Value::Dict(_) = v {
+            let n = match v {
+                Value::List(l) => l.borrow().len(),
+                Value::Tuple(t) => t.len(),
+                Value::Str(s) => s.len(),
+                Value::Dict(d) => d.borrow().len(),
+                _ => 0,
+            };
+            self.charge(n.saturating_mul(limits::CHECK_ITEM_COST), sp)?;
+        }
         match v {
             Value::List(l) => Ok(l.borrow().clone()),
             Value::Tuple(t) => Ok(t.as_ref().clone()),
@@ -2019,6 +2043,10 @@ impl Interp {
         let n = v.len();
         let mut width = 1;
         while width < n {
+            // a pass over 10^7 items takes a fraction of a second: Ctrl-C is heard between passes
+            if let Some(sig) = crate::interrupt::requested() {
+                return Err(self.err(sp, format!("interrupted by {sig}")));
+            }
             let mut merged = Vec::with_capacity(n);
             for lo in (0..n).step_by(2 * width) {
                 let (mid, hi) = ((lo + width).min(n), (lo + 2 * width).min(n));

@@ -33,11 +33,18 @@ pub const MAX_EVAL_DEPTH: usize = 5_000;
 /// (CPython raises RecursionError about here).
 pub const MAX_VALUE_DEPTH: usize = 1_000;
 
-/// Evaluation steps (loop iterations and function calls) that `esys-rs check` allows. check
-/// validates a deck without running it, so a deck that loops longer than this (a `while True:`
-/// waiting for a condition that only time steps would bring) is stopped with an error; `run` has
-/// no such budget and stops on Ctrl-C or SIGTERM instead.
-pub const CHECK_STEP_BUDGET: u64 = 10_000_000;
+/// Evaluation steps that `esys-rs check` allows: each expression evaluated, loop iteration and
+/// call is one, each item of a list built, copied or iterated is [`CHECK_ITEM_COST`], each 8
+/// bytes of a string built one (measured: an item handled by a builtin — built, sorted, printed —
+/// costs about ten times a simple expression). check validates a deck without running it, so a deck that computes longer than this
+/// (a `while True:` waiting for a condition only time steps would bring, a `sorted` of 10^7
+/// items) is stopped with an error; `run` has no such budget and stops on Ctrl-C or SIGTERM
+/// instead. 5*10^7 steps take one to three seconds; a deck that builds 10^5 particles in a
+/// Python loop uses a few million.
+pub const CHECK_STEP_BUDGET: u64 = 50_000_000;
+
+/// Check steps charged per item of a sequence built, copied or iterated by a builtin.
+pub const CHECK_ITEM_COST: usize = 10;
 
 /// Items of one list, tuple or range materialised at once (a `Value` is up to 56 bytes, so this
 /// is at most ~560 MB; an ESyS deck's largest lists, particle lists, are far shorter).

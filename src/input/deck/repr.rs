@@ -83,6 +83,12 @@ impl Repr {
 
     fn items(&mut self, items: &[Value]) -> Result<(), String> {
         for (k, x) in items.iter().enumerate() {
+            // printing 10^7 items takes seconds: hear Ctrl-C now and then
+            if k % 65536 == 65535 {
+                if let Some(sig) = crate::interrupt::requested() {
+                    return Err(format!("interrupted by {sig}"));
+                }
+            }
             if k > 0 {
                 self.push(", ")?;
             }
