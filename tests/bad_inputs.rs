@@ -12,22 +12,9 @@ mod common;
 use std::collections::BTreeSet;
 use std::path::Path;
 
-/// Every file under `dir` (relative paths), with its bytes, so a changed file shows too.
+/// Every file under `dir` (relative paths) with its bytes, as a set to diff.
 fn files_deep(dir: &Path) -> BTreeSet<(String, Vec<u8>)> {
-    let mut out = BTreeSet::new();
-    let mut todo = vec![dir.to_path_buf()];
-    while let Some(d) = todo.pop() {
-        for e in std::fs::read_dir(&d).unwrap() {
-            let p = e.unwrap().path();
-            if p.is_dir() {
-                todo.push(p);
-            } else {
-                let rel = p.strip_prefix(dir).unwrap().to_string_lossy().into_owned();
-                out.insert((rel, std::fs::read(&p).unwrap()));
-            }
-        }
-    }
-    out
+    common::files_deep(dir).into_iter().collect()
 }
 
 /// One case's run: its name, expected.txt, the run's output, and the files before and after.

@@ -5,6 +5,8 @@
 //! installed code and leave no payload file behind; stored metric names are escaped in the
 //! reports; a run over its time limit is killed and marked incomplete.
 
+mod common;
+
 use esys_rs::crosscheck::{case::Case, check_case, codes};
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
@@ -60,22 +62,12 @@ fn stage(text: &str, geo_name: &str) -> (tempfile::TempDir, PathBuf) {
     (dir, p)
 }
 
-/// Every file under `dir`.
+/// Every file under `dir`, sorted.
 fn files(dir: &Path) -> Vec<PathBuf> {
-    let mut out = Vec::new();
-    let mut todo = vec![dir.to_path_buf()];
-    while let Some(d) = todo.pop() {
-        for e in std::fs::read_dir(&d).unwrap() {
-            let p = e.unwrap().path();
-            if p.is_dir() {
-                todo.push(p);
-            } else {
-                out.push(p);
-            }
-        }
-    }
-    out.sort();
-    out
+    common::files_deep(dir)
+        .into_keys()
+        .map(|rel| dir.join(rel))
+        .collect()
 }
 
 fn assert_no_pwned(dir: &Path) {

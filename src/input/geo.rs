@@ -174,29 +174,21 @@ pub fn parse_geo(src: &Arc<Source>) -> Result<Geometry> {
     let bbox_min = r.vec3("a number (bounding box minimum)")?;
     let bbox_max = r.vec3("a number (bounding box maximum)")?;
     for k in 0..3 {
-        if !(bbox_min[k].is_finite() && bbox_max[k].is_finite()) {
+        let (lo, hi, axis) = (bbox_min[k], bbox_max[k], ["x", "y", "z"][k]);
+        let bad = if !(lo.is_finite() && hi.is_finite()) {
+            Some(format!(
+                "expected a finite bounding box, found {lo} .. {hi} on axis {axis}"
+            ))
+        } else if hi < lo {
+            Some(format!(
+                "expected a bounding box with max >= min, found max {hi} < min {lo} on axis {axis}"
+            ))
+        } else {
+            None
+        };
+        if let Some(msg) = bad {
             let at = r.offset();
-            return Err(Error::at(
-                &Span::new(src, at, at),
-                format!(
-                    "expected a finite bounding box, found {} .. {} on axis {}",
-                    bbox_min[k],
-                    bbox_max[k],
-                    ["x", "y", "z"][k]
-                ),
-            ));
-        }
-        if bbox_max[k] < bbox_min[k] {
-            let at = r.offset();
-            return Err(Error::at(
-                &Span::new(src, at, at),
-                format!(
-                    "expected a bounding box with max >= min, found max {} < min {} on axis {}",
-                    bbox_max[k],
-                    bbox_min[k],
-                    ["x", "y", "z"][k]
-                ),
-            ));
+            return Err(Error::at(&Span::new(src, at, at), msg));
         }
     }
     r.keyword("PeriodicBoundaries")?;

@@ -80,6 +80,8 @@ pub struct Interp {
     /// The last call or loop iteration evaluated (its source and span), so an internal error
     /// can say where in the deck it happened.
     last_step: Option<(Arc<Source>, Sp)>,
+    /// Calls and loop iterations so far (for the periodic memory check).
+    ticks: u64,
     /// Under check: the files the deck wrote, in memory.
     dry: super::dryfs::DryFiles,
     /// The first write error of a file dropped unclosed (see [`FileObj`]'s drop).
@@ -113,6 +115,7 @@ impl Interp {
             dry: Default::default(),
             created_early: Vec::new(),
             last_step: None,
+            ticks: 0,
         }
     }
 
@@ -127,6 +130,10 @@ impl Interp {
     /// after [`CHECK_STEP_BUDGET`] steps. The interrupt is an error whose message starts with
     /// `interrupted by ` so the caller can tell it from a deck error.
     fn tick(&mut self, sp: Sp) -> R<()> {
+        self.ticks = self.ticks.wrapping_add(1);
+        if self.ticks % limits::MEMORY_CHECK_EVERY == 0 {
+            self.memory_check(0, sp)?;
+        }
         if let Some(src) = self.src.last() {
             if !self
                 .last_step
@@ -142,6 +149,23 @@ impl Interp {
             return Err(self.err(sp, format!("interrupted by {sig}")));
         }
         self.charge(1, sp)
+    }
+
+    /// A `MemoryError` once the process has grown past [`limits::memory_limit_bytes`].
+    /// `more` is what the operation about to run will allocate.
+    fn memory_check(&self, more: u64, sp: Sp) -> R<()> {
+        let limit = limits::memory_limit_bytes();
+        match limits::resident_bytes().map(|u| u.saturating_add(more)) {
+            Some(used) if used > limit => Err(self.err(
+                sp,
+                format!(
+                    "MemoryError: the deck has grown esys-rs to {} MiB, more than the {} MiB it may use (3/4 of the machine's memory, or half of `ulimit -v`)",
+                    used >> 20,
+                    limit >> 20
+                ),
+            )),
+            _ => Ok(()),
+        }
     }
 
     /// Under check, count `n` units of evaluation work against [`CHECK_STEP_BUDGET`]: each
@@ -580,11 +604,26 @@ impl Interp {
 
     fn check_items(&self, what: &str, n: usize, sp: Sp) -> R<()> {
         limits::check_items(what, n).map_err(|m| self.err(sp, m))?;
+        // (a `Value` is 24 to 56 bytes; a large request is weighed against the memory left)
+        if n >= 1 << 16 {
+            self.memory_check(n as u64 * 32, sp)?;
+        }
+        Ok(())
+    }
+
+    /// [`Self::check_items`] for an operation that builds all `n` items anew (a copy, a
+    /// repetition, a range made a list): its work is charged to check's budget too. (An append
+    /// checks only the size: charging the whole list at each would make a loop quadratic.)
+    fn check_built(&self, what: &str, n: usize, sp: Sp) -> R<()> {
+        self.check_items(what, n, sp)?;
         self.charge(n.saturating_mul(limits::CHECK_ITEM_COST), sp)
     }
 
     fn check_str_len(&self, n: usize, sp: Sp) -> R<()> {
         limits::check_str_len(n).map_err(|m| self.err(sp, m))?;
+        if n >= 1 << 20 {
+            self.memory_check(n as u64, sp)?;
+        }
         self.charge(n / 8, sp)
     }
 
@@ -796,15 +835,18 @@ impl Interp {
             Expr::Int(i, _) => Value::Int(*i),
             Expr::Float(f, _) => Value::Float(*f),
             Expr::Str(s, _) => Value::str(s),
-            Expr::List(items, _) => {
+            Expr::List(items, sp) => {
+                self.charge(items.len() * limits::CHECK_ITEM_COST, *sp)?;
                 let v = items.iter().map(|x| self.eval(x)).collect::<R<Vec<_>>>()?;
                 Value::list(v)
             }
-            Expr::Tuple(items, _) => {
+            Expr::Tuple(items, sp) => {
+                self.charge(items.len() * limits::CHECK_ITEM_COST, *sp)?;
                 let v = items.iter().map(|x| self.eval(x)).collect::<R<Vec<_>>>()?;
                 Value::Tuple(Rc::new(v))
             }
-            Expr::Dict(items, _) => {
+            Expr::Dict(items, sp) => {
+                self.charge(items.len() * limits::CHECK_ITEM_COST, *sp)?;
                 let mut v = Vec::new();
                 for (k, x) in items {
                     v.push((self.eval(k)?, self.eval(x)?));
@@ -1108,7 +1150,7 @@ impl Interp {
             Value::Dict(d) => Ok(d.borrow().iter().map(|(k, _)| k.clone()).collect()),
             Value::Range(a, b, st) => {
                 let n = range_len(*a, *b, *st);
-                self.check_items(
+                self.check_built(
                     "the list made from this range",
                     n.min(usize::MAX as u128) as usize,
                     sp,
@@ -1206,13 +1248,13 @@ impl Interp {
                 Value::str(&x.repeat(n))
             }
             ("+", List(x), List(y)) => {
-                self.check_items("this list", x.borrow().len() + y.borrow().len(), sp)?;
+                self.check_built("this list", x.borrow().len() + y.borrow().len(), sp)?;
                 let mut v = x.borrow().clone();
                 v.extend(y.borrow().iter().cloned());
                 Value::list(v)
             }
             ("+", Tuple(x), Tuple(y)) => {
-                self.check_items("this tuple", x.len() + y.len(), sp)?;
+                self.check_built("this tuple", x.len() + y.len(), sp)?;
                 let mut v = x.as_ref().clone();
                 v.extend(y.iter().cloned());
                 Tuple(Rc::new(v))
@@ -1220,7 +1262,7 @@ impl Interp {
             ("*", List(x), Int(n)) | ("*", Int(n), List(x)) => {
                 let n = (*n).max(0) as usize;
                 let base = x.borrow().clone();
-                self.check_items("this list", base.len().saturating_mul(n), sp)?;
+                self.check_built("this list", base.len().saturating_mul(n), sp)?;
                 let mut v = Vec::with_capacity(base.len() * n);
                 for _ in 0..n {
                     v.extend(base.iter().cloned());
@@ -1759,14 +1801,24 @@ impl Interp {
                 "join" => {
                     nargs(self, 1)?;
                     let items = self.iterate(&pos[0], sp)?;
-                    let parts = items
-                        .iter()
-                        .map(|v| self.to_str(v, sp))
-                        .collect::<R<Vec<_>>>()?;
-                    let total = parts.iter().map(|p| p.len()).sum::<usize>()
-                        + s.len().saturating_mul(parts.len());
+                    // the length first (strings without copying them), so a million copies of
+                    // a long string fail before they are made, with the size they would have
+                    let mut total = s.len().saturating_mul(items.len().saturating_sub(1));
+                    for v in &items {
+                        total = total.saturating_add(match v {
+                            Value::Str(x) => x.len(),
+                            _ => self.to_str(v, sp)?.len(),
+                        });
+                    }
                     self.check_str_len(total, sp)?;
-                    Ok(Value::str(&parts.join(s)))
+                    let mut out = String::with_capacity(total);
+                    for (k, v) in items.iter().enumerate() {
+                        if k > 0 {
+                            out.push_str(s);
+                        }
+                        out.push_str(&self.to_str(v, sp)?);
+                    }
+                    Ok(Value::str(&out))
                 }
                 "split" => {
                     let parts: Vec<Value> = match pos.first() {

@@ -34,14 +34,15 @@ pub const MAX_EVAL_DEPTH: usize = 5_000;
 pub const MAX_VALUE_DEPTH: usize = 1_000;
 
 /// Evaluation steps that `esys-rs check` allows: each expression evaluated, loop iteration and
-/// call is one, each item of a list built, copied or iterated is [`CHECK_ITEM_COST`], each 8
+/// call is one, each item of a list built (a literal too), copied or iterated is
+/// [`CHECK_ITEM_COST`], each 8
 /// bytes of a string built one (measured: an item handled by a builtin — built, sorted, printed —
 /// costs about ten times a simple expression). check validates a deck without running it, so a deck that computes longer than this
 /// (a `while True:` waiting for a condition only time steps would bring, a `sorted` of 10^7
 /// items) is stopped with an error; `run` has no such budget and stops on Ctrl-C or SIGTERM
-/// instead. 5*10^7 steps take one to three seconds; a deck that builds 10^5 particles in a
-/// Python loop uses a few million.
-pub const CHECK_STEP_BUDGET: u64 = 50_000_000;
+/// instead. 2*10^7 steps take about a second; a deck that builds 10^5 particles in a Python
+/// loop uses a few million.
+pub const CHECK_STEP_BUDGET: u64 = 20_000_000;
 
 /// Check steps charged per item of a sequence built, copied or iterated by a builtin.
 pub const CHECK_ITEM_COST: usize = 10;
@@ -136,3 +137,53 @@ fn thread_stack_low() -> Option<usize> {
 fn thread_stack_low() -> Option<usize> {
     None
 }
+
+/// The resident memory a deck may grow the process to before its evaluation stops with a
+/// `MemoryError`: half the process's address-space limit (`ulimit -v`) when one is set, and
+/// three quarters of the machine's memory otherwise. The size checks above bound each single
+/// operation; this bounds what many small ones add up to (a loop appending forever), which the
+/// operating system would otherwise end with an out-of-memory kill or an allocation abort.
+pub fn memory_limit_bytes() -> u64 {
+    static LIMIT: std::sync::OnceLock<u64> = std::sync::OnceLock::new();
+    *LIMIT.get_or_init(|| {
+        let ram = std::fs::read_to_string("/proc/meminfo")
+            .ok()
+            .and_then(|t| {
+                t.lines()
+                    .find(|l| l.starts_with("MemTotal:"))
+                    .and_then(|l| l.split_whitespace().nth(1))
+                    .and_then(|kb| kb.parse::<u64>().ok())
+            })
+            .map(|kb| kb * 1024 / 4 * 3)
+            .unwrap_or(u64::MAX);
+        ram.min(address_space_limit().map(|a| a / 2).unwrap_or(u64::MAX))
+    })
+}
+
+#[cfg(target_os = "linux")]
+fn address_space_limit() -> Option<u64> {
+    // SAFETY: getrlimit writes into the struct it is given.
+    let mut r: libc::rlimit = unsafe { std::mem::zeroed() };
+    if unsafe { libc::getrlimit(libc::RLIMIT_AS, &mut r) } != 0 || r.rlim_cur == libc::RLIM_INFINITY
+    {
+        return None;
+    }
+    Some(r.rlim_cur)
+}
+
+#[cfg(not(target_os = "linux"))]
+fn address_space_limit() -> Option<u64> {
+    None
+}
+
+/// The process's resident memory now (Linux: `/proc/self/statm`), or `None` where unknown.
+pub fn resident_bytes() -> Option<u64> {
+    let t = std::fs::read_to_string("/proc/self/statm").ok()?;
+    let pages: u64 = t.split_whitespace().nth(1)?.parse().ok()?;
+    // SAFETY: sysconf has no preconditions.
+    let page = unsafe { libc::sysconf(libc::_SC_PAGESIZE) };
+    Some(pages * page.max(4096) as u64)
+}
+
+/// Evaluation steps between two looks at the resident memory (a look costs a few microseconds).
+pub const MEMORY_CHECK_EVERY: u64 = 1 << 10;
