@@ -195,3 +195,41 @@ fn an_endless_loop_stops_on_sigint() {
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(err.contains("interrupted by SIGINT (Ctrl-C)"), "{err}");
 }
+
+/// A deck that grows without bound (each append small, so no single-operation limit fires) stops
+/// with a located MemoryError once the process reaches half its address-space limit, instead of
+/// an allocation abort or the machine's out-of-memory killer.
+#[test]
+fn a_deck_that_grows_forever_gets_a_memory_error() {
+    use std::os::unix::process::CommandExt;
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(
+        dir.path().join("grow.py"),
+        "x = []\nwhile True:\n    x.append('y' * 1000)\n",
+    )
+    .unwrap();
+    let mut cmd = Command::new(env!("CARGO_BIN_EXE_esys-rs"));
+    cmd.current_dir(dir.path())
+        .args(["run", "--quiet", "--threads=1", "grow.py"]);
+    // SAFETY: setrlimit in the child before exec, nothing else.
+    unsafe {
+        cmd.pre_exec(|| {
+            let lim = libc::rlimit {
+                rlim_cur: 3 << 30,
+                rlim_max: 3 << 30,
+            };
+            if libc::setrlimit(libc::RLIMIT_AS, &lim) != 0 {
+                return Err(std::io::Error::last_os_error());
+            }
+            Ok(())
+        });
+    }
+    let out = cmd.output().unwrap();
+    assert_eq!(out.status.code(), Some(1));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.starts_with("grow.py:3:5: error: MemoryError: the deck has grown esys-rs to ")
+            && err.contains("more than the 1536 MiB it may use"),
+        "{err}"
+    );
+}
