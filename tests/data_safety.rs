@@ -181,3 +181,25 @@ fn a_full_disk_is_an_error_and_nothing_found_is_removed() {
     let left: Vec<String> = snapshot(dir.path()).into_keys().collect();
     assert_eq!(left, ["full.py", "long_savers.py"]);
 }
+
+#[test]
+fn a_failed_run_keeps_a_file_it_only_appended_to() {
+    let dir = staged_deck();
+    std::fs::write(dir.path().join("log.txt"), "earlier lines\n").unwrap();
+    let deck = std::fs::read_to_string(dir.path().join("long_savers.py"))
+        .unwrap()
+        .replace(
+            "sim.run()\n",
+            "log = open(\"log.txt\", \"a\")\nlog.write(\"this run\\n\")\nlog.close()\nprint(undefined_before_run)\nsim.run()\n",
+        );
+    std::fs::write(dir.path().join("append.py"), deck).unwrap();
+    let o = common::run(dir.path(), "append.py", &["short"], 2);
+    assert_eq!(o.status.code(), Some(1));
+    assert_eq!(
+        std::fs::read_to_string(dir.path().join("log.txt")).unwrap(),
+        "earlier lines\nthis run\n"
+    );
+    // what the failed run created itself is gone
+    let left: Vec<String> = snapshot(dir.path()).into_keys().collect();
+    assert_eq!(left, ["append.py", "log.txt", "long_savers.py"]);
+}
