@@ -54,7 +54,8 @@ fn viscous(v: Vec3, f: Vec3, m: f64, nu: f64, dt: f64, max_iter: i64) -> Vec3 {
         count += 1;
         // ESyS iterates `while (|dv|^4 > 1e-12 && count < maxIterations)`: a NaN step (the
         // iteration diverged) ends it too, and the NaN then stops the run as a blow-up
-        if !(d2 * d2 > 1e-12) || count >= max_iter {
+        let converged = (d2 * d2).partial_cmp(&1e-12) != Some(std::cmp::Ordering::Greater);
+        if converged || count >= max_iter {
             break;
         }
     }

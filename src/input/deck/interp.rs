@@ -131,7 +131,7 @@ impl Interp {
     /// `interrupted by ` so the caller can tell it from a deck error.
     fn tick(&mut self, sp: Sp) -> R<()> {
         self.ticks = self.ticks.wrapping_add(1);
-        if self.ticks % limits::MEMORY_CHECK_EVERY == 0 {
+        if self.ticks.is_multiple_of(limits::MEMORY_CHECK_EVERY) {
             self.memory_check(0, sp)?;
         }
         if let Some(src) = self.src.last() {
