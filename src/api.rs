@@ -297,39 +297,6 @@ pub const LSMMPI_METHODS: &[Sig] = &[
     sig!("getParticleType" []),
 ];
 
-/// Classes of ESyS-Particle 2.3.5 that esys-rs does not provide yet: decks that use them get an
-/// error saying so, not "name is not defined".
-pub const NOT_YET: &[(&str, &str)] = &[
-    ("esys.lsm.geometry", "RandomBoxPacker"),
-    ("esys.lsm.geometry", "CubicBoxPacker"),
-    ("esys.lsm.geometry", "RandomSpherePacker"),
-    ("esys.lsm.geometry", "SimpleSphere"),
-    ("esys.lsm", "NRotBondPrms"),
-    ("esys.lsm", "CappedNRotBondPrms"),
-    ("esys.lsm", "NRotShortBondPrms"),
-    ("esys.lsm", "RotBondPrms"),
-    ("esys.lsm", "BrittleBeamPrms"),
-    ("esys.lsm", "BrittleBeamSCPrms"),
-    ("esys.lsm", "BrittleBeamDZCPrms"),
-    ("esys.lsm", "HertzianElasticPrms"),
-    ("esys.lsm", "HertzianViscoElasticPrms"),
-    ("esys.lsm", "HertzianViscoElasticFrictionPrms"),
-    ("esys.lsm", "HertzMindlinPrms"),
-    ("esys.lsm", "HertzMindlinViscoPrms"),
-    ("esys.lsm", "SpringDashpotFrictionPrms"),
-    ("esys.lsm", "VWFrictionPrms"),
-    ("esys.lsm", "BuoyancyPrms"),
-    ("esys.lsm", "ABCDampingPrms"),
-    ("esys.lsm", "NRotSoftBondedWallPrms"),
-    ("esys.lsm", "RotThermalElasticPrms"),
-    ("esys.lsm", "RotThermalFrictionPrms"),
-    ("esys.lsm", "RotThermalBondPrms"),
-    ("esys.lsm", "TriangleScalarFieldSaverPrms"),
-    ("esys.lsm", "TriangleVectorFieldSaverPrms"),
-    ("esys.lsm", "TaggedInteractionScalarFieldSaverPrms"),
-    ("esys.lsm", "MaxTriggerPrms"),
-];
-
 /// A class signature by name (interaction Prms included) and the module that exports it.
 pub fn class(name: &str) -> Option<(&'static str, &'static Sig)> {
     CLASSES
@@ -343,19 +310,14 @@ pub fn lsmmpi_method(name: &str) -> Option<&'static Sig> {
     LSMMPI_METHODS.iter().find(|s| s.name == name)
 }
 
-/// Every class a module exports, for `from M import *`.
+/// Every name a module exports, for `from M import *`: esys-rs's classes, and the rest of the
+/// real module's names ([`crate::census`]) as placeholders.
 pub fn module_classes(module: &str) -> Vec<&'static str> {
     let mut v: Vec<&'static str> = CLASSES
         .iter()
         .filter(|(m, _)| *m == module)
         .map(|(_, s)| s.name)
         .collect();
-    v.extend(
-        NOT_YET
-            .iter()
-            .filter(|(m, _)| *m == module)
-            .map(|(_, n)| *n),
-    );
     if module == "esys.lsm" {
         v.extend(
             crate::interactions::registry::ROWS
@@ -363,6 +325,13 @@ pub fn module_classes(module: &str) -> Vec<&'static str> {
                 .map(|r| r.sig.name),
         );
         v.push("Runnable");
+    }
+    // every other name of the real module is there too, so that using it says "not implemented
+    // in esys-rs yet" rather than "not defined" (calling one that has no signature says so)
+    for n in crate::census::names(module) {
+        if !v.contains(&n) {
+            v.push(n);
+        }
     }
     v
 }

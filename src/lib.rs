@@ -9,6 +9,7 @@
 
 pub mod analysis;
 pub mod api;
+pub mod census;
 pub mod crosscheck;
 pub mod error;
 pub mod input;

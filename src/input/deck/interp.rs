@@ -1509,7 +1509,9 @@ impl Interp {
                     return Ok(v.clone());
                 }
                 if m.name.starts_with("esys") {
-                    return Err(self.err(sp, format!("module '{}' has no attribute '{}' in esys-rs (ESyS-Particle 2.3.5 surface)", m.name, name)));
+                    let what = format!("{}.{name}", m.name);
+                    let in_esys = crate::census::has(&m.name, name);
+                    return Err(self.err(sp, crate::census::missing(&what, in_esys)));
                 }
                 Err(self.err(
                     sp,
@@ -1540,7 +1542,9 @@ impl Interp {
             }
             Value::Sim(_) => {
                 if api::lsmmpi_method(name).is_none() {
-                    return Err(self.err(sp, format!("LsmMpi has no method '{name}' in ESyS-Particle 2.3.5 (as provided by esys-rs)")));
+                    let in_esys = crate::census::has_method("LsmMpi", name);
+                    let what = format!("LsmMpi.{name}()");
+                    return Err(self.err(sp, crate::census::missing(&what, in_esys)));
                 }
                 Ok(Value::NativeMethod(Box::new(o.clone()), Rc::from(name)))
             }
@@ -2013,13 +2017,10 @@ impl Interp {
                     "getRad" | "getRadius" => Value::Float(d.radius),
                     "getForce" if !*rot => Value::Vec3(d.force),
                     _ => {
-                        return Err(self.err(
-                            sp,
-                            format!(
-                                "{} has no method '{name}' in ESyS-Particle 2.3.5",
-                                recv.type_name()
-                            ),
-                        ))
+                        let class = if *rot { "RotSphere" } else { "NRotSphere" };
+                        let in_esys = crate::census::has_method(class, name);
+                        let what = format!("{class}.{name}()");
+                        return Err(self.err(sp, crate::census::missing(&what, in_esys)));
                     }
                 })
             }
@@ -3067,10 +3068,9 @@ impl Interp {
             "getParticleType" => Ok(Value::str(
                 sim.borrow().particle_type.as_deref().unwrap_or(""),
             )),
-            other => Err(self.sim_err(
+            other => Err(self.err(
                 sp,
-                other,
-                "is part of the ESyS surface but not implemented in esys-rs yet".into(),
+                crate::census::missing(&format!("LsmMpi.{other}()"), true),
             )),
         }
     }
