@@ -74,12 +74,8 @@ pub fn run_deck(
         });
     let sims = it.sims.clone();
     match (r, status) {
-        (r, None) => {
-            for s in &sims {
-                s.borrow_mut().discard_outputs();
-            }
-            r
-        }
+        // check: the simulations ran dry and `open()` wrote into memory; nothing to undo
+        (r, None) => r,
         (Ok(code), Some(st)) => {
             st.complete()?;
             Ok(code)

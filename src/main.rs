@@ -130,6 +130,16 @@ fn fail(e: impl std::fmt::Display) -> ExitCode {
     ExitCode::from(1)
 }
 
+/// A cross-checker error: as it is when it already names its place (`file:line:col: error:`),
+/// else prefixed with the subcommand.
+fn fail_as(cmd: &str, e: String) -> ExitCode {
+    if e.contains(": error: ") {
+        fail(e)
+    } else {
+        fail(format!("esys-rs {cmd}: error: {e}"))
+    }
+}
+
 fn main() -> ExitCode {
     esys_rs::interrupt::install();
     esys_rs::install_panic_hook();
@@ -234,8 +244,7 @@ fn real_main(cli: Cli) -> ExitCode {
                         ExitCode::from(1)
                     }
                 }
-                Err(e) if e.contains(": error: ") => fail(e),
-                Err(e) => fail(format!("esys-rs compare: error: {e}")),
+                Err(e) => fail_as("compare", e),
             };
         }
         Cmd::Analyze { run_dir } => {
@@ -317,8 +326,7 @@ fn real_main(cli: Cli) -> ExitCode {
                     println!("{line}");
                     ExitCode::SUCCESS
                 }
-                Err(e) if e.contains(": error: ") => fail(e),
-                Err(e) => fail(format!("esys-rs check: error: {e}")),
+                Err(e) => fail_as("check", e),
             };
         }
         Cmd::Check { deck, args } => (deck, args, true, None, true),

@@ -439,12 +439,14 @@ impl Simulation {
     fn particle_check(&self) -> Result<()> {
         let p = &self.p;
         for i in 0..p.len() {
+            // mass and inertia matter only for particles that are integrated
+            let n = if p.dynamic[i] { 3 } else { 1 };
             let checks = [
-                (p.radius[i], "radius", true),
-                (p.mass[i], "mass", p.dynamic[i]),
-                (p.inertia[i], "moment of inertia", p.dynamic[i]),
+                (p.radius[i], "radius"),
+                (p.mass[i], "mass"),
+                (p.inertia[i], "moment of inertia"),
             ];
-            for (v, what, _) in checks.into_iter().filter(|c| c.2) {
+            for (v, what) in checks.into_iter().take(n) {
                 if !(v.is_finite() && v > 0.0) {
                     return Err(Error::msg(format!(
                         "particle {} has {what} {v}: it must be a finite number > 0 (check the .geo radii and setDensity)",
@@ -952,23 +954,6 @@ impl Simulation {
         if self.dry_run {
             return Ok(());
         }
-        self.write_end_of_run()?;
-        self.kept.append(&mut self.created);
-        Ok(())
-    }
-
-    /// After Ctrl-C/SIGTERM: the outputs up to the last complete step, flushed and written, left
-    /// in place (the caller marks the run incomplete). A signal that arrived inside a pre-step
-    /// runnable finds `t` already advanced: the last complete step is the one before.
-    pub fn finish_interrupted(&mut self) -> Result<()> {
-        if self.in_step {
-            self.in_step = false;
-            self.t -= 1;
-        }
-        self.finish()
-    }
-
-    fn write_end_of_run(&mut self) -> Result<()> {
         for s in self.savers.iter_mut() {
             s.flush()?;
         }
@@ -987,7 +972,19 @@ impl Simulation {
         for f in &self.flux {
             f.write(&self.out_dir, self.dt, &mut self.created)?;
         }
+        self.kept.append(&mut self.created);
         Ok(())
+    }
+
+    /// After Ctrl-C/SIGTERM: the outputs up to the last complete step, flushed and written, left
+    /// in place (the caller marks the run incomplete). A signal that arrived inside a pre-step
+    /// runnable finds `t` already advanced: the last complete step is the one before.
+    pub fn finish_interrupted(&mut self) -> Result<()> {
+        if self.in_step {
+            self.in_step = false;
+            self.t -= 1;
+        }
+        self.finish()
     }
 
     /// Remove every file the failed `run()` wrote (files of completed runs stay).

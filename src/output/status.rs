@@ -7,7 +7,6 @@
 //! folders (`esys-rs analyze`, `compare --reuse`) call [`require_complete`]: a folder without the
 //! file (real ESyS-Particle's outputs, or an older run) is accepted as it is.
 
-use std::io::Write;
 use std::path::{Path, PathBuf};
 
 /// The file name, in the run's output folder.
@@ -58,19 +57,13 @@ impl RunStatus {
         self.write(&format!("incomplete: {one_line}"))
     }
 
-    /// Written through a temporary file and renamed, so a reader never sees half a status.
+    /// Written whole (through a part file renamed into place), so a reader never sees half a
+    /// status.
     fn write(&self, state: &str) -> Result<(), String> {
-        let tmp = self.path.with_extension("status.part");
         let text = format!("{HEADER}{state}\n{}\n", self.detail);
-        let r = std::fs::File::create(&tmp)
-            .and_then(|mut f| {
-                f.write_all(text.as_bytes())?;
-                f.sync_all()
-            })
-            .and_then(|_| std::fs::rename(&tmp, &self.path));
-        r.map_err(|e| {
-            let _ = std::fs::remove_file(&tmp);
-            format!("cannot write '{}': {e}", self.path.display())
+        super::write_whole(&self.path, text.as_bytes(), &mut Vec::new()).map_err(|e| {
+            let m = e.to_string();
+            m.strip_prefix("error: ").unwrap_or(&m).to_string()
         })
     }
 }

@@ -135,14 +135,10 @@ impl Interp {
             self.memory_check(0, sp)?;
         }
         if let Some(src) = self.src.last() {
-            if !self
-                .last_step
-                .as_ref()
-                .is_some_and(|(s, _)| Arc::ptr_eq(s, src))
-            {
-                self.last_step = Some((src.clone(), sp));
-            } else if let Some(l) = self.last_step.as_mut() {
-                l.1 = sp;
+            // (the source is cloned only when it changes: a tick is on every loop iteration)
+            match &mut self.last_step {
+                Some((s, at)) if Arc::ptr_eq(s, src) => *at = sp,
+                _ => self.last_step = Some((src.clone(), sp)),
             }
         }
         if let Some(sig) = crate::interrupt::requested() {
@@ -1133,16 +1129,15 @@ impl Interp {
     }
 
     pub fn iterate(&mut self, v: &Value, sp: Sp) -> R<Vec<Value>> {
-        if let Value::List(_) | Value::Tuple(_) | Value::Str(_) | Value::Dict(_) = v {
-            let n = match v {
-                Value::List(l) => l.borrow().len(),
-                Value::Tuple(t) => t.len(),
-                Value::Str(s) => s.len(),
-                Value::Dict(d) => d.borrow().len(),
-                _ => 0,
-            };
-            self.charge(n.saturating_mul(limits::CHECK_ITEM_COST), sp)?;
-        }
+        // copying a container's items is check work (a range is charged when it is built)
+        let copied = match v {
+            Value::List(l) => l.borrow().len(),
+            Value::Tuple(t) => t.len(),
+            Value::Str(s) => s.len(),
+            Value::Dict(d) => d.borrow().len(),
+            _ => 0,
+        };
+        self.charge(copied.saturating_mul(limits::CHECK_ITEM_COST), sp)?;
         match v {
             Value::List(l) => Ok(l.borrow().clone()),
             Value::Tuple(t) => Ok(t.as_ref().clone()),
