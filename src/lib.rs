@@ -1,6 +1,7 @@
 //! esys-rs: ESyS-Particle decks and `.geo` files on a Rust DEM engine.
 //!
-//! Data flow: deck/.geo (`input`) -> `LsmMpi` calls bound through the `api` table -> `sim`
+//! Data flow: deck/.geo (`input`) -> `esys.lsm` bindings (`lsm`: one table row per class and
+//! method, shared by every front end) -> `sim`
 //! (the world: `model`, `neighbour`, `interactions`, `integrate`) -> time loop -> `output`
 //! (ESyS savers and checkpoints, the energy budget, measurement planes) -> `analysis` (the
 //! paper's measurements, the study) -> `crosscheck` (the same case in esys-rs, ESyS-Particle,
@@ -8,7 +9,6 @@
 //! crate).
 
 pub mod analysis;
-pub mod api;
 pub mod census;
 pub mod crosscheck;
 pub mod error;
@@ -16,6 +16,7 @@ pub mod input;
 pub mod integrate;
 pub mod interactions;
 pub mod interrupt;
+pub mod lsm;
 pub mod math;
 pub mod model;
 pub mod neighbour;
@@ -85,9 +86,9 @@ pub fn run_deck(
                 return Err(stop_interrupted(&sims, &st, signal, e));
             }
             for s in &sims {
-                s.borrow_mut().discard_outputs();
+                s.sim.borrow_mut().discard_outputs();
             }
-            let kept = sims.iter().any(|s| !s.borrow().kept.is_empty());
+            let kept = sims.iter().any(|s| !s.sim.borrow().kept.is_empty());
             if !kept {
                 // files the deck opened for writing before any LsmMpi existed
                 output::remove_created(&it.created_early);
@@ -98,7 +99,7 @@ pub fn run_deck(
     }
 }
 
-type SimRef = std::rc::Rc<std::cell::RefCell<sim::Simulation>>;
+type SimRef = std::rc::Rc<lsm::LsmMpi>;
 
 /// Ctrl-C/SIGTERM: every simulation writes what it has up to its last complete step, and the
 /// run is marked incomplete.
@@ -110,7 +111,7 @@ fn stop_interrupted(
 ) -> error::Error {
     let mut step = None;
     for s in sims {
-        let mut s = s.borrow_mut();
+        let mut s = s.sim.borrow_mut();
         if let Err(w) = s.finish_interrupted() {
             eprintln!("{w}");
         }

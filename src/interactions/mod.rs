@@ -1,8 +1,9 @@
 //! Interactions: pair contact laws, wall laws, body forces and damping, and the group machinery
 //! that applies them.
 //!
-//! A pair law is one file implementing [`PairLaw`] plus one row in [`registry`], where the ESyS
-//! `*Prms` name and keywords meet the Rust type. Pair forces are computed in two passes so that
+//! A pair law is one file implementing [`PairLaw`] plus one row in the binding layer's table
+//! ([`crate::lsm::interactions`]), where the ESyS `*Prms` name and keywords meet the Rust type;
+//! the engine knows no ESyS names. Pair forces are computed in two passes so that
 //! any thread count gives the same bits: pass 1 evaluates every contact in parallel into that
 //! contact's own slot (also updating its history), pass 2 gathers, per particle, the slots of its
 //! contacts in a fixed order (a CSR list built with the neighbour list). No atomics, no locks.
@@ -13,7 +14,6 @@ pub mod dashpot;
 pub mod elastic;
 pub mod friction;
 pub mod order;
-pub mod registry;
 pub mod rolling;
 pub mod rot_friction;
 pub mod wall;
@@ -22,6 +22,22 @@ use crate::math::Vec3;
 use crate::model::particles::{tag_matches, Particles};
 use crate::neighbour::Candidate;
 use rayon::prelude::*;
+
+/// What a deck's interaction `*Prms` object becomes when it is added to a simulation
+/// (`createInteractionGroup`): a pair group, a wall law, a body force or a damping.
+pub enum GroupSpec {
+    Pair(PairGroup),
+    Wall {
+        name: String,
+        /// The ESyS class it came from, for messages.
+        prms: &'static str,
+        wall: String,
+        normal_k: f64,
+        law: wall::WallLaw,
+    },
+    Gravity(body::Gravity),
+    Damping(damping::Damping),
+}
 
 /// Kinematics of one pair at the start of a step (x2, v2 are of the periodic image nearest p1).
 pub struct PairKin {

@@ -58,12 +58,6 @@ pub const MAX_STR_BYTES: usize = 256 << 20;
 /// a few dozen; CPython's own limit is far larger but costs memory in proportion).
 pub const MAX_FORMAT_WIDTH: usize = 1_000;
 
-/// Layers of one `FluxPlaneSaverPrms` (each position keeps `layers + 1` accumulators).
-pub const MAX_FLUX_LAYERS: i64 = 100_000;
-
-/// Workers along one axis of `LsmMpi(mpiDimList=...)` (far beyond any MPI run of ESyS).
-pub const MAX_MPI_DIM: i64 = 1_024;
-
 /// The message for a list or string that would exceed [`MAX_ITEMS`] / [`MAX_STR_BYTES`].
 pub fn too_many_items(what: &str, n: impl std::fmt::Display) -> String {
     format!("MemoryError: {what} would hold {n} items; esys-rs allows at most {MAX_ITEMS} items in one list, tuple or range")

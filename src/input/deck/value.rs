@@ -1,8 +1,9 @@
-//! Run-time values of the deck evaluator, and argument binding against the [`crate::api`] table.
+//! Run-time values of the deck evaluator. Native `esys.lsm` objects are [`Value::Obj`]; the
+//! conversion to and from the binding layer's values is in `interp/host.rs`.
 
 use super::ast::{FuncDef, Stmt};
-use crate::api::{Def, Sig, Ty, P};
 use crate::error::Source;
+use crate::lsm::Obj;
 use crate::math::Vec3;
 use std::cell::RefCell;
 use std::collections::HashMap;
@@ -39,11 +40,8 @@ pub enum Value {
     ApiClass(&'static str),
     Vec3(Vec3),
     BBox(Vec3, Vec3),
-    /// A constructed `*Prms` (or particle template): its class and bound arguments.
-    Prms(Rc<Prms>),
-    Sim(Rc<RefCell<crate::sim::Simulation>>),
-    /// A copy of one particle (`getParticleList`, `RotSphere(...)`).
-    Particle(Rc<RefCell<crate::model::particles::ParticleData>>, bool),
+    /// A native `esys.lsm` object: an `LsmMpi`, a particle, a `*Prms`.
+    Obj(Obj),
     File(Rc<RefCell<FileObj>>),
 }
 
@@ -108,12 +106,6 @@ impl Drop for FileObj {
     }
 }
 
-/// A `*Prms` object: the class it was built from and its arguments in signature order.
-pub struct Prms {
-    pub class: &'static str,
-    pub args: Args,
-}
-
 impl Class {
     pub fn lookup(&self, name: &str) -> Option<Value> {
         if let Some(v) = self.attrs.borrow().get(name) {
@@ -163,15 +155,7 @@ impl Value {
             Value::Module(_) => "module",
             Value::Vec3(_) => "Vec3",
             Value::BBox(..) => "BoundingBox",
-            Value::Prms(p) => p.class,
-            Value::Sim(_) => "LsmMpi",
-            Value::Particle(_, rot) => {
-                if *rot {
-                    "RotSphere"
-                } else {
-                    "NRotSphere"
-                }
-            }
+            Value::Obj(o) => o.type_name(),
             Value::File(_) => "file",
         }
     }
@@ -273,219 +257,4 @@ pub fn range_item(a: i64, s: i64, k: u128) -> i64 {
 pub fn range_contains(a: i64, b: i64, s: i64, x: i64) -> bool {
     let d = x as i128 - a as i128;
     d % s as i128 == 0 && d / s as i128 >= 0 && ((d / s as i128) as u128) < range_len(a, b, s)
-}
-
-/// Arguments bound to one overload of a [`Sig`], in its parameter order.
-pub struct Args {
-    pub params: &'static [P],
-    pub vals: Vec<Value>,
-    /// Parameters the caller left to their defaults.
-    pub omitted: Vec<bool>,
-}
-
-/// A binding failure: message, and which argument (index into the call's arguments) to point at.
-pub struct BindError {
-    pub msg: String,
-    pub arg: Option<usize>,
-}
-
-impl Args {
-    fn idx(&self, name: &str) -> usize {
-        self.params
-            .iter()
-            .position(|p| p.name == name)
-            .unwrap_or_else(|| panic!("api table has no parameter {name}"))
-    }
-    pub fn has(&self, name: &str) -> bool {
-        self.params.iter().any(|p| p.name == name)
-    }
-    pub fn get(&self, name: &str) -> &Value {
-        &self.vals[self.idx(name)]
-    }
-    pub fn f64(&self, name: &str) -> f64 {
-        self.get(name).as_f64().expect("bound as a number")
-    }
-    pub fn i64(&self, name: &str) -> i64 {
-        self.get(name).as_i64().expect("bound as an int")
-    }
-    pub fn bool(&self, name: &str) -> bool {
-        self.get(name).truthy()
-    }
-    pub fn string(&self, name: &str) -> String {
-        match self.get(name) {
-            Value::Str(s) => s.to_string(),
-            _ => String::new(),
-        }
-    }
-    pub fn vec3(&self, name: &str) -> Vec3 {
-        match self.get(name) {
-            Value::Vec3(v) => *v,
-            _ => Vec3::zeros(),
-        }
-    }
-    pub fn omitted(&self, name: &str) -> bool {
-        self.omitted[self.idx(name)]
-    }
-}
-
-fn type_ok(ty: Ty, v: &Value) -> bool {
-    match ty {
-        Ty::Str => matches!(v, Value::Str(_)),
-        Ty::Float => matches!(v, Value::Int(_) | Value::Float(_)),
-        Ty::Int => matches!(v, Value::Int(_)),
-        Ty::Bool => matches!(v, Value::Bool(_) | Value::Int(_)),
-        Ty::Vec3 => matches!(v, Value::Vec3(_)),
-        Ty::BBox => matches!(v, Value::BBox(..)),
-        Ty::Seq => matches!(v, Value::List(_) | Value::Tuple(_)) || range_fits(v),
-        Ty::Names => matches!(v, Value::Str(_) | Value::List(_) | Value::Tuple(_)) || range_fits(v),
-        Ty::Any => true,
-    }
-}
-
-/// A range short enough to stand for the list a Python 2 deck's `range()` was.
-fn range_fits(v: &Value) -> bool {
-    matches!(v, Value::Range(a, b, s) if range_len(*a, *b, *s) <= super::limits::MAX_ITEMS as u128)
-}
-
-fn ty_name(ty: Ty) -> &'static str {
-    match ty {
-        Ty::Str => "a string",
-        Ty::Float => "a number",
-        Ty::Int => "an int",
-        Ty::Bool => "a bool",
-        Ty::Vec3 => "a Vec3",
-        Ty::BBox => "a BoundingBox",
-        Ty::Seq => "a list",
-        Ty::Names => "a name or a list of names",
-        Ty::Any => "a value",
-    }
-}
-
-/// Bind positional and keyword arguments to the first overload of `sig` that accepts them.
-pub fn bind(sig: &'static Sig, pos: &[Value], kw: &[(String, Value)]) -> Result<Args, BindError> {
-    let mut first_err: Option<BindError> = None;
-    for params in sig.overloads {
-        match bind_one(sig, params, pos, kw) {
-            Ok(a) => return Ok(a),
-            Err(e) => {
-                if first_err.is_none() {
-                    first_err = Some(e);
-                }
-            }
-        }
-    }
-    let mut e = first_err.expect("a signature has at least one overload");
-    if sig.overloads.len() > 1 {
-        e.msg
-            .push_str(&format!("; accepted forms: {}", crate::api::describe(sig)));
-    }
-    Err(e)
-}
-
-fn bind_one(
-    sig: &Sig,
-    params: &'static [P],
-    pos: &[Value],
-    kw: &[(String, Value)],
-) -> Result<Args, BindError> {
-    let n = params.len();
-    let mut vals: Vec<Option<Value>> = vec![None; n];
-    if pos.len() > n {
-        return Err(BindError {
-            msg: format!(
-                "{}() takes at most {} arguments, {} given ({})",
-                sig.name,
-                n,
-                pos.len(),
-                crate::api::describe(sig)
-            ),
-            arg: Some(n),
-        });
-    }
-    for (k, v) in pos.iter().enumerate() {
-        vals[k] = Some(v.clone());
-    }
-    for (ki, (name, v)) in kw.iter().enumerate() {
-        let Some(k) = params.iter().position(|p| p.name == name) else {
-            let valid: Vec<&str> = params.iter().map(|p| p.name).collect();
-            return Err(BindError {
-                msg: format!(
-                    "{}() got an unexpected keyword argument '{}'; valid keywords: {}",
-                    sig.name,
-                    name,
-                    valid.join(", ")
-                ),
-                arg: Some(pos.len() + ki),
-            });
-        };
-        if vals[k].is_some() {
-            return Err(BindError {
-                msg: format!("{}() got multiple values for argument '{}'", sig.name, name),
-                arg: Some(pos.len() + ki),
-            });
-        }
-        vals[k] = Some(v.clone());
-    }
-    let mut out = Vec::with_capacity(n);
-    let mut omitted = Vec::with_capacity(n);
-    for (k, p) in params.iter().enumerate() {
-        match vals[k].take() {
-            Some(v) => {
-                if !type_ok(p.ty, &v) {
-                    let argi = if k < pos.len() {
-                        k
-                    } else {
-                        pos.len() + kw.iter().position(|(nm, _)| nm == p.name).unwrap_or(0)
-                    };
-                    return Err(BindError {
-                        msg: format!(
-                            "{}() argument '{}': expected {}, found {}",
-                            sig.name,
-                            p.name,
-                            ty_name(p.ty),
-                            v.type_name()
-                        ),
-                        arg: Some(argi),
-                    });
-                }
-                let v = match (p.ty, &v) {
-                    (Ty::Float, Value::Int(i)) => Value::Float(*i as f64),
-                    (Ty::Bool, Value::Int(i)) => Value::Bool(*i != 0),
-                    (Ty::Seq | Ty::Names, Value::Range(..)) => {
-                        Value::list(v.seq().unwrap_or_default())
-                    }
-                    _ => v,
-                };
-                out.push(v);
-                omitted.push(false);
-            }
-            None => {
-                let d = match p.def {
-                    Def::Required => {
-                        return Err(BindError {
-                            msg: format!(
-                                "{}() missing required argument '{}' ({})",
-                                sig.name,
-                                p.name,
-                                crate::api::describe(sig)
-                            ),
-                            arg: None,
-                        })
-                    }
-                    Def::Bool(b) | Def::Warn(b) => Value::Bool(b),
-                    Def::Int(i) => Value::Int(i),
-                    Def::Float(f) => Value::Float(f),
-                    Def::Str(s) => Value::str(s),
-                    Def::Absent => Value::None,
-                };
-                out.push(d);
-                omitted.push(true);
-            }
-        }
-    }
-    Ok(Args {
-        params,
-        vals: out,
-        omitted,
-    })
 }

@@ -1,33 +1,19 @@
-//! The registry: one row per ESyS interaction `*Prms` class — its exact ESyS signature (keywords,
-//! positional order, defaults) and the builder that turns bound arguments into a Rust group.
-//! This is the only place where ESyS names (`RotFrictionPrms`, `normalK`) meet Rust names
-//! (`RotFriction`, `normal_k`). Adding a law: its file, plus one row here.
+//! The interaction registry: one row per ESyS interaction `*Prms` class — its exact ESyS
+//! signature (keywords, positional order, defaults) and the builder that turns bound arguments
+//! into an engine group ([`GroupSpec`]). This is the only place where ESyS names
+//! (`RotFrictionPrms`, `normalK`) meet Rust names (`RotFriction`, `normal_k`). Adding a law: its
+//! file in `crate::interactions`, plus one row here.
 
-use super::body::Gravity;
-use super::damping::{Damping, DampingKind};
-use super::dashpot::LinearDashpot;
-use super::elastic::{Elastic, ElasticScaling};
-use super::friction::NRotFriction;
-use super::rolling::{RollingFriction, RollingRadius};
-use super::rot_friction::RotFriction;
-use super::wall::WallLaw;
-use super::{Law, PairGroup};
-use crate::api::{opt, req, Def, Sig, Ty::*, P};
-use crate::input::deck::value::Args;
-
-/// What a Prms object becomes when a deck calls `createInteractionGroup`.
-pub enum GroupSpec {
-    Pair(PairGroup),
-    Wall {
-        name: String,
-        prms: &'static str,
-        wall: String,
-        normal_k: f64,
-        law: WallLaw,
-    },
-    Gravity(Gravity),
-    Damping(Damping),
-}
+use super::sig::{opt, req, Args, Def, Sig, Ty::*, P};
+use crate::interactions::body::Gravity;
+use crate::interactions::damping::{Damping, DampingKind};
+use crate::interactions::dashpot::LinearDashpot;
+use crate::interactions::elastic::{Elastic, ElasticScaling};
+use crate::interactions::friction::NRotFriction;
+use crate::interactions::rolling::{RollingFriction, RollingRadius};
+use crate::interactions::rot_friction::RotFriction;
+use crate::interactions::wall::WallLaw;
+use crate::interactions::{GroupSpec, Law, PairGroup};
 
 pub struct Row {
     pub sig: Sig,

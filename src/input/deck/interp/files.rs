@@ -1,0 +1,70 @@
+//! `open()` and file objects: under check nothing is written to disk.
+
+use super::*;
+
+impl Interp {
+    /// `open(path, mode)`. Writing (`w`, `a`): under check nothing is created or truncated (what
+    /// is written stays in memory, after the same checks the open would make); under
+    /// run the file is recorded for removal on failure only if this open created it or
+    /// truncated it (a pre-existing file opened for appending keeps its content). Reading takes
+    /// at most [`MAX_STR_BYTES`].
+    #[inline(never)] // keeps its large frame off the recursion path (see limits.rs)
+    pub(super) fn open_file(&mut self, full: PathBuf, mode: &str, sp: Sp) -> R<Value> {
+        let io = |e: std::io::Error| Ctl::Err(Error::io(&full, &e));
+        if !(mode.starts_with('w') || mode.starts_with('a')) {
+            if let Some(text) = self.dry.read(&full) {
+                return Ok(self.file_obj(full, None, Some(text)));
+            }
+            let f = std::fs::File::open(&full).map_err(io)?;
+            let mut text = String::new();
+            std::io::Read::read_to_string(
+                &mut std::io::Read::take(f, MAX_STR_BYTES as u64 + 1),
+                &mut text,
+            )
+            .map_err(io)?;
+            self.check_str_len(text.len(), sp)?;
+            return Ok(self.file_obj(full, None, Some(text)));
+        }
+        let existed = full.exists();
+        let out: Box<dyn std::io::Write> = if self.check_only {
+            self.dry
+                .open_write(&full, mode.starts_with('a'))
+                .map_err(io)?
+        } else {
+            let f = std::fs::OpenOptions::new()
+                .create(true)
+                .write(true)
+                .append(mode.starts_with('a'))
+                .truncate(mode.starts_with('w'))
+                .open(&full)
+                .map_err(io)?;
+            if !existed || mode.starts_with('w') {
+                match self.sims.last() {
+                    Some(m) => m.sim.borrow_mut().created.push(full.clone()),
+                    None => self.created_early.push(full.clone()),
+                }
+            }
+            Box::new(std::io::BufWriter::new(f))
+        };
+        let f = self.file_obj(full, Some(out), None);
+        if let Value::File(f) = &f {
+            self.files.retain(|w| w.strong_count() > 0);
+            self.files.push(Rc::downgrade(f));
+        }
+        Ok(f)
+    }
+
+    fn file_obj(
+        &self,
+        path: PathBuf,
+        out: Option<Box<dyn std::io::Write>>,
+        content: Option<String>,
+    ) -> Value {
+        Value::File(Rc::new(RefCell::new(FileObj {
+            path,
+            out,
+            content,
+            failed: self.write_failed.clone(),
+        })))
+    }
+}

@@ -1,0 +1,392 @@
+//! The `esys.lsm` binding layer: every class and method of ESyS-Particle 2.3.5's Python module
+//! that esys-rs implements, as tables of name, signature and body, shared by every front end.
+//!
+//! A front end (the built-in deck reader today, a CPython module later) converts its values into
+//! [`Val`], looks a class or method up here, binds the arguments against its [`Sig`] and calls its
+//! body; the body works on the engine (`crate::sim`, `crate::model`, `crate::output`) and never
+//! on the front end, which it reaches only through the [`Host`] trait (Runnable calls, check
+//! mode). A row holds its signature and its body together, so a signature without a body cannot
+//! compile. Names of the real module that esys-rs lacks are answered from the census
+//! ([`crate::census`]): "part of ESyS-Particle 2.3.5 but not implemented in esys-rs yet".
+//!
+//! Tables: [`lsmmpi`] (`LsmMpi`), [`particle`] (`RotSphere`, `NRotSphere`), [`prms`] (the
+//! output and checkpoint `*Prms`), [`interactions`] (interaction `*Prms`, one row per law),
+//! [`savers`] (what `createFieldSaver` and the checkpointers build), [`util`] (`Vec3`,
+//! `BoundingBox`), [`geometry`] (packers and blocks).
+
+pub mod geometry;
+pub mod interactions;
+pub mod lsmmpi;
+pub mod particle;
+pub mod prms;
+pub mod savers;
+pub mod sig;
+pub mod util;
+
+use crate::error::Error;
+use crate::math::Vec3;
+use crate::model::particles::ParticleData;
+pub use lsmmpi::LsmMpi;
+pub use prms::Prms;
+pub use sig::{bind, Args, BindError, Def, Sig, Ty, P};
+use std::cell::RefCell;
+use std::rc::Rc;
+
+/// Layers of one `FluxPlaneSaverPrms` (each position keeps `layers + 1` accumulators).
+pub const MAX_FLUX_LAYERS: i64 = 100_000;
+
+/// Accumulators of one `FluxPlaneSaverPrms` in all (positions x (layers + 1)).
+pub const MAX_FLUX_ACCUMULATORS: usize = 10_000_000;
+
+/// Workers along one axis of `LsmMpi(mpiDimList=...)` (far beyond any MPI run of ESyS).
+pub const MAX_MPI_DIM: i64 = 1_024;
+
+/// A front-end object the bindings only keep and hand back (a deck's Runnable instance), with
+/// the type name to show in messages.
+#[derive(Clone)]
+pub struct Foreign {
+    pub obj: Rc<dyn std::any::Any>,
+    pub type_name: &'static str,
+}
+
+/// A native `esys.lsm` object.
+#[derive(Clone)]
+pub enum Obj {
+    Sim(Rc<LsmMpi>),
+    /// A particle object (a copy, as ESyS's `getParticleList` returns): data, and whether it is
+    /// a `RotSphere`.
+    Particle(Rc<RefCell<ParticleData>>, bool),
+    /// A constructed `*Prms`: its class and bound arguments.
+    Prms(Rc<Prms>),
+}
+
+/// A value crossing the binding layer.
+#[derive(Clone)]
+pub enum Val {
+    None,
+    Bool(bool),
+    Int(i64),
+    Float(f64),
+    Str(Rc<str>),
+    Vec3(Vec3),
+    BBox(Vec3, Vec3),
+    List(Vec<Val>),
+    Tuple(Vec<Val>),
+    Obj(Obj),
+    Foreign(Foreign),
+}
+
+impl Val {
+    pub fn str(s: &str) -> Val {
+        Val::Str(Rc::from(s))
+    }
+    pub fn type_name(&self) -> &'static str {
+        match self {
+            Val::None => "NoneType",
+            Val::Bool(_) => "bool",
+            Val::Int(_) => "int",
+            Val::Float(_) => "float",
+            Val::Str(_) => "str",
+            Val::Vec3(_) => "Vec3",
+            Val::BBox(..) => "BoundingBox",
+            Val::List(_) => "list",
+            Val::Tuple(_) => "tuple",
+            Val::Obj(o) => o.type_name(),
+            Val::Foreign(f) => f.type_name,
+        }
+    }
+    pub fn truthy(&self) -> bool {
+        match self {
+            Val::None => false,
+            Val::Bool(b) => *b,
+            Val::Int(i) => *i != 0,
+            Val::Float(f) => *f != 0.0,
+            Val::Str(s) => !s.is_empty(),
+            Val::List(l) | Val::Tuple(l) => !l.is_empty(),
+            _ => true,
+        }
+    }
+    pub fn as_f64(&self) -> Option<f64> {
+        match self {
+            Val::Int(i) => Some(*i as f64),
+            Val::Float(f) => Some(*f),
+            Val::Bool(b) => Some(*b as i64 as f64),
+            _ => None,
+        }
+    }
+    pub fn as_i64(&self) -> Option<i64> {
+        match self {
+            Val::Int(i) => Some(*i),
+            Val::Bool(b) => Some(*b as i64),
+            _ => None,
+        }
+    }
+    /// Items of a list or tuple.
+    pub fn items(&self) -> Option<&[Val]> {
+        match self {
+            Val::List(l) | Val::Tuple(l) => Some(l),
+            _ => None,
+        }
+    }
+}
+
+impl Obj {
+    pub fn type_name(&self) -> &'static str {
+        match self {
+            Obj::Sim(_) => "LsmMpi",
+            Obj::Particle(_, true) => "RotSphere",
+            Obj::Particle(_, false) => "NRotSphere",
+            Obj::Prms(p) => p.class,
+        }
+    }
+}
+
+/// Why a binding failed.
+pub enum LsmError {
+    /// A message about this call; `arg` is the argument to point at (an index into the call's
+    /// arguments), or none for the call as a whole.
+    Call { arg: Option<usize>, msg: String },
+    /// An error that already knows its place (a `.geo` file's line, a failed write, an
+    /// interrupted run, an error inside a Runnable).
+    Err(Error),
+    /// The deck ended itself (`sys.exit` inside a Runnable).
+    Exit(i32),
+}
+
+impl LsmError {
+    pub fn call(msg: impl Into<String>) -> LsmError {
+        LsmError::Call {
+            arg: None,
+            msg: msg.into(),
+        }
+    }
+    pub fn arg(k: usize, msg: impl Into<String>) -> LsmError {
+        LsmError::Call {
+            arg: Some(k),
+            msg: msg.into(),
+        }
+    }
+}
+
+impl From<Error> for LsmError {
+    fn from(e: Error) -> LsmError {
+        LsmError::Err(e)
+    }
+}
+
+impl From<BindError> for LsmError {
+    fn from(e: BindError) -> LsmError {
+        LsmError::Call {
+            arg: e.arg,
+            msg: e.msg,
+        }
+    }
+}
+
+pub type Ret = Result<Val, LsmError>;
+
+/// What the bindings need of the front end that calls them.
+pub trait Host {
+    /// `esys-rs check`: bind and validate, run no time step, write nothing.
+    fn check_only(&self) -> bool;
+    /// Show a progress bar while `run()` steps.
+    fn progress(&self) -> bool;
+    /// A new `LsmMpi` exists (the front end keeps it, to finish or clean up its outputs).
+    fn adopt(&mut self, sim: &Rc<LsmMpi>);
+    /// Why `r` cannot be a Runnable (not an instance of a `Runnable` subclass with a `run`
+    /// method), or none.
+    fn runnable_problem(&self, r: &Val) -> Option<String>;
+    /// Call `r.run()`.
+    fn call_run(&mut self, r: &Val) -> Result<(), LsmError>;
+    /// Whether argument `k` of the current call is a temporary (an object made in the call
+    /// itself, that nothing else refers to).
+    fn temporary_arg(&self, k: usize) -> bool;
+}
+
+/// One method of a class whose receiver is an `R`: its signature and its body.
+pub struct Method<R: ?Sized + 'static> {
+    pub sig: Sig,
+    pub body: fn(&R, &Args, &mut dyn Host) -> Ret,
+}
+
+impl<R: ?Sized> Clone for Method<R> {
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+impl<R: ?Sized> Copy for Method<R> {}
+
+/// One class: the module that exports it, its constructor's signature and body.
+pub struct Class {
+    pub module: &'static str,
+    pub sig: Sig,
+    pub new: fn(&Args, &mut dyn Host) -> Ret,
+}
+
+/// Every class with a constructor, in every module.
+fn class_tables() -> [&'static [Class]; 5] {
+    [
+        lsmmpi::CLASSES,
+        particle::CLASSES,
+        prms::CLASSES,
+        util::CLASSES,
+        geometry::CLASSES,
+    ]
+}
+
+/// A class found by name: its module, constructor signature and body.
+#[derive(Clone, Copy)]
+pub struct ClassRef {
+    pub module: &'static str,
+    pub sig: &'static Sig,
+    pub new: fn(&Args, &mut dyn Host) -> Ret,
+}
+
+/// A class by name (interaction `*Prms` included).
+pub fn class(name: &str) -> Option<ClassRef> {
+    let c = class_tables()
+        .into_iter()
+        .flatten()
+        .find(|c| c.sig.name == name);
+    match c {
+        Some(c) => Some(ClassRef {
+            module: c.module,
+            sig: &c.sig,
+            new: c.new,
+        }),
+        None => interactions::row(name).map(|r| ClassRef {
+            module: "esys.lsm",
+            sig: &r.sig,
+            new: prms::make,
+        }),
+    }
+}
+
+/// Construct `name(pos, kw)`.
+pub fn construct(
+    name: &str,
+    pos: &[Val],
+    kw: &[(String, Val)],
+    host: &mut dyn Host,
+) -> Option<Ret> {
+    let c = class(name)?;
+    Some(
+        bind(c.sig, pos, kw)
+            .map_err(LsmError::from)
+            .and_then(|a| (c.new)(&a, host)),
+    )
+}
+
+/// Every name a module exports, for `from M import *`: esys-rs's classes, and the rest of the
+/// real module's names ([`crate::census`]) as placeholders.
+pub fn module_names(module: &str) -> Vec<&'static str> {
+    let mut v: Vec<&'static str> = class_tables()
+        .into_iter()
+        .flatten()
+        .filter(|c| c.module == module)
+        .map(|c| c.sig.name)
+        .collect();
+    if module == "esys.lsm" {
+        v.extend(interactions::ROWS.iter().map(|r| r.sig.name));
+        v.push("Runnable");
+    }
+    // every other name of the real module is there too, so that using it says "not implemented
+    // in esys-rs yet" rather than "not defined" (calling one that has no signature says so)
+    for n in crate::census::names(module) {
+        if !v.contains(&n) {
+            v.push(n);
+        }
+    }
+    v
+}
+
+/// The message for a method `class.name` esys-rs lacks: not yet implemented, or not in ESyS.
+fn missing_method(class: &str, name: &str) -> String {
+    let what = format!("{class}.{name}()");
+    crate::census::missing(&what, crate::census::has_method(class, name))
+}
+
+fn find<R: ?Sized>(table: &'static [Method<R>], name: &str) -> Option<&'static Method<R>> {
+    table.iter().find(|m| m.sig.name == name)
+}
+
+fn invoke<R: ?Sized>(
+    m: &'static Method<R>,
+    recv: &R,
+    pos: &[Val],
+    kw: &[(String, Val)],
+    host: &mut dyn Host,
+) -> Ret {
+    let a = bind(&m.sig, pos, kw)?;
+    (m.body)(recv, &a, host)
+}
+
+/// Whether `recv.name` is a method esys-rs implements; otherwise the error to show.
+pub fn method_check(recv: &Val, name: &str) -> Result<(), String> {
+    let found = match recv {
+        Val::Obj(Obj::Sim(_)) => find(lsmmpi::METHODS, name).is_some(),
+        Val::Obj(Obj::Particle(_, rot)) => find(particle::methods(*rot), name).is_some(),
+        Val::Obj(Obj::Prms(p)) => p.getter(name).is_some(),
+        Val::Vec3(_) => find(util::VEC3_METHODS, name).is_some(),
+        Val::BBox(..) => find(util::BBOX_METHODS, name).is_some(),
+        _ => false,
+    };
+    if found {
+        return Ok(());
+    }
+    Err(match recv {
+        Val::Obj(Obj::Sim(_)) | Val::Obj(Obj::Particle(..)) => {
+            missing_method(recv.type_name(), name)
+        }
+        Val::Vec3(_) => {
+            format!("Vec3 has no method '{name}' (ESyS's Vec3 is indexed: v[0], v[1], v[2])")
+        }
+        other => format!("{} has no method '{name}'", other.type_name()),
+    })
+}
+
+/// Call `recv.name(pos, kw)`.
+pub fn call_method(
+    recv: &Val,
+    name: &str,
+    pos: &[Val],
+    kw: &[(String, Val)],
+    host: &mut dyn Host,
+) -> Ret {
+    method_check(recv, name).map_err(LsmError::call)?;
+    let missing = || LsmError::call(format!("{} has no method '{name}'", recv.type_name()));
+    match recv {
+        Val::Obj(Obj::Sim(s)) => invoke(
+            find(lsmmpi::METHODS, name).ok_or_else(missing)?,
+            &**s,
+            pos,
+            kw,
+            host,
+        ),
+        Val::Obj(Obj::Particle(p, rot)) => {
+            let m = find(particle::methods(*rot), name).ok_or_else(missing)?;
+            invoke(m, &**p, pos, kw, host)
+        }
+        Val::Obj(Obj::Prms(p)) => {
+            if !pos.is_empty() || !kw.is_empty() {
+                return Err(LsmError::call(format!("{name}() takes no arguments")));
+            }
+            p.getter(name).ok_or_else(missing)
+        }
+        Val::Vec3(v) => invoke(
+            find(util::VEC3_METHODS, name).ok_or_else(missing)?,
+            v,
+            pos,
+            kw,
+            host,
+        ),
+        Val::BBox(lo, hi) => invoke(
+            find(util::BBOX_METHODS, name).ok_or_else(missing)?,
+            &(*lo, *hi),
+            pos,
+            kw,
+            host,
+        ),
+        _ => Err(missing()),
+    }
+}
