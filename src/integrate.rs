@@ -2,7 +2,7 @@
 //! first-order symplectic Euler, `v += F/m dt; x += v dt`, and for rotational spheres
 //! `w += M/I dt; q += dt/2 (0, w) q; q /= |q|` with a scalar inertia and no gyroscopic term.
 //! Non-dynamic particles are not moved but keep any velocity set on them (contact laws use it);
-//! non-rotational ones have `w = 0`.
+//! non-rotational ones have `w = 0` (their orientation is still renormalised).
 
 use crate::math::Quat;
 use crate::model::particles::Particles;
@@ -30,6 +30,12 @@ pub fn integrate(p: &mut Particles, dt: f64, rotational_type: bool) {
                 *q = rotate(*q, w, dt);
             } else {
                 *w = crate::math::Vec3::zeros();
+                // a non-rotational sphere still goes through the update with w = 0, which
+                // normalises an orientation set unnormalised (measured: setOrientation(0.9, 0.1,
+                // 0.2, 0.3) on a setParticleNonRotational sphere reads back normalised)
+                if dynamic[i] {
+                    *q = rotate(*q, w, dt);
+                }
             }
         }
     };

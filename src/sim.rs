@@ -45,6 +45,8 @@ pub struct Simulation {
     pub walls: Vec<Wall>,
     pub pairs: Vec<PairGroup>,
     pub wall_groups: Vec<WallGroup>,
+    /// The spheres' box when the run started ([`Self::initial_bounds`]).
+    init_bounds: Option<(Vec3, Vec3)>,
     pub gravity: Vec<Gravity>,
     pub damping: Vec<Damping>,
     /// `createExclusion` calls: no effect between contact groups (as in ESyS); kept for the bonded
@@ -111,6 +113,7 @@ impl Simulation {
             walls: Vec::new(),
             pairs: Vec::new(),
             wall_groups: Vec::new(),
+            init_bounds: None,
             gravity: Vec::new(),
             damping: Vec::new(),
             exclusions: Vec::new(),
@@ -250,6 +253,66 @@ impl Simulation {
             .ok_or_else(|| format!("no particle with id {id}"))?;
         f(&mut self.p, i);
         Ok(())
+    }
+
+    /// `applyForceToWall(interactionName, force)`: servo the wall of that wall interaction group
+    /// ([`WallGroup::servo`]).
+    pub fn apply_force_to_wall(
+        &mut self,
+        group: &str,
+        force: Vec3,
+    ) -> std::result::Result<(), String> {
+        let g = self
+            .wall_groups
+            .iter()
+            .find(|g| g.name == group)
+            .ok_or_else(|| format!("no wall interaction group named '{group}'"))?;
+        if !matches!(g.law, crate::interactions::wall::WallLaw::Elastic) {
+            return Err(format!("'{group}' is a {}: applyForceToWall on a bonded wall is part of ESyS-Particle 2.3.5 but not implemented in esys-rs yet", g.prms));
+        }
+        g.servo(&self.p, &mut self.walls, force);
+        Ok(())
+    }
+
+    /// `tagParticleNearestTo(tag, mask, pt)`: ESyS looks only in the neighbour-grid cell that
+    /// holds `pt` (cells as of the last rebuild), so nothing is tagged when that cell is empty,
+    /// even beside a particle (measured, /work/findings/particle_api.md §2). The nearest centre
+    /// there gets `(old & !mask) | (tag & mask)`.
+    pub fn tag_nearest_in_cell(&mut self, tag: i64, mask: i64, pt: Vec3) {
+        let Some(dom) = &self.domain else { return };
+        let cells = EsysCells::new(dom, self.grid_spacing);
+        let home = cells.cell_of(&pt);
+        let cell_of = |i: usize| {
+            self.cell_order
+                .cell(self.p.id[i])
+                .unwrap_or_else(|| cells.cell_of(&self.p.pos[i]))
+        };
+        let best = (0..self.p.len())
+            .filter(|&i| cell_of(i) == home)
+            .min_by(|&i, &j| {
+                (self.p.pos[i] - pt)
+                    .norm()
+                    .total_cmp(&(self.p.pos[j] - pt).norm())
+            });
+        if let Some(i) = best {
+            self.p.tag[i] = (self.p.tag[i] & !mask) | (tag & mask);
+        }
+    }
+
+    /// The box of the spheres now, radius included (`getCurMinMaxPt`).
+    pub fn bounds(&self) -> (Vec3, Vec3) {
+        let inf = Vec3::repeat(f64::INFINITY);
+        (0..self.p.len()).fold((inf, -inf), |(lo, hi), i| {
+            let r = Vec3::repeat(self.p.radius[i]);
+            (lo.inf(&(self.p.pos[i] - r)), hi.sup(&(self.p.pos[i] + r)))
+        })
+    }
+
+    /// The box of the spheres as the run began (`getInitMinMaxPt`): ESyS takes the positions
+    /// the particles were created at (a `setPosn` before `createParticle` counts, though
+    /// `getInitialPosn` does not show it) and keeps that box as they move (measured).
+    pub fn initial_bounds(&self) -> (Vec3, Vec3) {
+        self.init_bounds.unwrap_or_else(|| self.bounds())
     }
 
     pub fn wall_index(&self, name: &str) -> Option<usize> {
@@ -404,6 +467,7 @@ impl Simulation {
         self.stability_check();
         self.esys_compat_warnings();
         self.started = true;
+        self.init_bounds = Some(self.bounds());
         // ESyS order at t = 0: field savers (no interactions exist yet), neighbour search,
         // checkpoints. (Some decks with `createExclusion` make ESyS list candidate pairs in its
         // t = 0 interaction files; the rule is not determined yet, see the README.)
@@ -546,10 +610,12 @@ impl Simulation {
 
     fn rebuild_neighbours(&mut self) {
         let dom = self.domain.clone().expect("checked in start");
-        // wrap periodic axes; drop particles that left the domain (ESyS deletes them silently)
+        // wrap periodic axes; drop particles that left ESyS's neighbour table (ESyS deletes them
+        // silently)
         self.wrap_positions();
+        let table = EsysCells::new(&dom, self.grid_spacing);
         let outside: Vec<usize> = (0..self.p.len())
-            .filter(|&i| !dom.contains(&self.p.pos[i]))
+            .filter(|&i| !table.in_table(&self.p.pos[i], dom.periodic))
             .collect();
         if !outside.is_empty() {
             let ids: Vec<String> = outside
@@ -558,7 +624,7 @@ impl Simulation {
                 .map(|&i| self.p.id[i].to_string())
                 .collect();
             self.warn(format!(
-                "at time step {}: {} particle(s) left the spatial domain and were removed, as ESyS does (ids {}{})",
+                "at time step {}: {} particle(s) left the spatial domain (widened to whole grid cells, as ESyS's grid is) and were removed, as ESyS does (ids {}{})",
                 self.t,
                 outside.len(),
                 ids.join(", "),

@@ -205,5 +205,7 @@ cases!(
     runnable_wall,
     column_small,
     api_mix,
-    column_small_30k
+    column_small_30k,
+    particle_api,
+    wall_servo
 );

@@ -59,7 +59,21 @@ impl EsysCells {
         EsysCells { base, cell: gs, n }
     }
 
-    fn cell_of(&self, x: &Vec3) -> [i64; 3] {
+    /// Whether ESyS keeps a particle at `x` at a neighbour rebuild: inside its grid on every
+    /// non-periodic axis, i.e. the domain widened to whole cells. The cell count is
+    /// `ceil(length / gridSpacing)` in floating point, so a domain of six 3 mm cells from -4 to
+    /// 14 mm ((0.014 + 0.004) / 0.003 = 6.000000000000001) gets seven and a 1.5 mm margin on
+    /// each side, while -4 to 8 mm (exactly 4.0) gets none (measured with single spheres leaving such a domain through each
+    /// face: lost at x = -5.55 and 15.51 mm, y = -5.55 mm, z = -4.00 and 8.11 mm, each at the
+    /// first rebuild past the bound; findings/removal_experiment).
+    pub fn in_table(&self, x: &Vec3, periodic: [bool; 3]) -> bool {
+        (0..3).all(|k| {
+            let hi = self.base[k] + self.n[k] as f64 * self.cell;
+            periodic[k] || (x[k] >= self.base[k] && x[k] <= hi)
+        })
+    }
+
+    pub fn cell_of(&self, x: &Vec3) -> [i64; 3] {
         let mut c = [0i64; 3];
         for k in 0..3 {
             c[k] = ((x[k] - self.base[k]) / self.cell).floor() as i64;
@@ -77,6 +91,11 @@ pub struct CellOrder {
 }
 
 impl CellOrder {
+    /// The cell particle `id` was binned into at the last neighbour rebuild.
+    pub fn cell(&self, id: i64) -> Option<[i64; 3]> {
+        self.cell_of.get(&id).copied()
+    }
+
     /// Re-bin the particles (ids with their positions) as ESyS's rebuild does; `workers` is the
     /// deck's `mpiDimList`, which decides whether a move crosses into another worker's cells.
     pub fn update(&mut self, cells: &EsysCells, workers: [i64; 3], ids: &[i64], pos: &[Vec3]) {

@@ -93,6 +93,42 @@ impl WallGroup {
         self.tied = self.candidates.iter().map(|&i| tied(i as usize)).collect();
     }
 
+    /// ESyS's `applyForceToWall(group, force)` for an elastic wall: move the wall along
+    /// `u = force/|force|` until the force it exerts on its particles matches `force`
+    /// (measured bit for bit, /work/findings/particle_api.md §3). Each iteration takes the
+    /// reaction `R = -sum k (r - dist) n` and the stiffness `K = sum k`, `k = pi r normalK`, of the
+    /// candidates in contact, the signed error `s = (force + R).u`, and moves the wall by `s/K`
+    /// (by 1e-5 when nothing touches it); it stops once `s/|force|`, taken before the move, is at
+    /// most 1e-3, or after 50 moves. So an overshoot stops it, and a wall touching nothing moves
+    /// 5e-4 per call, as in ESyS. A zero force makes the position NaN, as in ESyS.
+    pub fn servo(&self, p: &Particles, walls: &mut [Wall], force: Vec3) {
+        const TOLERANCE: f64 = 1e-3;
+        const MAX_MOVES: usize = 50;
+        const FREE_STEP: f64 = 1e-5;
+        let w = &mut walls[self.wall];
+        let nf = force.norm();
+        let u = force / nf;
+        for moves in 1..=MAX_MOVES {
+            let (mut reaction, mut k_sum) = (Vec3::zeros(), 0.0);
+            for &i in &self.candidates {
+                let i = i as usize;
+                let r = p.radius[i];
+                let dist = (p.pos[i] - w.pos).dot(&w.normal);
+                if dist < r {
+                    let k = ESYS_PI * r * self.normal_k;
+                    reaction -= w.normal * (k * (r - dist));
+                    k_sum += k;
+                }
+            }
+            let s = (force + reaction).dot(&u);
+            let d = if k_sum > 0.0 { s / k_sum } else { FREE_STEP };
+            w.pos += u * d;
+            if !(s / nf > TOLERANCE && moves < MAX_MOVES) {
+                break;
+            }
+        }
+    }
+
     pub fn apply(&mut self, p: &mut Particles, walls: &mut [Wall]) {
         let w = &mut walls[self.wall];
         let dw = w.pos - w.init_pos;

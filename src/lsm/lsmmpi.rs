@@ -160,15 +160,12 @@ pub const METHODS: &[M] = &[
             none()
         }
     ),
-    row!(
-        sig!("setParticleNonTranslational"[req("tag", Int)]),
-        |m, a, _| {
-            m.sim
-                .borrow_mut()
-                .for_tag(a.i64("tag"), |p, i| p.translational[i] = false);
-            none()
-        }
-    ),
+    row!(sig!("setParticleNonTranslational" [req("tag", Int)]), |m, a, _| {
+        let mut s = m.sim.borrow_mut();
+        s.warn("setParticleNonTranslational: real ESyS-Particle 2.3.5 accepts this call but then hangs in run() (measured); esys-rs keeps those particles from translating".into());
+        s.for_tag(a.i64("tag"), |p, i| p.translational[i] = false);
+        none()
+    }),
     row!(
         sig!("setParticleVelocity" [req("id", Int), req("Velocity", Vec3)]),
         |m, a, _| {
@@ -210,17 +207,32 @@ pub const METHODS: &[M] = &[
             none()
         }
     ),
-    row!(
-        sig!("tagParticleNearestTo" [req("tag", Int), req("mask", Int), req("Position", Vec3)]),
-        |m, a, _| {
-            let mut s = m.sim.borrow_mut();
-            if let Some(i) = closest(&s, a.vec3("Position")) {
-                let (t, k) = (a.i64("tag"), a.i64("mask"));
-                s.p.tag[i] = (s.p.tag[i] & !k) | (t & k);
-            }
-            none()
-        }
-    ),
+    row!(sig!("tagParticleNearestTo" [req("tag", Int), req("mask", Int), req("Position", Vec3)]), |m, a, _| {
+        m.sim
+            .borrow_mut()
+            .tag_nearest_in_cell(a.i64("tag"), a.i64("mask"), a.vec3("Position"));
+        none()
+    }),
+    row!(sig!("getInitMinMaxPt" [req("initMinPt", Vec3), req("initMaxPt", Vec3)]), |m, _, host| {
+        let b = m.sim.borrow().initial_bounds();
+        host.set_arg(0, Val::Vec3(b.0))?;
+        host.set_arg(1, Val::Vec3(b.1))?;
+        none()
+    }),
+    row!(sig!("getCurMinMaxPt" [req("curMinPt", Vec3), req("curMaxPt", Vec3)]), |m, _, host| {
+        let b = m.sim.borrow().bounds();
+        host.set_arg(0, Val::Vec3(b.0))?;
+        host.set_arg(1, Val::Vec3(b.1))?;
+        none()
+    }),
+    row!(sig!("visitParticlesWithId" [req("idList", Seq), req("particleVisitor", Any)]), visit_particles),
+    row!(sig!("applyForceToWall" [req("interactionName", Str), req("force", Vec3)]), |m, a, _| {
+        m.sim
+            .borrow_mut()
+            .apply_force_to_wall(&a.string("interactionName"), a.vec3("force"))
+            .map_err(|e| fail(a, e))?;
+        none()
+    }),
     row!(
         sig!("createWall" [req("name", Str), req("posn", Vec3), req("normal", Vec3)]),
         create_wall
@@ -472,12 +484,36 @@ fn get_particle_list(m: &LsmMpi, a: &Args, _: &mut dyn Host) -> Ret {
 fn get_particle_posn(m: &LsmMpi, a: &Args, _: &mut dyn Host) -> Ret {
     let s = m.sim.borrow();
     let id = a.i64("id");
-    let i =
-        s.p.id
-            .iter()
-            .position(|&x| x == id)
-            .ok_or_else(|| fail(a, format!("no particle with id {id}")))?;
-    Ok(Val::Vec3(s.p.pos[i]))
+    // ESyS answers (0, 0, 0) for an id it does not have (measured)
+    let i = s.p.id.iter().position(|&x| x == id);
+    Ok(Val::Vec3(i.map_or_else(Vec3::zeros, |i| s.p.pos[i])))
+}
+
+/// `visitParticlesWithId(idList, visitor)`: ESyS calls `visitor.visitRotSphere(p)` (or
+/// `visitNRotSphere`) with a copy of each listed particle it has, in its storage order;
+/// the documented `visitParticle` is never called (measured). An empty list visits all.
+fn visit_particles(m: &LsmMpi, a: &Args, host: &mut dyn Host) -> Ret {
+    let ids: std::collections::HashSet<i64> = a
+        .seq("idList")
+        .unwrap_or_default()
+        .iter()
+        .filter_map(|v| v.as_i64())
+        .collect();
+    let (rot, copies) = {
+        let s = m.sim.borrow();
+        let copies: Vec<_> = (0..s.p.len())
+            .filter(|&i| ids.is_empty() || ids.contains(&s.p.id[i]))
+            .map(|i| s.p.get(i))
+            .collect();
+        (s.rotational(), copies)
+    };
+    let method = if rot { "visitRotSphere" } else { "visitNRotSphere" };
+    let visitor = a.get("particleVisitor");
+    for d in copies {
+        let p = Val::Obj(Obj::Particle(Rc::new(RefCell::new(d)), rot));
+        host.call_method(visitor, method, vec![p])?;
+    }
+    none()
 }
 
 /// The index of the particle nearest `pt` (the first of equals), if any.

@@ -58,6 +58,8 @@ pub enum Obj {
     Particle(Rc<RefCell<ParticleData>>, bool),
     /// A constructed `*Prms`: its class and bound arguments.
     Prms(Rc<Prms>),
+    /// A `Quaternion` (q0 the scalar part), changed in place by `normalise()`.
+    Quat(Rc<RefCell<[f64; 4]>>),
 }
 
 /// A value crossing the binding layer.
@@ -137,6 +139,7 @@ impl Obj {
             Obj::Particle(_, true) => "RotSphere",
             Obj::Particle(_, false) => "NRotSphere",
             Obj::Prms(p) => p.class,
+            Obj::Quat(_) => "Quaternion",
         }
     }
 }
@@ -198,6 +201,11 @@ pub trait Host {
     fn runnable_problem(&self, r: &Val) -> Option<String>;
     /// Call `r.run()`.
     fn call_run(&mut self, r: &Val) -> Result<(), LsmError>;
+    /// Call `obj.name(args)` (a deck object: a particle visitor).
+    fn call_method(&mut self, obj: &Val, name: &str, args: Vec<Val>) -> Ret;
+    /// Give positional argument `k` of the current call the value `v`: ESyS's out-parameters
+    /// (`getInitMinMaxPt(minPt, maxPt)` fills the two Vec3 it is given).
+    fn set_arg(&mut self, k: usize, v: Val) -> Result<(), LsmError>;
     /// Whether argument `k` of the current call is a temporary (an object made in the call
     /// itself, that nothing else refers to).
     fn temporary_arg(&self, k: usize) -> bool;
@@ -329,6 +337,7 @@ pub fn method_check(recv: &Val, name: &str) -> Result<(), String> {
         Val::Obj(Obj::Prms(p)) => p.getter(name).is_some(),
         Val::Vec3(_) => find(util::VEC3_METHODS, name).is_some(),
         Val::BBox(..) => find(util::BBOX_METHODS, name).is_some(),
+        Val::Obj(Obj::Quat(_)) => find(util::QUAT_METHODS, name).is_some(),
         _ => false,
     };
     if found {
@@ -373,6 +382,13 @@ pub fn call_method(
             }
             p.getter(name).ok_or_else(missing)
         }
+        Val::Obj(Obj::Quat(q)) => invoke(
+            find(util::QUAT_METHODS, name).ok_or_else(missing)?,
+            &**q,
+            pos,
+            kw,
+            host,
+        ),
         Val::Vec3(v) => invoke(
             find(util::VEC3_METHODS, name).ok_or_else(missing)?,
             v,

@@ -7,6 +7,7 @@ use super::{Args, Host, LsmError, LsmMpi, Prms, Ret, Val, MAX_FLUX_ACCUMULATORS,
 use crate::math::Vec3;
 use crate::output::checkpoint::{Checkpointer, RestartCheckpointer};
 use crate::output::savers::{self, Format, Saver};
+use crate::output::Schedule;
 use crate::sim::Simulation;
 
 pub fn create_field_saver(m: &LsmMpi, a: &Args, _: &mut dyn Host) -> Ret {
@@ -207,9 +208,7 @@ pub fn create_checkpointer(m: &LsmMpi, a: &Args, _: &mut dyn Host) -> Ret {
     if a.name() != "createRestartCheckPointer" {
         m.sim.borrow_mut().checkpoints.push(Checkpointer {
             prefix,
-            begin,
-            end,
-            incr,
+            when: Schedule::new(begin, end, incr),
         });
         return Ok(Val::None);
     }
@@ -226,9 +225,7 @@ pub fn create_checkpointer(m: &LsmMpi, a: &Args, _: &mut dyn Host) -> Ret {
     }
     m.sim.borrow_mut().restarts.push(RestartCheckpointer {
         prefix,
-        begin,
-        end,
-        incr,
+        when: Schedule::new(begin, end, incr),
         precision: precision as usize,
     });
     Ok(Val::None)

@@ -1,8 +1,11 @@
-//! `esys.lsm.util`: `Vec3` and `BoundingBox`. (Vec3 arithmetic and indexing are operators, done
+//! `esys.lsm.util`: `Vec3`, `BoundingBox` and `Quaternion` (also exported by
+//! `esys.lsm.geometry`). (Vec3 arithmetic and indexing are operators, done
 //! by the front end's language; the named methods are here.)
 
 use super::sig::{opt, req, Def, Ty::*};
-use super::{Class, Method, Val};
+use super::{Class, Method, Obj, Val};
+use std::cell::RefCell;
+use std::rc::Rc;
 use crate::math::{v3, Vec3};
 use crate::sig;
 
@@ -17,7 +20,84 @@ pub const CLASSES: &[Class] = &[
         sig: sig!("BoundingBox" [req("minPt", Vec3), req("maxPt", Vec3)]),
         new: |a, _| Ok(Val::BBox(a.vec3("minPt"), a.vec3("maxPt"))),
     },
+    Class {
+        module: "esys.lsm.util",
+        sig: QUATERNION,
+        new: new_quaternion,
+    },
+    Class {
+        module: "esys.lsm.geometry",
+        sig: QUATERNION,
+        new: new_quaternion,
+    },
 ];
+
+/// `Quaternion()` is the identity (measured).
+const QUATERNION: super::Sig = sig!("Quaternion" [opt("q0", Float, Def::Float(1.0)), opt("q1", Float, Def::Float(0.0)), opt("q2", Float, Def::Float(0.0)), opt("q3", Float, Def::Float(0.0))]);
+
+fn new_quaternion(a: &super::Args, _: &mut dyn super::Host) -> super::Ret {
+    Ok(quaternion([a.f64("q0"), a.f64("q1"), a.f64("q2"), a.f64("q3")]))
+}
+
+/// A new `Quaternion` object.
+pub fn quaternion(q: [f64; 4]) -> Val {
+    Val::Obj(Obj::Quat(Rc::new(RefCell::new(q))))
+}
+
+/// The components of a `Quaternion` value.
+pub fn quaternion_of(v: &Val) -> Option<[f64; 4]> {
+    match v {
+        Val::Obj(Obj::Quat(q)) => Some(*q.borrow()),
+        _ => None,
+    }
+}
+
+/// ESyS's `asAngleAxis()`: the Vec3 `angle * axis` with `angle = 2 acos(q0)` (q0 as it is, not
+/// normalised) and `axis = v/|v|`; the identity gives NaNs (measured, and `asAngleAxisPair()`
+/// returns the same Vec3, not a pair).
+fn angle_axis(q: &RefCell<[f64; 4]>) -> Val {
+    let q = *q.borrow();
+    let v = v3(q[1], q[2], q[3]);
+    let angle = 2.0 * q[0].acos();
+    Val::Vec3(v / v.norm() * angle)
+}
+
+pub const QUAT_METHODS: &[Method<RefCell<[f64; 4]>>] = &[
+    Method {
+        sig: sig!("toList" []),
+        body: |q, _, _| Ok(Val::List(q.borrow().iter().map(|&x| Val::Float(x)).collect())),
+    },
+    Method {
+        sig: sig!("toTuple" []),
+        body: |q, _, _| Ok(Val::Tuple(q.borrow().iter().map(|&x| Val::Float(x)).collect())),
+    },
+    Method {
+        sig: sig!("normalise" []),
+        body: |q, _, _| normalise(q),
+    },
+    Method {
+        sig: sig!("normalize" []),
+        body: |q, _, _| normalise(q),
+    },
+    Method {
+        sig: sig!("asAngleAxis" []),
+        body: |q, _, _| Ok(angle_axis(q)),
+    },
+    Method {
+        sig: sig!("asAngleAxisPair" []),
+        body: |q, _, _| Ok(angle_axis(q)),
+    },
+];
+
+/// In place, returning None (measured: (1,2,3,4) becomes (1,2,3,4)/sqrt(30)).
+fn normalise(q: &RefCell<[f64; 4]>) -> super::Ret {
+    let mut q = q.borrow_mut();
+    let n = q.iter().map(|x| x * x).sum::<f64>().sqrt();
+    for x in q.iter_mut() {
+        *x /= n;
+    }
+    Ok(Val::None)
+}
 
 fn floats(v: &Vec3) -> Vec<Val> {
     vec![Val::Float(v.x), Val::Float(v.y), Val::Float(v.z)]

@@ -18,9 +18,7 @@ use std::path::{Path, PathBuf};
 
 pub struct Checkpointer {
     pub prefix: String,
-    pub begin: i64,
-    pub end: i64,
-    pub incr: i64,
+    pub when: super::Schedule,
 }
 
 impl Checkpointer {
@@ -47,7 +45,7 @@ impl Checkpointer {
     }
 
     pub fn due(&self, t: i64) -> bool {
-        t >= self.begin && t <= self.end && (t - self.begin) % self.incr.max(1) == 0
+        self.when.due(t)
     }
 
     #[allow(clippy::too_many_arguments)]
@@ -135,9 +133,7 @@ fn base_name(prefix: &str) -> String {
 /// checked against ESyS's step by step.
 pub struct RestartCheckpointer {
     pub prefix: String,
-    pub begin: i64,
-    pub end: i64,
-    pub incr: i64,
+    pub when: super::Schedule,
     pub precision: usize,
 }
 
@@ -154,7 +150,7 @@ pub struct RestartView<'a> {
 
 impl RestartCheckpointer {
     pub fn due(&self, t: i64) -> bool {
-        t >= self.begin && t <= self.end && (t - self.begin) % self.incr.max(1) == 0
+        self.when.due(t)
     }
 
     pub fn write(&self, dir: &Path, v: &RestartView, created: &mut Vec<PathBuf>) -> Result<()> {
@@ -162,9 +158,7 @@ impl RestartCheckpointer {
         let v3 = |a: &crate::math::Vec3| format!("{} {} {}", n(a.x), n(a.y), n(a.z));
         let snap = Checkpointer {
             prefix: self.prefix.clone(),
-            begin: self.begin,
-            end: self.end,
-            incr: self.incr,
+            when: self.when,
         };
         let header = snap.header(v.t, v.num_steps, v.dt, v.domain);
         let mut d = String::new();

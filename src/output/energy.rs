@@ -159,9 +159,7 @@ pub struct Booked {
 
 pub struct Ledger {
     pub file_name: String,
-    pub begin: i64,
-    pub end: i64,
-    pub incr: i64,
+    pub when: super::Schedule,
     pub rows: Vec<Budget>,
     /// The running budget (cumulative terms, last state's stores).
     cur: Budget,
@@ -176,9 +174,7 @@ impl Ledger {
     pub fn new(file_name: String, begin: i64, end: i64, incr: i64) -> Ledger {
         Ledger {
             file_name,
-            begin,
-            end,
-            incr: incr.max(1),
+            when: super::Schedule::new(begin, end, incr),
             rows: Vec::new(),
             cur: Budget::default(),
             started: false,
@@ -189,7 +185,7 @@ impl Ledger {
     }
 
     fn due(&self, s: i64) -> bool {
-        s >= self.begin && s <= self.end && (s - self.begin) % self.incr == 0
+        self.when.due(s)
     }
 
     /// Book the work of a step (after its integration).

@@ -9,6 +9,31 @@ pub mod savers;
 pub mod status;
 
 use crate::error::{Error, Result};
+
+/// When an output writes: ESyS's `beginTimeStep, endTimeStep, timeStepIncr`, i.e. at every step
+/// t = begin + k*incr with t <= end (dossier §6.3). One type for every saver, checkpointer and
+/// esys-rs output, so they all agree on it.
+#[derive(Debug, Clone, Copy)]
+pub struct Schedule {
+    pub begin: i64,
+    pub end: i64,
+    /// At least 1 (the bindings reject 0 and negative increments).
+    pub incr: i64,
+}
+
+impl Schedule {
+    pub fn new(begin: i64, end: i64, incr: i64) -> Schedule {
+        Schedule {
+            begin,
+            end,
+            incr: incr.max(1),
+        }
+    }
+
+    pub fn due(&self, t: i64) -> bool {
+        t >= self.begin && t <= self.end && (t - self.begin) % self.incr == 0
+    }
+}
 use std::io::Write;
 use std::path::{Path, PathBuf};
 

@@ -126,9 +126,7 @@ pub struct Saver {
     pub source: Source,
     pub file_name: String,
     pub format: Format,
-    pub begin: i64,
-    pub end: i64,
-    pub incr: i64,
+    pub when: super::Schedule,
     count: u64,
     series: Option<std::io::BufWriter<std::fs::File>>,
 }
@@ -154,16 +152,14 @@ impl Saver {
             source,
             file_name,
             format,
-            begin,
-            end,
-            incr: incr.max(1),
+            when: super::Schedule::new(begin, end, incr),
             count: 0,
             series: None,
         }
     }
 
     pub fn due(&self, t: i64) -> bool {
-        t >= self.begin && t <= self.end && (t - self.begin) % self.incr == 0
+        self.when.due(t)
     }
 
     /// Write one save. `dir` is the run's working directory; created files are pushed to `created`.

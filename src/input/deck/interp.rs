@@ -65,6 +65,9 @@ pub struct Interp {
     /// For each argument of the `esys.lsm` call being made: whether it is a call expression
     /// (a temporary object, see [`lsm::Host::temporary_arg`]).
     temp_args: Vec<bool>,
+    /// For each positional argument of that call: the target it could be assigned to (a name,
+    /// attribute or item), for ESyS's out-parameters ([`lsm::Host::set_arg`]).
+    lsm_targets: Vec<Option<Expr>>,
     /// The span of the `esys.lsm` call in flight (where a Runnable's `run()` is called from).
     lsm_sp: Sp,
     /// Only check: parse and bind, do not run time steps.
@@ -111,6 +114,7 @@ impl Interp {
             src: Vec::new(),
             frames: Vec::new(),
             temp_args: Vec::new(),
+            lsm_targets: Vec::new(),
             lsm_sp: Sp { start: 0, end: 0 },
             sims: Vec::new(),
             check_only: false,

@@ -825,6 +825,34 @@ impl<'a> Parser<'a> {
         Ok(Expr::Slice(lo, hi, step, sp(s0, self.prev_end())))
     }
 
+    /// The rest of a comprehension after `item for`: `target in iter [if cond]`. A generator
+    /// expression is evaluated as a list comprehension (the deck language has no lazy
+    /// generators; every use decks make of them consumes them whole).
+    fn comprehension(&mut self, item: Expr, s0: usize) -> Result<Expr> {
+        let target = self.target_list()?;
+        if !self.eat_kw("in") {
+            return Err(self.expected("'in'"));
+        }
+        let iter = self.or_test()?;
+        let cond = if self.eat_kw("if") {
+            Some(Box::new(self.or_test()?))
+        } else {
+            None
+        };
+        if self.is_kw("for") {
+            return Err(self.err_here(
+                "unsupported Python construct: nested comprehensions".into(),
+            ));
+        }
+        Ok(Expr::ListComp(
+            Box::new(item),
+            Box::new(target),
+            Box::new(iter),
+            cond,
+            sp(s0, self.prev_end()),
+        ))
+    }
+
     fn call_args(&mut self) -> Result<Vec<Arg>> {
         let mut args = Vec::new();
         while !self.is_op(")") {
@@ -841,9 +869,13 @@ impl<'a> Parser<'a> {
                 args.push(Arg::Kw(n, v, sp(a0, self.prev_end())));
             } else {
                 let v = self.expr()?;
-                if self.is_kw("for") {
-                    return Err(self.err_here("unsupported Python construct: generator expressions; use a list comprehension [...]".into()));
-                }
+                // a generator expression as an argument is evaluated as the list it yields
+                // (what `join`, `sum`, `sorted`, `min`, `max`, `list` and `tuple` take)
+                let v = if self.eat_kw("for") {
+                    self.comprehension(v, a0)?
+                } else {
+                    v
+                };
                 args.push(Arg::Pos(v));
             }
             if !self.eat_op(",") {
@@ -894,8 +926,10 @@ impl<'a> Parser<'a> {
                     return Ok(Expr::Tuple(vec![], sp(s0, self.prev_end())));
                 }
                 let first = self.expr()?;
-                if self.is_kw("for") {
-                    return Err(self.err_here("unsupported Python construct: generator expressions; use a list comprehension [...]".into()));
+                if self.eat_kw("for") {
+                    let c = self.comprehension(first, s0)?;
+                    self.expect_op(")")?;
+                    return Ok(c.with_end(self.prev_end()));
                 }
                 if self.eat_op(")") {
                     return Ok(first);
@@ -916,29 +950,9 @@ impl<'a> Parser<'a> {
                 if !self.is_op("]") {
                     let first = self.expr()?;
                     if self.eat_kw("for") {
-                        let target = self.target_list()?;
-                        if !self.eat_kw("in") {
-                            return Err(self.expected("'in'"));
-                        }
-                        let iter = self.or_test()?;
-                        let cond = if self.eat_kw("if") {
-                            Some(Box::new(self.or_test()?))
-                        } else {
-                            None
-                        };
-                        if self.is_kw("for") {
-                            return Err(self.err_here(
-                                "unsupported Python construct: nested comprehensions".into(),
-                            ));
-                        }
+                        let c = self.comprehension(first, s0)?;
                         self.expect_op("]")?;
-                        return Ok(Expr::ListComp(
-                            Box::new(first),
-                            Box::new(target),
-                            Box::new(iter),
-                            cond,
-                            sp(s0, self.prev_end()),
-                        ));
+                        return Ok(c.with_end(self.prev_end()));
                     }
                     items.push(first);
                     while self.eat_op(",") {

@@ -201,11 +201,7 @@ impl Interp {
                             .map(|(i, v)| Value::Tuple(Rc::new(vec![Value::Int(i as i64), v])))
                             .collect(),
                     )),
-                    "sorted" => {
-                        let mut v = items;
-                        self.sort_values(&mut v, sp)?;
-                        Ok(Value::list(v))
-                    }
+                    "sorted" => Ok(Value::list(self.sort_with(items, &kw, sp)?)),
                     "sum" => {
                         let mut acc = Value::Int(0);
                         for v in items {

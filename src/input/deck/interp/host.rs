@@ -65,6 +65,13 @@ fn foreign(f: &lsm::Foreign) -> Value {
         .unwrap_or(Value::None)
 }
 
+/// What an `esys.lsm` call in flight tells the bindings' [`lsm::Host`] questions.
+struct LsmCall {
+    temp_args: Vec<bool>,
+    lsm_targets: Vec<Option<Expr>>,
+    lsm_sp: Sp,
+}
+
 /// A call's arguments for the bindings: positional, and keyword.
 type LsmArgs = (Vec<Val>, Vec<(String, Val)>);
 
@@ -95,18 +102,34 @@ impl Interp {
 
     /// Note which arguments of the call are temporaries, and where the call is, for the
     /// bindings' [`lsm::Host`] questions.
-    fn enter_lsm(&mut self, sp: Sp, call_args: Option<&Vec<Arg>>) -> (Vec<bool>, Sp) {
-        let temps = call_args
-            .map(|a| {
-                a.iter()
-                    .map(|x| matches!(x, Arg::Pos(Expr::Call(..)) | Arg::Kw(_, Expr::Call(..), _)))
-                    .collect()
+    fn enter_lsm(&mut self, sp: Sp, call_args: Option<&Vec<Arg>>) -> LsmCall {
+        let args = call_args.map(|a| a.as_slice()).unwrap_or_default();
+        let temps = args
+            .iter()
+            .map(|x| matches!(x, Arg::Pos(Expr::Call(..)) | Arg::Kw(_, Expr::Call(..), _)))
+            .collect();
+        // positional arguments a result can be assigned to (ESyS's out-parameters)
+        let targets = args
+            .iter()
+            .map(|x| match x {
+                Arg::Pos(e @ (Expr::Name(..) | Expr::Attr(..) | Expr::Subscript(..))) => {
+                    Some(e.clone())
+                }
+                _ => None,
             })
-            .unwrap_or_default();
-        (
-            std::mem::replace(&mut self.temp_args, temps),
-            std::mem::replace(&mut self.lsm_sp, sp),
-        )
+            .collect();
+        LsmCall {
+            temp_args: std::mem::replace(&mut self.temp_args, temps),
+            lsm_targets: std::mem::replace(&mut self.lsm_targets, targets),
+            lsm_sp: std::mem::replace(&mut self.lsm_sp, sp),
+        }
+    }
+
+    /// Back to the enclosing call's state after an `esys.lsm` call (a Runnable's calls nest).
+    fn leave_lsm(&mut self, saved: LsmCall) {
+        self.temp_args = saved.temp_args;
+        self.lsm_targets = saved.lsm_targets;
+        self.lsm_sp = saved.lsm_sp;
     }
 
     /// An `esys.lsm` constructor: `RotFrictionPrms(...)`, `Vec3(...)`, `LsmMpi(...)`.
@@ -123,7 +146,7 @@ impl Interp {
         let (p, k) = self.to_vals(&pos, &kw, sp)?;
         let saved = self.enter_lsm(sp, call_args);
         let r = lsm::construct(name, &p, &k, self);
-        (self.temp_args, self.lsm_sp) = saved;
+        self.leave_lsm(saved);
         match r {
             None => Err(self.err(
                 sp,
@@ -150,7 +173,7 @@ impl Interp {
         let (p, k) = self.to_vals(&pos, &kw, sp)?;
         let saved = self.enter_lsm(sp, call_args);
         let r = lsm::call_method(&recv, name, &p, &k, self);
-        (self.temp_args, self.lsm_sp) = saved;
+        self.leave_lsm(saved);
         r.map(from_val).map_err(|e| self.lsm_err(e, arg_sp))
     }
 }
@@ -225,6 +248,25 @@ impl lsm::Host for Interp {
                 }))
             }
             other => other.map(|_| ()).map_err(ctl_to_lsm),
+        }
+    }
+
+    fn call_method(&mut self, obj: &Val, name: &str, args: Vec<Val>) -> lsm::Ret {
+        let sp = self.lsm_sp;
+        let o = from_val(obj.clone());
+        let m = self.getattr(o, name, sp).map_err(ctl_to_lsm)?;
+        let args = args.into_iter().map(from_val).collect();
+        let r = self.call(m, args, vec![], sp).map_err(ctl_to_lsm)?;
+        to_val(&r, 0).map_err(LsmError::call)
+    }
+
+    fn set_arg(&mut self, k: usize, v: Val) -> Result<(), LsmError> {
+        match self.lsm_targets.get(k).cloned().flatten() {
+            Some(target) => self.assign(&target, from_val(v)).map_err(ctl_to_lsm),
+            None => Err(LsmError::arg(
+                k,
+                "this argument receives a result: pass a variable (ESyS fills it in place)",
+            )),
         }
     }
 

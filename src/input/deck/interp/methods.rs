@@ -145,8 +145,8 @@ impl Interp {
                         .ok_or_else(|| self.err(sp, "value is not in list"))
                 }
                 "sort" => {
-                    let mut v = l.borrow().clone();
-                    self.sort_values(&mut v, sp)?;
+                    let v = l.borrow().clone();
+                    let v = self.sort_with(v, &kw, sp)?;
                     *l.borrow_mut() = v;
                     Ok(Value::None)
                 }
@@ -234,10 +234,40 @@ impl Interp {
         }
     }
 
-    /// Python's `list.sort()`: stable, by `<` alone (a NaN is only not less than anything), an
+    /// `sorted(items, key=f, reverse=b)` and `list.sort(key=f, reverse=b)`.
+    pub(super) fn sort_with(
+        &mut self,
+        items: Vec<Value>,
+        kw: &[(String, Value)],
+        sp: Sp,
+    ) -> R<Vec<Value>> {
+        let (mut key, mut reverse) = (Value::None, false);
+        for (k, v) in kw {
+            match k.as_str() {
+                "key" => key = v.clone(),
+                "reverse" => reverse = v.truthy(),
+                _ => return Err(self.err(sp, format!("sort() got an unexpected keyword argument '{k}'"))),
+            }
+        }
+        let mut keyed = Vec::with_capacity(items.len());
+        for x in items {
+            let k = match &key {
+                Value::None => x.clone(),
+                f => self.call(f.clone(), vec![x.clone()], vec![], sp)?,
+            };
+            keyed.push((k, x));
+        }
+        self.sort_keyed(&mut keyed, reverse, sp)?;
+        Ok(keyed.into_iter().map(|(_, x)| x).collect())
+    }
+
+    /// Python's sort: stable, by `<` alone (a NaN is only not less than anything), an
     /// error for values `<` is not defined between. A bottom-up merge sort of its own: Rust's
     /// sort may panic when the comparison is not a total order, and a NaN makes it none.
-    pub(super) fn sort_values(&self, v: &mut Vec<Value>, sp: Sp) -> R<()> {
+    ///
+    /// Sort (key, item) pairs by key, stably (with `reverse`, equal keys keep their order too, as
+    /// in Python).
+    fn sort_keyed(&self, v: &mut Vec<(Value, Value)>, reverse: bool, sp: Sp) -> R<()> {
         let lt = |a: &Value, b: &Value| match order(a, b) {
             Some(o) => Some(o == std::cmp::Ordering::Less),
             None if a.as_f64().is_some() && b.as_f64().is_some() => Some(false),
@@ -255,8 +285,9 @@ impl Interp {
                 let (mid, hi) = ((lo + width).min(n), (lo + 2 * width).min(n));
                 let (mut i, mut j) = (lo, mid);
                 while i < mid && j < hi {
-                    // the right run's item goes first only if strictly less: stable
-                    let right = lt(&v[j], &v[i]).ok_or_else(|| {
+                    // the right run's item goes first only if strictly before: stable
+                    let (a, b) = if reverse { (&v[i].0, &v[j].0) } else { (&v[j].0, &v[i].0) };
+                    let right = lt(a, b).ok_or_else(|| {
                         self.err(sp, "cannot sort values that do not compare ('<' is not defined between them)")
                     })?;
                     let k = if right { &mut j } else { &mut i };
