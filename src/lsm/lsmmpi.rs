@@ -160,12 +160,15 @@ pub const METHODS: &[M] = &[
             none()
         }
     ),
-    row!(sig!("setParticleNonTranslational" [req("tag", Int)]), |m, a, _| {
-        let mut s = m.sim.borrow_mut();
-        s.warn("setParticleNonTranslational: real ESyS-Particle 2.3.5 accepts this call but then hangs in run() (measured); esys-rs keeps those particles from translating".into());
-        s.for_tag(a.i64("tag"), |p, i| p.translational[i] = false);
-        none()
-    }),
+    row!(
+        sig!("setParticleNonTranslational"[req("tag", Int)]),
+        |m, a, _| {
+            let mut s = m.sim.borrow_mut();
+            s.warn("setParticleNonTranslational: real ESyS-Particle 2.3.5 accepts this call but then hangs in run() (measured); esys-rs keeps those particles from translating".into());
+            s.for_tag(a.i64("tag"), |p, i| p.translational[i] = false);
+            none()
+        }
+    ),
     row!(
         sig!("setParticleVelocity" [req("id", Int), req("Velocity", Vec3)]),
         |m, a, _| {
@@ -207,32 +210,47 @@ pub const METHODS: &[M] = &[
             none()
         }
     ),
-    row!(sig!("tagParticleNearestTo" [req("tag", Int), req("mask", Int), req("Position", Vec3)]), |m, a, _| {
-        m.sim
-            .borrow_mut()
-            .tag_nearest_in_cell(a.i64("tag"), a.i64("mask"), a.vec3("Position"));
-        none()
-    }),
-    row!(sig!("getInitMinMaxPt" [req("initMinPt", Vec3), req("initMaxPt", Vec3)]), |m, _, host| {
-        let b = m.sim.borrow().initial_bounds();
-        host.set_arg(0, Val::Vec3(b.0))?;
-        host.set_arg(1, Val::Vec3(b.1))?;
-        none()
-    }),
-    row!(sig!("getCurMinMaxPt" [req("curMinPt", Vec3), req("curMaxPt", Vec3)]), |m, _, host| {
-        let b = m.sim.borrow().bounds();
-        host.set_arg(0, Val::Vec3(b.0))?;
-        host.set_arg(1, Val::Vec3(b.1))?;
-        none()
-    }),
-    row!(sig!("visitParticlesWithId" [req("idList", Seq), req("particleVisitor", Any)]), visit_particles),
-    row!(sig!("applyForceToWall" [req("interactionName", Str), req("force", Vec3)]), |m, a, _| {
-        m.sim
-            .borrow_mut()
-            .apply_force_to_wall(&a.string("interactionName"), a.vec3("force"))
-            .map_err(|e| fail(a, e))?;
-        none()
-    }),
+    row!(
+        sig!("tagParticleNearestTo" [req("tag", Int), req("mask", Int), req("Position", Vec3)]),
+        |m, a, _| {
+            m.sim
+                .borrow_mut()
+                .tag_nearest_in_cell(a.i64("tag"), a.i64("mask"), a.vec3("Position"));
+            none()
+        }
+    ),
+    row!(
+        sig!("getInitMinMaxPt" [req("initMinPt", Vec3), req("initMaxPt", Vec3)]),
+        |m, _, host| {
+            let b = m.sim.borrow().initial_bounds();
+            host.set_arg(0, Val::Vec3(b.0))?;
+            host.set_arg(1, Val::Vec3(b.1))?;
+            none()
+        }
+    ),
+    row!(
+        sig!("getCurMinMaxPt" [req("curMinPt", Vec3), req("curMaxPt", Vec3)]),
+        |m, _, host| {
+            let b = m.sim.borrow().bounds();
+            host.set_arg(0, Val::Vec3(b.0))?;
+            host.set_arg(1, Val::Vec3(b.1))?;
+            none()
+        }
+    ),
+    row!(
+        sig!("visitParticlesWithId" [req("idList", Seq), req("particleVisitor", Any)]),
+        visit_particles
+    ),
+    row!(
+        sig!("applyForceToWall" [req("interactionName", Str), req("force", Vec3)]),
+        |m, a, _| {
+            m.sim
+                .borrow_mut()
+                .apply_force_to_wall(&a.string("interactionName"), a.vec3("force"))
+                .map_err(|e| fail(a, e))?;
+            none()
+        }
+    ),
     row!(
         sig!("createWall" [req("name", Str), req("posn", Vec3), req("normal", Vec3)]),
         create_wall
@@ -507,7 +525,11 @@ fn visit_particles(m: &LsmMpi, a: &Args, host: &mut dyn Host) -> Ret {
             .collect();
         (s.rotational(), copies)
     };
-    let method = if rot { "visitRotSphere" } else { "visitNRotSphere" };
+    let method = if rot {
+        "visitRotSphere"
+    } else {
+        "visitNRotSphere"
+    };
     let visitor = a.get("particleVisitor");
     for d in copies {
         let p = Val::Obj(Obj::Particle(Rc::new(RefCell::new(d)), rot));

@@ -58,7 +58,7 @@ macro_rules! get {
 macro_rules! set {
     ($name:literal, $key:literal, $ty:expr, $f:expr) => {
         Method {
-            sig: sig!($name [req($key, $ty)]),
+            sig: sig!($name[req($key, $ty)]),
             body: |p: &Particle, a, _| {
                 $f(&mut *p.borrow_mut(), a);
                 Ok(Val::None)
@@ -119,11 +119,21 @@ const COMMON: &[Method<Particle>] = &[
     get!("getMass", |d: &ParticleData| Val::Float(d.mass)),
     get!("getRad", |d: &ParticleData| Val::Float(d.radius)),
     get!("getRadius", |d: &ParticleData| Val::Float(d.radius)),
-    set!("setTag", "tag", Int, |d: &mut ParticleData, a: &super::Args| d.tag = a.i64("tag")),
+    set!(
+        "setTag",
+        "tag",
+        Int,
+        |d: &mut ParticleData, a: &super::Args| d.tag = a.i64("tag")
+    ),
     set!("setPosn", "posn", Vec3, set_posn),
     set!("setPosition", "posn", Vec3, set_posn),
     set!("setLinearVelocity", "velocity", Vec3, set_velocity),
-    set!("setLinearAcceleration", "acceleration", Vec3, set_acceleration),
+    set!(
+        "setLinearAcceleration",
+        "acceleration",
+        Vec3,
+        set_acceleration
+    ),
 ];
 
 const ROT_ONLY: &[Method<Particle>] = &[
@@ -132,15 +142,23 @@ const ROT_ONLY: &[Method<Particle>] = &[
     get!("getOrientation", |d: &ParticleData| {
         super::util::quaternion([d.quat.w, d.quat.i, d.quat.j, d.quat.k])
     }),
-    set!("setAngularVelocity", "angularVelocity", Vec3, |d: &mut ParticleData, a: &super::Args| {
-        d.angvel = a.vec3("angularVelocity")
-    }),
-    set!("setAngularAcceleration", "angularAcceleration", Vec3, |d: &mut ParticleData, a: &super::Args| {
-        d.moment = a.vec3("angularAcceleration") * inertia(d)
-    }),
+    set!(
+        "setAngularVelocity",
+        "angularVelocity",
+        Vec3,
+        |d: &mut ParticleData, a: &super::Args| { d.angvel = a.vec3("angularVelocity") }
+    ),
+    set!(
+        "setAngularAcceleration",
+        "angularAcceleration",
+        Vec3,
+        |d: &mut ParticleData, a: &super::Args| {
+            d.moment = a.vec3("angularAcceleration") * inertia(d)
+        }
+    ),
     // stored as given, not normalised (measured)
     Method {
-        sig: sig!("setOrientation" [req("orientation", Any)]),
+        sig: sig!("setOrientation"[req("orientation", Any)]),
         body: |p, a, _| {
             let q = super::util::quaternion_of(a.get("orientation")).ok_or_else(|| {
                 super::LsmError::arg(

@@ -4,10 +4,10 @@
 
 use super::sig::{opt, req, Def, Ty::*};
 use super::{Class, Method, Obj, Val};
-use std::cell::RefCell;
-use std::rc::Rc;
 use crate::math::{v3, Vec3};
 use crate::sig;
+use std::cell::RefCell;
+use std::rc::Rc;
 
 pub const CLASSES: &[Class] = &[
     Class {
@@ -36,7 +36,12 @@ pub const CLASSES: &[Class] = &[
 const QUATERNION: super::Sig = sig!("Quaternion" [opt("q0", Float, Def::Float(1.0)), opt("q1", Float, Def::Float(0.0)), opt("q2", Float, Def::Float(0.0)), opt("q3", Float, Def::Float(0.0))]);
 
 fn new_quaternion(a: &super::Args, _: &mut dyn super::Host) -> super::Ret {
-    Ok(quaternion([a.f64("q0"), a.f64("q1"), a.f64("q2"), a.f64("q3")]))
+    Ok(quaternion([
+        a.f64("q0"),
+        a.f64("q1"),
+        a.f64("q2"),
+        a.f64("q3"),
+    ]))
 }
 
 /// A new `Quaternion` object.
@@ -65,11 +70,19 @@ fn angle_axis(q: &RefCell<[f64; 4]>) -> Val {
 pub const QUAT_METHODS: &[Method<RefCell<[f64; 4]>>] = &[
     Method {
         sig: sig!("toList" []),
-        body: |q, _, _| Ok(Val::List(q.borrow().iter().map(|&x| Val::Float(x)).collect())),
+        body: |q, _, _| {
+            Ok(Val::List(
+                q.borrow().iter().map(|&x| Val::Float(x)).collect(),
+            ))
+        },
     },
     Method {
         sig: sig!("toTuple" []),
-        body: |q, _, _| Ok(Val::Tuple(q.borrow().iter().map(|&x| Val::Float(x)).collect())),
+        body: |q, _, _| {
+            Ok(Val::Tuple(
+                q.borrow().iter().map(|&x| Val::Float(x)).collect(),
+            ))
+        },
     },
     Method {
         sig: sig!("normalise" []),

@@ -36,7 +36,16 @@ impl Expr {
     /// A comprehension whose span ends at `end` (its closing bracket).
     pub fn with_end(self, end: usize) -> Expr {
         match self {
-            Expr::ListComp(a, b, c, d, s) => Expr::ListComp(a, b, c, d, Sp { start: s.start, end }),
+            Expr::ListComp(a, b, c, d, s) => Expr::ListComp(
+                a,
+                b,
+                c,
+                d,
+                Sp {
+                    start: s.start,
+                    end,
+                },
+            ),
             other => other,
         }
     }

@@ -840,9 +840,7 @@ impl<'a> Parser<'a> {
             None
         };
         if self.is_kw("for") {
-            return Err(self.err_here(
-                "unsupported Python construct: nested comprehensions".into(),
-            ));
+            return Err(self.err_here("unsupported Python construct: nested comprehensions".into()));
         }
         Ok(Expr::ListComp(
             Box::new(item),

@@ -76,12 +76,7 @@ struct LsmCall {
 type LsmArgs = (Vec<Val>, Vec<(String, Val)>);
 
 impl Interp {
-    fn to_vals(
-        &self,
-        pos: &[Value],
-        kw: &[(String, Value)],
-        sp: Sp,
-    ) -> R<LsmArgs> {
+    fn to_vals(&self, pos: &[Value], kw: &[(String, Value)], sp: Sp) -> R<LsmArgs> {
         let conv = |v: &Value| to_val(v, 0).map_err(|m| self.err(sp, m));
         let p = pos.iter().map(conv).collect::<R<Vec<_>>>()?;
         let k = kw

@@ -246,7 +246,12 @@ impl Interp {
             match k.as_str() {
                 "key" => key = v.clone(),
                 "reverse" => reverse = v.truthy(),
-                _ => return Err(self.err(sp, format!("sort() got an unexpected keyword argument '{k}'"))),
+                _ => {
+                    return Err(self.err(
+                        sp,
+                        format!("sort() got an unexpected keyword argument '{k}'"),
+                    ))
+                }
             }
         }
         let mut keyed = Vec::with_capacity(items.len());
@@ -286,7 +291,11 @@ impl Interp {
                 let (mut i, mut j) = (lo, mid);
                 while i < mid && j < hi {
                     // the right run's item goes first only if strictly before: stable
-                    let (a, b) = if reverse { (&v[i].0, &v[j].0) } else { (&v[j].0, &v[i].0) };
+                    let (a, b) = if reverse {
+                        (&v[i].0, &v[j].0)
+                    } else {
+                        (&v[j].0, &v[i].0)
+                    };
                     let right = lt(a, b).ok_or_else(|| {
                         self.err(sp, "cannot sort values that do not compare ('<' is not defined between them)")
                     })?;
