@@ -1405,7 +1405,7 @@ impl Interp {
                 if name == "Runnable" {
                     return Ok(Value::None);
                 }
-                self.construct(name, pos, kw, sp, &arg_sp, args)
+                self.lsm_call(None, name, pos, kw, sp, &arg_sp, args)
             }
             Value::NativeMethod(recv, name) => {
                 self.native_method(*recv, &name, pos, kw, sp, &arg_sp, args)

@@ -127,36 +127,13 @@ impl Interp {
         self.lsm_sp = saved.lsm_sp;
     }
 
-    /// An `esys.lsm` constructor: `RotFrictionPrms(...)`, `Vec3(...)`, `LsmMpi(...)`.
-    #[inline(never)] // keeps its large frame off the recursion path (see limits.rs)
-    pub(super) fn construct(
-        &mut self,
-        name: &str,
-        pos: Vec<Value>,
-        kw: Vec<(String, Value)>,
-        sp: Sp,
-        arg_sp: &dyn Fn(Option<usize>) -> Sp,
-        call_args: Option<&Vec<Arg>>,
-    ) -> R<Value> {
-        let (p, k) = self.to_vals(&pos, &kw, sp)?;
-        let saved = self.enter_lsm(sp, call_args);
-        let r = lsm::construct(name, &p, &k, self);
-        self.leave_lsm(saved);
-        match r {
-            None => Err(self.err(
-                sp,
-                format!("{name} is part of ESyS-Particle 2.3.5 but not implemented in esys-rs yet"),
-            )),
-            Some(r) => r.map(from_val).map_err(|e| self.lsm_err(e, arg_sp)),
-        }
-    }
-
-    /// A method of a native `esys.lsm` object: `sim.run()`, `p.getPosn()`, `v.norm()`.
+    /// An `esys.lsm` call: a constructor (`recv` none: `RotFrictionPrms(...)`, `LsmMpi(...)`)
+    /// or a method of a native object (`sim.run()`, `p.getPosn()`, `v.norm()`).
     #[allow(clippy::too_many_arguments)]
     #[inline(never)] // keeps its large frame off the recursion path (see limits.rs)
-    pub(super) fn lsm_method(
+    pub(super) fn lsm_call(
         &mut self,
-        recv: &Value,
+        recv: Option<&Value>,
         name: &str,
         pos: Vec<Value>,
         kw: Vec<(String, Value)>,
@@ -164,10 +141,20 @@ impl Interp {
         arg_sp: &dyn Fn(Option<usize>) -> Sp,
         call_args: Option<&Vec<Arg>>,
     ) -> R<Value> {
-        let recv = to_val(recv, 0).map_err(|m| self.err(sp, m))?;
+        let recv = match recv {
+            Some(r) => Some(to_val(r, 0).map_err(|m| self.err(sp, m))?),
+            None => None,
+        };
         let (p, k) = self.to_vals(&pos, &kw, sp)?;
         let saved = self.enter_lsm(sp, call_args);
-        let r = lsm::call_method(&recv, name, &p, &k, self);
+        let r = match &recv {
+            Some(v) => lsm::call_method(v, name, &p, &k, self),
+            None => lsm::construct(name, &p, &k, self).unwrap_or_else(|| {
+                Err(LsmError::call(format!(
+                    "{name} is part of ESyS-Particle 2.3.5 but not implemented in esys-rs yet"
+                )))
+            }),
+        };
         self.leave_lsm(saved);
         r.map(from_val).map_err(|e| self.lsm_err(e, arg_sp))
     }

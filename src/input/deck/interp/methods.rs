@@ -26,7 +26,7 @@ impl Interp {
         match &recv {
             Value::ApiClass("Runnable") => Ok(Value::None),
             Value::Obj(_) | Value::Vec3(_) | Value::BBox(..) => {
-                self.lsm_method(&recv, name, pos, kw, sp, arg_sp, call_args)
+                self.lsm_call(Some(&recv), name, pos, kw, sp, arg_sp, call_args)
             }
             Value::Str(s) => match name {
                 "format" => Ok(Value::str(&self.str_format(s, &pos, &kw, sp)?)),
