@@ -276,7 +276,7 @@ impl Simulation {
 
     /// `tagParticleNearestTo(tag, mask, pt)`: ESyS looks only in the neighbour-grid cell that
     /// holds `pt` (cells as of the last rebuild), so nothing is tagged when that cell is empty,
-    /// even beside a particle (measured, /work/findings/particle_api.md §2). The nearest centre
+    /// even beside a particle (measured, reference_data/esys/findings/particle_api.md §2). The nearest centre
     /// there gets `(old & !mask) | (tag & mask)`.
     pub fn tag_nearest_in_cell(&mut self, tag: i64, mask: i64, pt: Vec3) {
         let Some(dom) = &self.domain else { return };

@@ -65,7 +65,7 @@ impl EsysCells {
     /// 14 mm ((0.014 + 0.004) / 0.003 = 6.000000000000001) gets seven and a 1.5 mm margin on
     /// each side, while -4 to 8 mm (exactly 4.0) gets none (measured with single spheres leaving such a domain through each
     /// face: lost at x = -5.55 and 15.51 mm, y = -5.55 mm, z = -4.00 and 8.11 mm, each at the
-    /// first rebuild past the bound; findings/removal_experiment).
+    /// first rebuild past the bound; reference_data/esys/findings/removal_experiment).
     pub fn in_table(&self, x: &Vec3, periodic: [bool; 3]) -> bool {
         (0..3).all(|k| {
             let hi = self.base[k] + self.n[k] as f64 * self.cell;

@@ -95,7 +95,7 @@ impl WallGroup {
 
     /// ESyS's `applyForceToWall(group, force)` for an elastic wall: move the wall along
     /// `u = force/|force|` until the force it exerts on its particles matches `force`
-    /// (measured bit for bit, /work/findings/particle_api.md §3). Each iteration takes the
+    /// (measured bit for bit, reference_data/esys/findings/particle_api.md §3). Each iteration takes the
     /// reaction `R = -sum k (r - dist) n` and the stiffness `K = sum k`, `k = pi r normalK`, of the
     /// candidates in contact, the signed error `s = (force + R).u`, and moves the wall by `s/K`
     /// (by 1e-5 when nothing touches it); it stops once `s/|force|`, taken before the move, is at

@@ -68,7 +68,7 @@ macro_rules! set {
 }
 
 /// ESyS keeps a particle's force, and returns an acceleration as `F * (1/m)`; setting one stores
-/// `F = a m` (measured bit for bit over 2000 random cases, /work/findings/particle_api.md §1.2).
+/// `F = a m` (measured bit for bit over 2000 random cases, reference_data/esys/findings/particle_api.md §1.2).
 fn acceleration(d: &ParticleData) -> Val {
     Val::Vec3(d.force * (1.0 / d.mass))
 }
