@@ -207,5 +207,6 @@ cases!(
     api_mix,
     column_small_30k,
     particle_api,
-    wall_servo
+    wall_servo,
+    block_pack
 );

@@ -126,6 +126,10 @@ pub const METHODS: &[M] = &[
         sig!("createParticle"[req("particle", Any)]),
         create_particle
     ),
+    row!(
+        sig!("createParticles"[req("iterable", Any)]),
+        create_particles
+    ),
     row!(sig!("getNumParticles" []), |m, _, _| Ok(Val::Int(
         m.sim.borrow().p.len() as i64
     ))),
@@ -482,6 +486,47 @@ fn create_particle(m: &LsmMpi, a: &Args, _: &mut dyn Host) -> Ret {
         .borrow_mut()
         .add_particle(&d)
         .map_err(|e| fail(a, e))?;
+    none()
+}
+
+/// `createParticles(iterable)`: every sphere of a collection (a block, a packer's
+/// `getSimpleSphereCollection()`) or of a list of spheres becomes a particle with its id, tag,
+/// position, radius and mass unchanged (measured: the mass is not taken from a density).
+fn create_particles(m: &LsmMpi, a: &Args, _: &mut dyn Host) -> Ret {
+    let spheres: Vec<super::geometry::Sphere> = match a.get("iterable") {
+        Val::Obj(Obj::Spheres(c)) => c.borrow().items.clone(),
+        v => match v.items() {
+            Some(items) => items
+                .iter()
+                .map(|x| {
+                    super::geometry::sphere_of(x).ok_or_else(|| {
+                        fail(
+                            a,
+                            format!("expected SimpleSpheres, found a {}", x.type_name()),
+                        )
+                    })
+                })
+                .collect::<Result<_, _>>()?,
+            None => {
+                return Err(fail(
+                    a,
+                    format!(
+                        "expected a sphere collection or a list of spheres, found {}",
+                        v.type_name()
+                    ),
+                ))
+            }
+        },
+    };
+    let mut s = m.sim.borrow_mut();
+    for x in spheres {
+        let mut d = crate::model::particles::ParticleData::new(x.id, x.pos, x.radius, x.mass);
+        d.tag = x.tag;
+        s.add_particle(&d).map_err(|e| {
+            let dup = e.contains("exists already");
+            fail(a, if dup { format!("{e} (real ESyS accepts duplicate ids silently, measured; esys-rs needs unique ids: give the spheres of each collection their own range of ids)") } else { e })
+        })?;
+    }
     none()
 }
 

@@ -60,6 +60,10 @@ pub enum Obj {
     Prms(Rc<Prms>),
     /// A `Quaternion` (q0 the scalar part), changed in place by `normalise()`.
     Quat(Rc<RefCell<[f64; 4]>>),
+    /// A `SimpleSphere`.
+    Sphere(Rc<RefCell<geometry::Sphere>>),
+    /// A sphere collection: `SimpleSphereCollection` or a lattice block.
+    Spheres(Rc<RefCell<geometry::Spheres>>),
 }
 
 /// A value crossing the binding layer.
@@ -140,6 +144,8 @@ impl Obj {
             Obj::Particle(_, false) => "NRotSphere",
             Obj::Prms(p) => p.class,
             Obj::Quat(_) => "Quaternion",
+            Obj::Sphere(_) => "SimpleSphere",
+            Obj::Spheres(c) => c.borrow().class,
         }
     }
 }
@@ -338,6 +344,8 @@ pub fn method_check(recv: &Val, name: &str) -> Result<(), String> {
         Val::Vec3(_) => find(util::VEC3_METHODS, name).is_some(),
         Val::BBox(..) => find(util::BBOX_METHODS, name).is_some(),
         Val::Obj(Obj::Quat(_)) => find(util::QUAT_METHODS, name).is_some(),
+        Val::Obj(Obj::Sphere(_)) => find(geometry::SPHERE_METHODS, name).is_some(),
+        Val::Obj(Obj::Spheres(_)) => find(geometry::COLLECTION_METHODS, name).is_some(),
         _ => false,
     };
     if found {
@@ -364,45 +372,47 @@ pub fn call_method(
 ) -> Ret {
     method_check(recv, name).map_err(LsmError::call)?;
     let missing = || LsmError::call(format!("{} has no method '{name}'", recv.type_name()));
+    macro_rules! run {
+        ($table:expr, $recv:expr) => {
+            invoke(
+                find($table, name).ok_or_else(missing)?,
+                $recv,
+                pos,
+                kw,
+                host,
+            )
+        };
+    }
     match recv {
-        Val::Obj(Obj::Sim(s)) => invoke(
-            find(lsmmpi::METHODS, name).ok_or_else(missing)?,
-            &**s,
-            pos,
-            kw,
-            host,
-        ),
-        Val::Obj(Obj::Particle(p, rot)) => {
-            let m = find(particle::methods(*rot), name).ok_or_else(missing)?;
-            invoke(m, &**p, pos, kw, host)
-        }
+        Val::Obj(Obj::Sim(s)) => run!(lsmmpi::METHODS, &**s),
+        Val::Obj(Obj::Particle(p, rot)) => run!(particle::methods(*rot), &**p),
         Val::Obj(Obj::Prms(p)) => {
             if !pos.is_empty() || !kw.is_empty() {
                 return Err(LsmError::call(format!("{name}() takes no arguments")));
             }
             p.getter(name).ok_or_else(missing)
         }
-        Val::Obj(Obj::Quat(q)) => invoke(
-            find(util::QUAT_METHODS, name).ok_or_else(missing)?,
-            &**q,
-            pos,
-            kw,
-            host,
-        ),
-        Val::Vec3(v) => invoke(
-            find(util::VEC3_METHODS, name).ok_or_else(missing)?,
-            v,
-            pos,
-            kw,
-            host,
-        ),
-        Val::BBox(lo, hi) => invoke(
-            find(util::BBOX_METHODS, name).ok_or_else(missing)?,
-            &(*lo, *hi),
-            pos,
-            kw,
-            host,
-        ),
+        Val::Obj(Obj::Quat(q)) => run!(util::QUAT_METHODS, &**q),
+        Val::Obj(Obj::Sphere(x)) => run!(geometry::SPHERE_METHODS, &**x),
+        Val::Obj(Obj::Spheres(c)) => run!(geometry::COLLECTION_METHODS, &**c),
+        Val::Vec3(v) => run!(util::VEC3_METHODS, v),
+        Val::BBox(lo, hi) => run!(util::BBOX_METHODS, &(*lo, *hi)),
         _ => Err(missing()),
+    }
+}
+
+/// The items of an iterable native object (`for s in block:`), if it is one.
+pub fn items_of(o: &Obj) -> Option<Vec<Val>> {
+    match o {
+        Obj::Spheres(c) => Some(geometry::items(c)),
+        _ => None,
+    }
+}
+
+/// A class attribute: `Orientation.XZY`.
+pub fn class_attr(class: &str, name: &str) -> Option<Val> {
+    match class {
+        "Orientation" => geometry::orientation(name).map(Val::Int),
+        _ => None,
     }
 }

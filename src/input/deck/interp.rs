@@ -1170,6 +1170,10 @@ impl Interp {
                 Value::Float(a.y),
                 Value::Float(a.z),
             ]),
+            Value::Obj(o) => match lsm::items_of(o) {
+                Some(items) => Ok(items.into_iter().map(host::from_val).collect()),
+                None => Err(self.err(sp, format!("a {} is not iterable", v.type_name()))),
+            },
             _ => Err(self.err(sp, format!("a {} is not iterable", v.type_name()))),
         }
     }
@@ -1335,6 +1339,9 @@ impl Interp {
                     format!("class '{}' has no attribute '{}'", c.name, name),
                 )
             }),
+            Value::ApiClass(c) if lsm::class_attr(c, name).is_some() => Ok(host::from_val(
+                lsm::class_attr(c, name).unwrap_or(lsm::Val::None),
+            )),
             Value::ApiClass("Runnable") if name == "__init__" => {
                 Ok(Value::NativeMethod(Box::new(o.clone()), Rc::from(name)))
             }

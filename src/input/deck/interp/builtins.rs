@@ -113,6 +113,9 @@ impl Interp {
                     Value::Vec3(_) => 3,
                     Value::List(l) => l.borrow().len(),
                     Value::Tuple(t) => t.len(),
+                    Value::Obj(o) if lsm::items_of(o).is_some() => {
+                        lsm::items_of(o).map_or(0, |v| v.len())
+                    }
                     // CPython: OverflowError beyond sys.maxsize
                     Value::Range(a, b, s) => usize::try_from(range_len(*a, *b, *s))
                         .ok()

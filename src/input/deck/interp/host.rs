@@ -40,7 +40,7 @@ fn to_val(v: &Value, depth: usize) -> Result<Val, String> {
 }
 
 /// A value the bindings return, as a deck value.
-fn from_val(v: Val) -> Value {
+pub(super) fn from_val(v: Val) -> Value {
     match v {
         Val::None => Value::None,
         Val::Bool(b) => Value::Bool(b),
