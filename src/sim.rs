@@ -45,6 +45,9 @@ pub struct Simulation {
     pub walls: Vec<Wall>,
     pub pairs: Vec<PairGroup>,
     pub wall_groups: Vec<WallGroup>,
+    /// Interaction histories of a loaded checkpoint, given to the RotFriction groups at the
+    /// start ([`Self::load_restart`]).
+    restored: Option<Vec<Vec<crate::input::restart::RestartFriction>>>,
     /// The spheres' box when the run started ([`Self::initial_bounds`]).
     init_bounds: Option<(Vec3, Vec3)>,
     pub gravity: Vec<Gravity>,
@@ -114,6 +117,7 @@ impl Simulation {
             pairs: Vec::new(),
             wall_groups: Vec::new(),
             init_bounds: None,
+            restored: None,
             gravity: Vec::new(),
             damping: Vec::new(),
             exclusions: Vec::new(),
@@ -173,6 +177,12 @@ impl Simulation {
                 ));
             }
         }
+        self.insert_particle(d)
+    }
+
+    /// Add a particle wherever it is (a checkpoint's particle may be in ESyS's margin around the
+    /// domain), after the checks every particle needs.
+    fn insert_particle(&mut self, d: &ParticleData) -> std::result::Result<(), String> {
         if !d.pos.iter().all(|x| x.is_finite()) {
             return Err(format!(
                 "particle {} has a non-finite position ({}, {}, {})",
@@ -474,7 +484,85 @@ impl Simulation {
         self.sort_by_id();
         self.write_savers()?;
         self.sort_and_rebuild();
+        if let Some(saved) = self.restored.take() {
+            self.restore_interactions(&saved);
+        }
         self.write_checkpoints()
+    }
+
+    /// `loadCheckPoint`: the particles, the time step and the walls' positions of a restart
+    /// checkpoint (reference_data/esys/findings/restart.md). As in ESyS, dt and numTimeSteps stay
+    /// the deck's, walls are matched by name (others are left alone), and the RotFriction
+    /// histories go to the deck's RotFriction groups, which must exist already, in the same
+    /// number. The particles are stored in id order: that is what continues ESyS's
+    /// uninterrupted run bit for bit (ESyS itself does so only from a file in id order).
+    pub fn load_restart(
+        &mut self,
+        r: crate::input::restart::Restart,
+    ) -> std::result::Result<(), String> {
+        if self.started {
+            return Err("the simulation has run already: load the checkpoint before run()".into());
+        }
+        let dom = self.domain.clone().ok_or(
+            "call setSpatialDomain(...) before loadCheckPoint (the checkpoint's grid must match)",
+        )?;
+        if dom.periodic.iter().any(|&p| p) || r.periodic.iter().any(|&p| p) {
+            return Err(
+                "loading a checkpoint of a periodic domain is not implemented in esys-rs yet"
+                    .into(),
+            );
+        }
+        let fric = self
+            .pairs
+            .iter()
+            .filter(|g| matches!(g.law, crate::interactions::Law::RotFriction(_)))
+            .count();
+        if fric != r.friction.len() {
+            return Err(format!("the checkpoint has {} RotFriction group(s), the deck {fric} (ESyS: \"number of dynamic interaction groups differ between snapshot and script!\"); create them before loadCheckPoint", r.friction.len()));
+        }
+        if !self.p.is_empty() {
+            return Err(format!(
+                "the deck has {} particles already; a checkpoint brings its own",
+                self.p.len()
+            ));
+        }
+        let mut parts = r.particles;
+        parts.sort_by_key(|x| x.data.id);
+        for x in &parts {
+            self.insert_particle(&x.data)?;
+            let i = self.p.len() - 1;
+            self.p.rebuild_pos[i] = x.old_pos;
+            self.p.dynamic[i] = x.dynamic;
+            self.p.rotational[i] = x.rotational && x.dynamic;
+            if let Some(inertia) = x.inertia {
+                self.p.inertia[i] = inertia;
+            }
+        }
+        for w in &r.walls {
+            if let Some(k) = self.wall_index(&w.name) {
+                let wall = &mut self.walls[k];
+                wall.pos = w.pos;
+                wall.init_pos = w.init_pos;
+                wall.normal = w.normal;
+            }
+        }
+        self.t = r.t;
+        self.restored = Some(r.friction);
+        Ok(())
+    }
+
+    /// At the start of a loaded run: the checkpoint's interactions take their history, and the
+    /// neighbour update the checkpoint write forced is still due (ESyS re-bins at the write and
+    /// updates the interactions at the next step, as an uninterrupted run does).
+    fn restore_interactions(&mut self, saved: &[Vec<crate::input::restart::RestartFriction>]) {
+        let mut k = 0;
+        for g in self.pairs.iter_mut() {
+            if matches!(g.law, crate::interactions::Law::RotFriction(_)) {
+                g.restore(&saved[k], &self.p.id);
+                k += 1;
+            }
+        }
+        self.rebuild_pending = true;
     }
 
     /// A finite box; a periodic axis needs a length > 0 (positions are wrapped modulo it).
@@ -970,6 +1058,18 @@ impl Simulation {
         }
         let t = self.t;
         let dom = self.domain.clone().expect("checked in start");
+        let restart_due = self.restarts.iter().any(|c| c.due(t));
+        if restart_due && t > 0 {
+            // ESyS forces a neighbour search before a restart checkpoint (dossier §5.1, step 7):
+            // the particles are re-binned now (the dump, and a snapshot of the same step, show
+            // old position = position), but the interaction objects are only updated at the
+            // next step (measured: a pair that just separated is still dumped as touching), so
+            // the rebuild itself happens then. (at t = 0 that search is the initial build,
+            // which has just happened)
+            self.wrap_positions();
+            self.p.rebuild_pos.clone_from(&self.p.pos);
+            self.rebuild_pending = true;
+        }
         for c in &self.checkpoints {
             if c.due(t) {
                 c.write(
@@ -984,17 +1084,7 @@ impl Simulation {
                 )?;
             }
         }
-        if self.restarts.iter().any(|c| c.due(t)) {
-            // ESyS forces a neighbour search before a restart checkpoint (dossier §5.1, step 7):
-            // the particles are re-binned now (the dump shows old position = position), but the
-            // interaction objects are only updated at the next step (measured: a pair that just
-            // separated is still dumped as touching), so the rebuild itself happens then.
-            // (at t = 0 that search is the initial build, which has just happened)
-            if t > 0 {
-                self.wrap_positions();
-                self.p.rebuild_pos.clone_from(&self.p.pos);
-                self.rebuild_pending = true;
-            }
+        if restart_due {
             let view = RestartView {
                 num_steps: self.num_steps,
                 dt: self.dt,

@@ -20,12 +20,61 @@ use esys_compare::{diff_series, series_in, FileDiff, Style};
 const DRIFT_FACTOR: f64 = 10.0;
 
 fn skip(name: &str) -> bool {
-    name == "COMMAND" || name.ends_with(".log") || name.starts_with("snap_t=")
+    name == "COMMAND" || name.ends_with(".log") || is_checkpoint(name)
 }
 
-/// Snapshot checkpoints (`CheckPointPrms`): ESyS lists particles in its cell order and writes no
-/// revision number in the header, so data lines are compared sorted by id (their 5th token) and
-/// the header's version line is left out; every number must agree to its 9 printed digits.
+/// Checkpoint files, `<prefix>_t=<step>_<rank>.txt` (snapshots and restart dumps).
+fn is_checkpoint(name: &str) -> bool {
+    name.contains("_t=") && name.ends_with(".txt")
+}
+
+/// A checkpoint's text with ESyS's arbitrary orders taken out: the header without its version
+/// line (ESyS writes no revision number there, esys-rs writes 0 so that the file loads), and in
+/// a data file the particle lines sorted by id (ESyS lists them in its cell order), and a
+/// restart dump's interaction lines sorted (ESyS lists them in its storage order).
+fn canonical(file: &str, text: &str) -> String {
+    let lines: Vec<&str> = text.lines().collect();
+    if file.ends_with("_0.txt") {
+        return lines
+            .iter()
+            .enumerate()
+            .filter(|(k, _)| *k != 4)
+            .map(|(_, l)| *l)
+            .collect::<Vec<_>>()
+            .join("\n");
+    }
+    // a restart dump starts with the grid's base point and first cell: 3 numbers each
+    let restart = lines.len() > 2 && lines[0].split_whitespace().count() == 3;
+    let head = if restart { 2 } else { 0 };
+    let n: usize = lines[head].trim().parse().unwrap();
+    let mut out: Vec<&str> = lines[..=head].to_vec();
+    let mut body: Vec<&str> = lines[head + 1..=head + n].to_vec();
+    body.sort_by_key(|l| {
+        l.split_whitespace()
+            .nth(4)
+            .and_then(|t| t.parse::<i64>().ok())
+    });
+    out.extend(body);
+    let mut rest = &lines[head + n + 1..];
+    while !rest.is_empty() {
+        // a block of interactions: type, count, lines (the lines sorted)
+        if rest.len() > 1 && rest[0] == "RotFriction" {
+            let m: usize = rest[1].trim().parse().unwrap_or(0);
+            out.extend(&rest[..2]);
+            let mut block: Vec<&str> = rest[2..2 + m].to_vec();
+            block.sort();
+            out.extend(block);
+            rest = &rest[2 + m..];
+        } else {
+            out.push(rest[0]);
+            rest = &rest[1..];
+        }
+    }
+    out.join("\n")
+}
+
+/// Checkpoints (`CheckPointPrms` snapshots and `RestartCheckPointPrms` dumps), compared in
+/// [`canonical`] form: every number must agree to 9 digits (a snapshot's printed precision).
 fn check_snapshots(
     name: &str,
     a: &std::path::Path,
@@ -36,7 +85,7 @@ fn check_snapshots(
     let mut files: Vec<_> = std::fs::read_dir(a)
         .unwrap()
         .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
-        .filter(|f| f.starts_with("snap_t="))
+        .filter(|f| is_checkpoint(f))
         .collect();
     files.sort();
     for f in files {
@@ -45,29 +94,7 @@ fn check_snapshots(
             failures.push(format!("{name}: esys-rs wrote no {f}"));
             continue;
         };
-        let canon = |t: &str| -> String {
-            let lines: Vec<&str> = t.lines().collect();
-            if f.ends_with("_0.txt") {
-                return lines
-                    .iter()
-                    .enumerate()
-                    .filter(|(k, _)| *k != 4)
-                    .map(|(_, l)| *l)
-                    .collect::<Vec<_>>()
-                    .join("\n");
-            }
-            let n: usize = lines[0].trim().parse().unwrap();
-            let mut body: Vec<&str> = lines[1..=n].to_vec();
-            body.sort_by_key(|l| {
-                l.split_whitespace()
-                    .nth(4)
-                    .and_then(|t| t.parse::<i64>().ok())
-            });
-            let mut out = vec![lines[0]];
-            out.extend(body);
-            out.extend(&lines[n + 1..]);
-            out.join("\n")
-        };
+        let canon = |t: &str| canonical(&f, t);
         let d =
             esys_compare::diff_text(&canon(&theirs), &canon(&mine), Style { g_digits: 9 }, false);
         if let Some(m) = d.structure {
@@ -174,7 +201,9 @@ fn case(name: &str) {
     }
     let snaps = check_snapshots(name, &a, dir.path(), &mut failures);
     if snaps > 0 {
-        report.push(format!("snapshot files (sorted by id, 9 digits): {snaps}"));
+        report.push(format!(
+            "checkpoint files (particles by id, 9 digits): {snaps}"
+        ));
     }
     println!("case {name}:\n  {}", report.join("\n  "));
     assert!(
@@ -208,5 +237,6 @@ cases!(
     column_small_30k,
     particle_api,
     wall_servo,
-    block_pack
+    block_pack,
+    restart
 );

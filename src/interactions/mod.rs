@@ -738,6 +738,40 @@ impl PairGroup {
         })
     }
 
+    /// Give the interactions of a loaded checkpoint their history: each contact the file lists
+    /// (by particle ids) takes its stiffnesses, flags and shear force, and the file's order
+    /// becomes the storage order; contacts it does not list keep a fresh state and come after.
+    pub fn restore(&mut self, saved: &[crate::input::restart::RestartFriction], ids: &[i64]) {
+        use std::collections::HashMap;
+        let at: HashMap<(i64, i64), usize> = saved
+            .iter()
+            .enumerate()
+            .map(|(k, f)| ((f.id1.min(f.id2), f.id1.max(f.id2)), k))
+            .collect();
+        let mut extra = saved.len();
+        for (c, keys) in self.contacts.iter_mut().zip(self.order.iter_mut()) {
+            let (a, b) = (ids[c.i as usize], ids[c.j as usize]);
+            let k = match at.get(&(a.min(b), a.max(b))) {
+                Some(&k) => {
+                    let f = &saved[k];
+                    c.k = f.k;
+                    c.ks = f.ks;
+                    c.touching = f.touching;
+                    c.slipping = f.slipping;
+                    // the file's force is on its first particle
+                    c.ft = if f.id1 == a { f.ft } else { -f.ft };
+                    k
+                }
+                None => {
+                    extra += 1;
+                    extra - 1
+                }
+            };
+            *keys = [order::OrderKey::loaded(k); 2];
+        }
+        self.build_csr(ids.len());
+    }
+
     /// The contacts in ESyS's storage order (as its single worker lists them in savers).
     pub fn stored_contacts(&self) -> Vec<&Contact> {
         let mut idx: Vec<usize> = (0..self.contacts.len()).collect();

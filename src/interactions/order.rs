@@ -174,6 +174,20 @@ pub struct OrderKey {
     id_other: i64,
 }
 
+impl OrderKey {
+    /// The place of the `k`-th interaction of a loaded checkpoint: the file lists a group's
+    /// interactions in storage order, and they come before any made later (epoch 0).
+    pub fn loaded(k: usize) -> OrderKey {
+        OrderKey {
+            epoch: 0,
+            home: [i64::MIN; 3],
+            block: 0,
+            id_home: k as i64,
+            id_other: 0,
+        }
+    }
+}
+
 fn block(d: [i64; 3]) -> u8 {
     if d.iter().any(|v| v.abs() > 1) {
         return 14;

@@ -56,6 +56,15 @@ pub(super) fn fail(a: &Args, msg: impl std::fmt::Display) -> LsmError {
     LsmError::call(format!("{}(): {msg}", a.name()))
 }
 
+/// A file error of the call, placed at the call in the deck (a missing file has no line of
+/// its own to point at); errors inside the file keep their own place.
+fn at_call(a: &Args, e: crate::error::Error) -> LsmError {
+    match e {
+        crate::error::Error::Io { path, msg } => fail(a, format!("cannot open '{path}': {msg}")),
+        other => LsmError::Err(other),
+    }
+}
+
 /// The `*Prms` object passed as argument 0, or an error naming what was expected.
 pub(super) fn prms_arg(a: &Args, expected: &str) -> Result<Rc<Prms>, LsmError> {
     match a.get("prms") {
@@ -122,6 +131,7 @@ pub const METHODS: &[M] = &[
         set_spatial_domain
     ),
     row!(sig!("readGeometry"[req("fileName", Str)]), read_geometry),
+    row!(sig!("loadCheckPoint"[req("prms", Str)]), load_checkpoint),
     row!(
         sig!("createParticle"[req("particle", Any)]),
         create_particle
@@ -449,13 +459,33 @@ fn set_spatial_domain(m: &LsmMpi, a: &Args, _: &mut dyn Host) -> Ret {
 
 fn read_geometry(m: &LsmMpi, a: &Args, _: &mut dyn Host) -> Ret {
     let f = a.string("fileName");
-    let g = crate::input::geo::read_geo(&PathBuf::from(&f))?;
+    let g = crate::input::geo::read_geo(&PathBuf::from(&f)).map_err(|e| at_call(a, e))?;
     let mut s = m.sim.borrow_mut();
     if g.version == "1.3" {
         s.warn(format!("{f}: LSMGeometry 1.3 files are rejected by the installed ESyS-Particle 2.3.5 (it reads 1.1 and 1.2)"));
     }
     s.read_geometry(&g)
         .map_err(|e| fail(a, format!("{f}: {e}")))?;
+    none()
+}
+
+/// `loadCheckPoint(headerFile)`: restart from a `RestartCheckPointPrms` checkpoint
+/// (`<prefix>_t=<t>_0.txt`), written by ESyS or by esys-rs ([`Simulation::load_restart`]).
+/// ESyS prints what it read; so does esys-rs.
+fn load_checkpoint(m: &LsmMpi, a: &Args, _: &mut dyn Host) -> Ret {
+    let f = a.string("prms");
+    let rot = m.sim.borrow().rotational();
+    let r =
+        crate::input::restart::read_restart(&PathBuf::from(&f), rot).map_err(|e| at_call(a, e))?;
+    let (t, counts): (i64, Vec<usize>) = (r.t, r.friction.iter().map(|g| g.len()).collect());
+    m.sim
+        .borrow_mut()
+        .load_restart(r)
+        .map_err(|e| fail(a, format!("{f}: {e}")))?;
+    println!("set time step to {t}");
+    for n in counts {
+        println!("reading {n}  RotFriction interactions ");
+    }
     none()
 }
 

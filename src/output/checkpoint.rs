@@ -209,7 +209,8 @@ impl RestartCheckpointer {
         let _ = writeln!(d, "{}", fric.len());
         for (g, l) in fric {
             let _ = writeln!(d, "RotFriction\n{}", g.contacts.len());
-            for c in &g.contacts {
+            // in storage order, as ESyS lists them: a checkpoint loaded back keeps that order
+            for c in g.stored_contacts() {
                 let (i, j) = (c.i as usize, c.j as usize);
                 let _ = writeln!(
                     d,
@@ -231,7 +232,10 @@ impl RestartCheckpointer {
             }
         }
         let _ = writeln!(d, "Walls {}", v.walls.len());
-        for w in v.walls {
+        // sorted by name, as ESyS lists them
+        let mut walls: Vec<_> = v.walls.iter().collect();
+        walls.sort_by(|a, b| a.name.cmp(&b.name));
+        for w in walls {
             let _ = writeln!(
                 d,
                 "{}\n{} {} {}",

@@ -1,0 +1,6 @@
+from esys.lsm import *
+from esys.lsm.util import *
+sim = LsmMpi(numWorkerProcesses=1, mpiDimList=[1, 1, 1])
+sim.initNeighbourSearch(particleType="RotSphere", gridSpacing=2.5, verletDist=0.2)
+sim.setSpatialDomain(BoundingBox(Vec3(-4, -4, -4), Vec3(4, 4, 4)))
+sim.loadCheckPoint("nothere_t=10_0.txt")
