@@ -45,6 +45,11 @@ pub struct Simulation {
     pub walls: Vec<Wall>,
     pub pairs: Vec<PairGroup>,
     pub wall_groups: Vec<WallGroup>,
+    /// Triangle meshes (`readMesh`, `createTriMesh`) and the laws acting through them.
+    pub meshes: Vec<crate::model::mesh::Mesh>,
+    pub mesh_groups: Vec<crate::interactions::mesh::MeshGroup>,
+    /// `addVectorTriangleSaveField` savers.
+    pub tri_savers: Vec<crate::output::mesh::TriangleSaver>,
     /// Interaction histories of a loaded checkpoint, given to the RotFriction groups at the
     /// start ([`Self::load_restart`]).
     restored: Option<Vec<Vec<crate::input::restart::RestartFriction>>>,
@@ -116,6 +121,9 @@ impl Simulation {
             walls: Vec::new(),
             pairs: Vec::new(),
             wall_groups: Vec::new(),
+            meshes: Vec::new(),
+            mesh_groups: Vec::new(),
+            tri_savers: Vec::new(),
             init_bounds: None,
             restored: None,
             gravity: Vec::new(),
@@ -325,6 +333,10 @@ impl Simulation {
         self.init_bounds.unwrap_or_else(|| self.bounds())
     }
 
+    pub fn mesh_index(&self, name: &str) -> Option<usize> {
+        self.meshes.iter().position(|m| m.name == name)
+    }
+
     pub fn wall_index(&self, name: &str) -> Option<usize> {
         self.walls.iter().position(|w| w.name == name)
     }
@@ -339,6 +351,7 @@ impl Simulation {
             GroupSpec::Wall { name, .. } => name.clone(),
             GroupSpec::Gravity(g) => g.name.clone(),
             GroupSpec::Damping(d) => d.name.clone(),
+            GroupSpec::Mesh { name, .. } => name.clone(),
         };
         if self.group_names().iter().any(|n| *n == name) {
             return Err(format!(
@@ -403,6 +416,23 @@ impl Simulation {
                 self.gravity.push(g);
                 self.gravity.sort_by(|a, b| a.name.cmp(&b.name));
             }
+            GroupSpec::Mesh {
+                name,
+                mesh,
+                normal_k,
+            } => {
+                if filter.is_some() {
+                    return Err("a mesh interaction cannot be tagged".into());
+                }
+                let mi = self.mesh_index(&mesh).ok_or_else(|| {
+                    format!("NRotElasticTriMeshPrms '{name}' refers to mesh '{mesh}', which does not exist (read it with readMesh or make it with createTriMesh first)")
+                })?;
+                self.mesh_groups
+                    .push(crate::interactions::mesh::MeshGroup::new(
+                        name, mi, normal_k,
+                    ));
+                self.started_guard();
+            }
             GroupSpec::Damping(d) => {
                 self.damping.push(d);
                 // ESyS visits damping groups by kind, then by name (measured: the result does
@@ -420,6 +450,7 @@ impl Simulation {
     pub fn group_names(&self) -> Vec<&str> {
         let mut v: Vec<&str> = self.pairs.iter().map(|g| g.name.as_str()).collect();
         v.extend(self.wall_groups.iter().map(|g| g.name.as_str()));
+        v.extend(self.mesh_groups.iter().map(|g| g.name.as_str()));
         v.extend(self.gravity.iter().map(|g| g.name.as_str()));
         v.extend(self.damping.iter().map(|g| g.name.as_str()));
         v
@@ -436,6 +467,7 @@ impl Simulation {
         }
         self.pairs.retain(|g| g.name != name);
         self.wall_groups.retain(|g| g.name != name);
+        self.mesh_groups.retain(|g| g.name != name);
         self.gravity.retain(|g| g.name != name);
         self.damping.retain(|g| g.name != name);
         n != self.group_names().len()
@@ -785,6 +817,9 @@ impl Simulation {
         for g in self.wall_groups.iter_mut() {
             g.rebuild(&self.p, &self.walls, self.grid_spacing);
         }
+        for g in self.mesh_groups.iter_mut() {
+            g.rebuild(&self.p, &self.meshes, self.skin);
+        }
         self.ids_at_rebuild = self.p.id.clone();
         self.wrapped.clear();
         self.wrapped.resize(self.p.len(), false);
@@ -857,6 +892,12 @@ impl Simulation {
         for g in self.wall_groups.iter_mut() {
             g.track = track;
             g.apply(p, &mut self.walls);
+        }
+        for m in self.meshes.iter_mut() {
+            m.force.iter_mut().for_each(|f| *f = Vec3::zeros());
+        }
+        for g in &self.mesh_groups {
+            g.apply(p, &mut self.meshes);
         }
         for g in &self.gravity {
             g.apply(p);
@@ -1047,6 +1088,13 @@ impl Simulation {
         for s in self.savers.iter_mut() {
             if s.due(t) {
                 s.save(&view, &self.out_dir, &mut self.created)?;
+            }
+        }
+        for s in self.tri_savers.iter_mut() {
+            if s.when.due(t) {
+                if let Some(m) = self.meshes.iter().find(|m| m.name == s.mesh) {
+                    s.save(m, &self.out_dir, &mut self.created)?;
+                }
             }
         }
         Ok(())

@@ -238,5 +238,7 @@ cases!(
     particle_api,
     wall_servo,
     block_pack,
-    restart
+    restart,
+    mesh_floor,
+    mesh_hopper
 );

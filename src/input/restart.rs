@@ -10,11 +10,11 @@
 //! groups, the dynamic groups (type, count, lines), `Walls n` (name, position, initial position,
 //! normal), `Spheres 0`, `TriMesh 0`, `Mesh2D 0`.
 
-use crate::error::{Error, Result, Source, Span};
-use crate::math::{v3, Quat, Vec3};
+use super::tokens::Tokens;
+use crate::error::{Error, Result, Source};
+use crate::math::{Quat, Vec3};
 use crate::model::particles::ParticleData;
 use std::path::Path;
-use std::sync::Arc;
 
 /// One particle of a restart file, with the state `ParticleData` does not carry.
 #[derive(Debug, Clone)]
@@ -60,105 +60,18 @@ pub struct Restart {
     pub walls: Vec<RestartWall>,
 }
 
-/// Most particles or interactions one file may announce (a corrupt count fails here, before any
-/// allocation).
-const MAX_COUNT: u64 = 100_000_000;
-
-/// A token stream over one file, for messages with line and column.
-struct Tokens {
-    src: Arc<Source>,
-    pos: usize,
-}
-
-impl Tokens {
-    fn new(src: Arc<Source>) -> Tokens {
-        Tokens { src, pos: 0 }
-    }
-
-    fn err_at(&self, start: usize, end: usize, msg: String) -> Error {
-        Error::at(&Span::new(&self.src, start, end), msg)
-    }
-
-    /// The next token and where it starts and ends (empty at the end of the file).
-    fn next(&mut self) -> (String, usize, usize) {
-        let text = &self.src.text;
-        let rest = &text[self.pos..];
-        let skip = rest.len() - rest.trim_start().len();
-        let start = self.pos + skip;
-        let len = text[start..]
-            .find(char::is_whitespace)
-            .unwrap_or(text.len() - start);
-        self.pos = start + len;
-        (text[start..start + len].to_string(), start, start + len)
-    }
-
-    fn word(&mut self, want: &str) -> Result<()> {
-        let (t, s, e) = self.next();
-        if t != want {
-            return Err(self.err_at(s, e, format!("expected '{want}', found '{t}'")));
-        }
-        Ok(())
-    }
-
-    fn f64(&mut self, what: &str) -> Result<f64> {
-        let (t, s, e) = self.next();
-        t.parse::<f64>()
-            .ok()
-            .filter(|x| x.is_finite())
-            .ok_or_else(|| {
-                self.err_at(
-                    s,
-                    e,
-                    format!("expected {what} (a finite number), found '{t}'"),
-                )
-            })
-    }
-
-    fn i64(&mut self, what: &str) -> Result<i64> {
-        let (t, s, e) = self.next();
-        t.parse::<i64>()
-            .map_err(|_| self.err_at(s, e, format!("expected {what} (an integer), found '{t}'")))
-    }
-
-    fn count(&mut self, what: &str) -> Result<usize> {
-        let (t, s, e) = self.next();
-        match t.parse::<u64>() {
-            Ok(n) if n <= MAX_COUNT => Ok(n as usize),
-            _ => Err(self.err_at(
-                s,
-                e,
-                format!("expected {what} (a count from 0 to {MAX_COUNT}), found '{t}'"),
-            )),
-        }
-    }
-
-    fn flag(&mut self, what: &str) -> Result<bool> {
-        Ok(self.i64(what)? != 0)
-    }
-
-    fn vec3(&mut self, what: &str) -> Result<Vec3> {
-        Ok(v3(self.f64(what)?, self.f64(what)?, self.f64(what)?))
-    }
-
-    /// Skip the rest of the current line.
-    fn skip_line(&mut self) {
-        let rest = &self.src.text[self.pos..];
-        self.pos += rest.find('\n').map_or(rest.len(), |k| k + 1);
-    }
-}
-
 /// Read a restart checkpoint from its header file. `rotational`: the deck's particle type.
 pub fn read_restart(header: &Path, rotational: bool) -> Result<Restart> {
     let mut h = Tokens::new(Source::read(header)?);
     h.word("V")?;
-    let (v, s, e) = h.next();
+    let (v, s, e) = h.token();
     if v != "3" {
         return Err(h.err_at(s, e, format!("expected checkpoint version 3, found '{v}' (is this a RestartCheckPointPrms header, <prefix>_t=<t>_0.txt?)")));
     }
     h.i64("numTimeSteps")?;
     h.f64("the time step size")?;
     let t = h.i64("the time step")?;
-    let (ver, s, e) = h.next();
+    let (ver, s, e) = h.token();
     if !ver.starts_with("ESyS-Particle") {
         return Err(h.err_at(
             s,
@@ -173,7 +86,7 @@ pub fn read_restart(header: &Path, rotational: bool) -> Result<Restart> {
     h.word("PeriodicBoundaries")?;
     let periodic = [h.flag("0 or 1")?, h.flag("0 or 1")?, h.flag("0 or 1")?];
     h.word("Dimension")?;
-    let (dim, s, e) = h.next();
+    let (dim, s, e) = h.token();
     if dim != "3D" {
         return Err(h.err_at(
             s,
@@ -191,7 +104,7 @@ pub fn read_restart(header: &Path, rotational: bool) -> Result<Restart> {
         walls: Vec::new(),
     };
     loop {
-        let (name, s, e) = h.next();
+        let (name, s, e) = h.token();
         if name.is_empty() {
             break;
         }
@@ -225,13 +138,13 @@ fn read_data(path: &Path, rotational: bool, out: &mut Restart) -> Result<()> {
     for _ in 0..n {
         out.particles.push(particle(&mut d, rotational)?);
     }
-    let (bonded, s, e) = d.next();
+    let (bonded, s, e) = d.token();
     if bonded != "0" {
         return Err(d.err_at(s, e, format!("this checkpoint has bonded interaction groups ({bonded}): bonds are not implemented in esys-rs yet")));
     }
     let groups = d.count("the number of dynamic interaction groups")?;
     for _ in 0..groups {
-        let (kind, s, e) = d.next();
+        let (kind, s, e) = d.token();
         if kind != "RotFriction" {
             return Err(d.err_at(s, e, format!("loading '{kind}' interactions is not implemented in esys-rs yet (only RotFriction)")));
         }
@@ -245,7 +158,7 @@ fn read_data(path: &Path, rotational: bool, out: &mut Restart) -> Result<()> {
     d.word("Walls")?;
     let nw = d.count("the number of walls")?;
     for _ in 0..nw {
-        let (name, _, _) = d.next();
+        let (name, _, _) = d.token();
         out.walls.push(RestartWall {
             name,
             pos: d.vec3("a wall position")?,
@@ -255,7 +168,7 @@ fn read_data(path: &Path, rotational: bool, out: &mut Restart) -> Result<()> {
     }
     for block in ["Spheres", "TriMesh", "Mesh2D"] {
         d.word(block)?;
-        let (k, s, e) = d.next();
+        let (k, s, e) = d.token();
         if k != "0" {
             return Err(d.err_at(
                 s,

@@ -13,6 +13,7 @@ pub mod damping;
 pub mod dashpot;
 pub mod elastic;
 pub mod friction;
+pub mod mesh;
 pub mod order;
 pub mod rolling;
 pub mod rot_friction;
@@ -37,6 +38,12 @@ pub enum GroupSpec {
     },
     Gravity(body::Gravity),
     Damping(damping::Damping),
+    /// A triangle-mesh law on the mesh of that name.
+    Mesh {
+        name: String,
+        mesh: String,
+        normal_k: f64,
+    },
 }
 
 /// Kinematics of one pair at the start of a step (x2, v2 are of the periodic image nearest p1).

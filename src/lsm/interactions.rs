@@ -416,6 +416,23 @@ pub const ROWS: &[Row] = &[
             })
         },
     },
+    Row {
+        sig: Sig {
+            name: "NRotElasticTriMeshPrms",
+            overloads: &[&[
+                req("name", Str),
+                req("meshName", Str),
+                req("normalK", Float),
+            ]],
+        },
+        build: |a| {
+            Ok(GroupSpec::Mesh {
+                name: a.string("name"),
+                mesh: a.string("meshName"),
+                normal_k: nonneg(a, "normalK")?,
+            })
+        },
+    },
 ];
 
 pub fn row(name: &str) -> Option<&'static Row> {

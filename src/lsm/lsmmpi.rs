@@ -58,7 +58,7 @@ pub(super) fn fail(a: &Args, msg: impl std::fmt::Display) -> LsmError {
 
 /// A file error of the call, placed at the call in the deck (a missing file has no line of
 /// its own to point at); errors inside the file keep their own place.
-fn at_call(a: &Args, e: crate::error::Error) -> LsmError {
+pub(super) fn at_call(a: &Args, e: crate::error::Error) -> LsmError {
     match e {
         crate::error::Error::Io { path, msg } => fail(a, format!("cannot open '{path}': {msg}")),
         other => LsmError::Err(other),
@@ -268,6 +268,26 @@ pub const METHODS: &[M] = &[
     row!(
         sig!("createWall" [req("name", Str), req("posn", Vec3), req("normal", Vec3)]),
         create_wall
+    ),
+    row!(
+        sig!("readMesh" [req("fileName", Str), req("meshName", Str), opt("tag", Int, Def::Int(0))]),
+        super::mesh::read_mesh
+    ),
+    row!(
+        sig!("createTriMesh" [req("meshName", Str), req("nodeSequence", Seq), req("faceSequence", Seq)]),
+        super::mesh::create_tri_mesh
+    ),
+    row!(
+        sig!("translateMeshBy" [req("meshName", Str), req("translation", Vec3)]),
+        super::mesh::translate_mesh_by
+    ),
+    row!(
+        sig!("moveSingleMeshNodeBy" [req("meshName", Str), req("nodeId", Int), req("delta", Vec3)]),
+        super::mesh::move_single_mesh_node_by
+    ),
+    row!(
+        sig!("addVectorTriangleSaveField"[req("prms", Any)]),
+        super::mesh::add_vector_triangle_save_field
     ),
     row!(
         sig!("moveWallBy" [req("wallName", Str), req("d", Vec3)]),

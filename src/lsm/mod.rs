@@ -11,12 +11,14 @@
 //!
 //! Tables: [`lsmmpi`] (`LsmMpi`), [`particle`] (`RotSphere`, `NRotSphere`), [`prms`] (the
 //! output and checkpoint `*Prms`), [`interactions`] (interaction `*Prms`, one row per law),
-//! [`savers`] (what `createFieldSaver` and the checkpointers build), [`util`] (`Vec3`,
-//! `BoundingBox`), [`geometry`] (packers and blocks).
+//! [`savers`] (what `createFieldSaver` and the checkpointers build), [`mesh`] (triangle meshes
+//! and their saver), [`util`] (`Vec3`, `BoundingBox`, `Quaternion`), [`geometry`] (spheres and
+//! lattice blocks).
 
 pub mod geometry;
 pub mod interactions;
 pub mod lsmmpi;
+pub mod mesh;
 pub mod particle;
 pub mod prms;
 pub mod savers;

@@ -73,6 +73,15 @@ const IFS: &[P] = &[
     req("endTimeStep", Int),
     req("timeStepIncr", Int),
 ];
+const MFS: &[P] = &[
+    req("meshName", Str),
+    req("fieldName", Str),
+    req("fileName", Str),
+    req("fileFormat", Str),
+    req("beginTimeStep", Int),
+    req("endTimeStep", Int),
+    req("timeStepIncr", Int),
+];
 const WFS: &[P] = &[
     req("wallName", Names),
     req("fieldName", Str),
@@ -115,6 +124,7 @@ pub const CLASSES: &[Class] = &[
     with!("CheckedInteractionVectorFieldSaverPrms", IFS),
     with!("WallVectorFieldSaverPrms", WFS),
     with!("WallFieldSaverPrms", WFS),
+    with!("TriangleVectorFieldSaverPrms", MFS),
     // esys-rs extensions (not in ESyS 2.3.5): the energy budget and the measurement planes
     prms!(
         sig!("EnergyBudgetSaverPrms" [req("fileName", Str), req("beginTimeStep", Int), req("endTimeStep", Int), req("timeStepIncr", Int)]),

@@ -5,6 +5,7 @@ pub mod checkpoint;
 pub mod energy;
 pub mod flux;
 pub mod fmt;
+pub mod mesh;
 pub mod savers;
 pub mod status;
 

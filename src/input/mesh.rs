@@ -1,0 +1,41 @@
+//! ESyS mesh files for `readMesh(fileName, meshName, tag)` (measured,
+//! reference_data/esys/findings/mesh_2d.md §1.1): `3D-Nodes N` then N lines `id dofId tag x y
+//! z`, `Tri3 M` then M lines `id tag node0 node1 node2` (node ids). Only the triangles whose
+//! tag equals the call's `tag` are made (ESyS's documentation; every mesh measured had tag 0).
+
+use super::tokens::Tokens;
+use crate::error::{Result, Source};
+use crate::math::Vec3;
+use std::path::Path;
+
+/// Nodes `(id, position)` and triangles `(id, tag, node ids)` of a mesh file.
+pub type MeshData = (Vec<(i64, Vec3)>, Vec<(i64, i64, [i64; 3])>);
+
+pub fn read_mesh(path: &Path, tag: i64) -> Result<MeshData> {
+    let mut t = Tokens::new(Source::read(path)?);
+    t.word("3D-Nodes")?;
+    let n = t.count("the number of nodes")?;
+    let mut nodes = Vec::with_capacity(n.min(1 << 20));
+    for _ in 0..n {
+        let id = t.i64("a node id")?;
+        t.i64("a dof id")?;
+        t.i64("a node tag")?;
+        nodes.push((id, t.vec3("a node position")?));
+    }
+    t.word("Tri3")?;
+    let m = t.count("the number of triangles")?;
+    let mut tris = Vec::with_capacity(m.min(1 << 20));
+    for _ in 0..m {
+        let id = t.i64("a triangle id")?;
+        let ttag = t.i64("a triangle tag")?;
+        let ids = [
+            t.i64("a node id")?,
+            t.i64("a node id")?,
+            t.i64("a node id")?,
+        ];
+        if ttag == tag {
+            tris.push((id, ttag, ids));
+        }
+    }
+    Ok((nodes, tris))
+}

@@ -1,0 +1,108 @@
+//! Particle-triangle-mesh interactions: ESyS `NRotElasticTriMeshPrms` (measured bit for bit,
+//! reference_data/esys/findings/mesh_2d.md §2).
+//!
+//! Stiffness `k = K R` (radius-scaled, without the pi of the elastic wall). Three kinds of
+//! contact add up, frictionless and without moment:
+//! - face: `d = (x - P0).n`; if `x` projects inside the triangle (boundary included) and
+//!   `d < R`, `F = n (K R (R - d))` — one-sided, and it keeps pushing a centre behind the plane;
+//! - edge (from its smaller node id A to B, `u = (B - A)/|B - A|`): `t = (x - A).u`,
+//!   `D = (x - A) - u t`; if `0 <= t <= |B - A|`, `|D| < R` and `x` projects inside none of the
+//!   edge's triangles, `F = (D/|D|) (K R (R - |D|))`;
+//! - vertex: `D = x - V`; if `|D| < R`, the same radial force, with no exclusion at all.
+//!
+//! The face/edge choice is made at force time; which particles a mesh can touch is fixed at the
+//! neighbour rebuild: those with `|d| < R + verletDist` from a triangle's plane (strict).
+//! Each triangle books the reaction of the forces it (and its edges and corners) gave.
+
+use crate::math::Vec3;
+use crate::model::mesh::Mesh;
+use crate::model::particles::Particles;
+
+#[derive(Debug, Clone)]
+pub struct MeshGroup {
+    pub name: String,
+    pub mesh: usize,
+    pub normal_k: f64,
+    /// Per candidate particle (index), its candidate triangles.
+    candidates: Vec<(u32, Vec<u32>)>,
+}
+
+impl MeshGroup {
+    pub fn new(name: String, mesh: usize, normal_k: f64) -> MeshGroup {
+        MeshGroup {
+            name,
+            mesh,
+            normal_k,
+            candidates: Vec::new(),
+        }
+    }
+
+    pub fn rebuild(&mut self, p: &Particles, meshes: &[Mesh], skin: f64) {
+        let m = &meshes[self.mesh];
+        let planes: Vec<(Vec3, Vec3)> = (0..m.tris.len())
+            .map(|t| (m.corners(t)[0], m.normal(t)))
+            .collect();
+        self.candidates = (0..p.len())
+            .filter_map(|i| {
+                let tris: Vec<u32> = planes
+                    .iter()
+                    .enumerate()
+                    .filter(|(_, (p0, n))| (p.pos[i] - p0).dot(n).abs() < p.radius[i] + skin)
+                    .map(|(t, _)| t as u32)
+                    .collect();
+                (!tris.is_empty()).then_some((i as u32, tris))
+            })
+            .collect();
+    }
+
+    pub fn apply(&self, p: &mut Particles, meshes: &mut [Mesh]) {
+        let m = &mut meshes[self.mesh];
+        let k_n = self.normal_k;
+        for (i, tris) in &self.candidates {
+            let i = *i as usize;
+            let (x, r) = (p.pos[i], p.radius[i]);
+            let mut f_tri: Vec<(usize, Vec3)> = Vec::new();
+            for &t in tris {
+                let t = t as usize;
+                let n = m.normal(t);
+                let d = (x - m.corners(t)[0]).dot(&n);
+                if d < r && m.projects_inside(t, &x) {
+                    f_tri.push((t, n * (k_n * r * (r - d))));
+                }
+            }
+            let near = |t: usize| tris.contains(&(t as u32));
+            let radial = |d: Vec3| {
+                let dist = d.norm();
+                (dist < r).then(|| d / dist * (k_n * r * (r - dist)))
+            };
+            for e in &m.edges {
+                if !e.tris.iter().any(|&t| near(t)) {
+                    continue;
+                }
+                let (a, b) = (m.nodes[e.a], m.nodes[e.b]);
+                let len = (b - a).norm();
+                let u = (b - a) / len;
+                let xa = x - a;
+                let t = xa.dot(&u);
+                if !(0.0..=len).contains(&t) || e.tris.iter().any(|&tr| m.projects_inside(tr, &x)) {
+                    continue;
+                }
+                if let Some(f) = radial(xa - u * t) {
+                    f_tri.push((e.tris[0], f));
+                }
+            }
+            for (v, vt) in m.node_tris.iter().enumerate() {
+                if !vt.iter().any(|&t| near(t)) {
+                    continue;
+                }
+                if let Some(f) = radial(x - m.nodes[v]) {
+                    f_tri.push((vt[0], f));
+                }
+            }
+            for (t, f) in f_tri {
+                p.force[i] += f;
+                m.force[t] -= f;
+            }
+        }
+    }
+}

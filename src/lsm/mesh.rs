@@ -1,0 +1,176 @@
+//! Triangle meshes of `LsmMpi` (`readMesh`, `createTriMesh`, `translateMeshBy`,
+//! `moveSingleMeshNodeBy`) and their field saver (`addVectorTriangleSaveField`), as ESyS 2.3.5
+//! does them (reference_data/esys/findings/mesh_2d.md).
+
+use super::lsmmpi::{at_call, fail, prms_arg};
+use super::{Args, Host, LsmError, LsmMpi, Ret, Val};
+use crate::math::Vec3;
+use crate::model::mesh::Mesh;
+use crate::output::mesh::TriangleSaver;
+use crate::output::Schedule;
+use std::path::PathBuf;
+
+/// Most nodes or triangles a mesh made in the deck may have.
+const MAX_MESH_ITEMS: usize = 10_000_000;
+
+fn add_mesh(m: &LsmMpi, a: &Args, mesh: Mesh) -> Ret {
+    let mut s = m.sim.borrow_mut();
+    if s.mesh_index(&mesh.name).is_some() {
+        return Err(fail(
+            a,
+            format!("a mesh named '{}' exists already", mesh.name),
+        ));
+    }
+    s.meshes.push(mesh);
+    Ok(Val::None)
+}
+
+pub fn read_mesh(m: &LsmMpi, a: &Args, _: &mut dyn Host) -> Ret {
+    let f = a.string("fileName");
+    let (nodes, tris) = crate::input::mesh::read_mesh(&PathBuf::from(&f), a.i64("tag"))
+        .map_err(|e| at_call(a, e))?;
+    let mesh =
+        Mesh::new(a.string("meshName"), &nodes, &tris).map_err(|e| fail(a, format!("{f}: {e}")))?;
+    add_mesh(m, a, mesh)
+}
+
+/// One item of a node or face sequence: a tuple `(id, value[, tag])`.
+fn item<'v>(v: &'v Val, what: &str, a: &Args) -> Result<(i64, &'v Val, i64), LsmError> {
+    let bad = || {
+        fail(
+            a,
+            format!(
+                "each {what} must be a tuple (id, {}[, tag]), found {}",
+                if what == "node" {
+                    "Vec3"
+                } else {
+                    "(n0, n1, n2)"
+                },
+                v.type_name()
+            ),
+        )
+    };
+    let it = v.items().ok_or_else(bad)?;
+    if !(2..=3).contains(&it.len()) {
+        return Err(bad());
+    }
+    let id = it[0].as_i64().ok_or_else(bad)?;
+    let tag = match it.get(2) {
+        Some(t) => t.as_i64().ok_or_else(bad)?,
+        None => 0,
+    };
+    Ok((id, &it[1], tag))
+}
+
+/// `createTriMesh(meshName, nodeSequence, faceSequence)`: nodes `(id, Vec3[, tag])`, faces
+/// `(id, (n0, n1, n2)[, tag])` (measured: both with and without the tags).
+pub fn create_tri_mesh(m: &LsmMpi, a: &Args, _: &mut dyn Host) -> Ret {
+    let (ns, fs) = (
+        a.seq("nodeSequence").unwrap_or_default(),
+        a.seq("faceSequence").unwrap_or_default(),
+    );
+    if ns.len() > MAX_MESH_ITEMS || fs.len() > MAX_MESH_ITEMS {
+        return Err(fail(
+            a,
+            format!("a mesh has at most {MAX_MESH_ITEMS} nodes and triangles in esys-rs"),
+        ));
+    }
+    let mut nodes = Vec::with_capacity(ns.len());
+    for v in ns {
+        let (id, pos, _) = item(v, "node", a)?;
+        let Val::Vec3(p) = pos else {
+            return Err(fail(
+                a,
+                format!(
+                    "node {id}: the position must be a Vec3, found {}",
+                    pos.type_name()
+                ),
+            ));
+        };
+        nodes.push((id, *p));
+    }
+    let mut tris = Vec::with_capacity(fs.len());
+    for v in fs {
+        let (id, corners, tag) = item(v, "face", a)?;
+        let c: Vec<i64> = corners
+            .items()
+            .map(|c| c.iter().filter_map(|x| x.as_i64()).collect())
+            .unwrap_or_default();
+        if c.len() != 3 {
+            return Err(fail(
+                a,
+                format!("face {id}: the corners must be three node ids"),
+            ));
+        }
+        tris.push((id, tag, [c[0], c[1], c[2]]));
+    }
+    let mesh = Mesh::new(a.string("meshName"), &nodes, &tris).map_err(|e| fail(a, e))?;
+    add_mesh(m, a, mesh)
+}
+
+fn with_mesh(m: &LsmMpi, a: &Args, f: impl FnOnce(&mut Mesh) -> Result<(), String>) -> Ret {
+    let mut s = m.sim.borrow_mut();
+    let name = a.string("meshName");
+    let k = s
+        .mesh_index(&name)
+        .ok_or_else(|| fail(a, format!("no mesh named '{name}'")))?;
+    f(&mut s.meshes[k]).map_err(|e| fail(a, e))?;
+    Ok(Val::None)
+}
+
+/// Moves every node at once; the next force evaluation sees it (no neighbour rebuild needed,
+/// measured).
+pub fn translate_mesh_by(m: &LsmMpi, a: &Args, _: &mut dyn Host) -> Ret {
+    let d = a.vec3("translation");
+    with_mesh(m, a, |mesh| {
+        mesh.translate(d);
+        Ok(())
+    })
+}
+
+pub fn move_single_mesh_node_by(m: &LsmMpi, a: &Args, _: &mut dyn Host) -> Ret {
+    let (id, d): (i64, Vec3) = (a.i64("nodeId"), a.vec3("delta"));
+    with_mesh(m, a, |mesh| {
+        let k = mesh
+            .node(id)
+            .ok_or_else(|| format!("mesh '{}' has no node {id}", mesh.name))?;
+        mesh.move_node(k, d);
+        Ok(())
+    })
+}
+
+/// Only `force` in `RAW` writes anything in ESyS 2.3.5 (other formats print an error at every
+/// save and write nothing; `Force` crashes its worker): esys-rs refuses the rest.
+pub fn add_vector_triangle_save_field(m: &LsmMpi, a: &Args, _: &mut dyn Host) -> Ret {
+    let p = prms_arg(a, "a TriangleVectorFieldSaverPrms")?;
+    let pa = &p.args;
+    if p.class != "TriangleVectorFieldSaverPrms" {
+        return Err(fail(
+            a,
+            format!("expected a TriangleVectorFieldSaverPrms, found {}", p.class),
+        ));
+    }
+    let (field, format) = (pa.string("fieldName"), pa.string("fileFormat"));
+    if field != "force" {
+        return Err(LsmError::arg(0, format!("TriangleVectorFieldSaverPrms: unknown fieldName '{field}'; the triangle vector field is 'force' (lowercase: real ESyS crashes on 'Force')")));
+    }
+    if format != "RAW" {
+        return Err(LsmError::arg(0, format!("TriangleVectorFieldSaverPrms: fileFormat '{format}' writes nothing in real ESyS-Particle 2.3.5 (only RAW does, measured)")));
+    }
+    let incr = pa.i64("timeStepIncr");
+    if incr <= 0 {
+        return Err(fail(a, format!("timeStepIncr must be > 0, found {incr}")));
+    }
+    let mesh = pa.string("meshName");
+    let mut s = m.sim.borrow_mut();
+    if s.mesh_index(&mesh).is_none() {
+        return Err(LsmError::arg(
+            0,
+            format!("TriangleVectorFieldSaverPrms: no mesh named '{mesh}'"),
+        ));
+    }
+    let when = Schedule::new(pa.i64("beginTimeStep"), pa.i64("endTimeStep"), incr);
+    s.tri_savers
+        .push(TriangleSaver::new(mesh, pa.string("fileName"), when));
+    Ok(Val::None)
+}
