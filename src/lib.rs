@@ -21,6 +21,7 @@ pub mod math;
 pub mod model;
 pub mod neighbour;
 pub mod output;
+pub mod rng;
 pub mod sim;
 
 use std::path::Path;

@@ -30,6 +30,44 @@ fn python3_subset_prints_what_cpython_prints() {
 }
 
 #[test]
+fn standard_library_prints_what_cpython_prints() {
+    let dir = common::root().join("tests/decks");
+    let (theirs, ours) = (common::stage(&dir), common::stage(&dir));
+    let py = Command::new("python3")
+        .arg("stdlib_py3.py")
+        .current_dir(theirs.path())
+        .output()
+        .expect("python3 is on PATH (CI installs it)");
+    assert!(
+        py.status.success(),
+        "CPython failed: {}",
+        String::from_utf8_lossy(&py.stderr)
+    );
+    let out = common::run(ours.path(), "stdlib_py3.py", &[], 1);
+    common::check_ok(&out, "esys-rs on stdlib_py3.py");
+    assert_eq!(
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&py.stdout)
+    );
+    // check sees the folders it makes and the files it copies, moves and removes, in memory:
+    // the same output, and nothing written
+    let dry = common::stage(&dir);
+    let before = common::files_deep(dry.path());
+    let out = common::esys_rs(dry.path(), &["check", "stdlib_py3.py"]);
+    common::check_ok(&out, "esys-rs check stdlib_py3.py");
+    assert_eq!(
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&py.stdout)
+    );
+    assert_eq!(
+        common::files_deep(dry.path()),
+        before,
+        "check wrote something"
+    );
+    assert!(!dry.path().join("out").exists(), "check made a folder");
+}
+
+#[test]
 fn legacy_python2_deck_runs() {
     let dir = common::root().join("tests/decks");
     let staged = common::stage(&dir);

@@ -27,6 +27,7 @@ mod files;
 mod format;
 mod host;
 mod methods;
+mod stdlib;
 
 use builtins::{BUILTINS, MATH_FUNCS};
 pub use format::py_float;
@@ -68,6 +69,10 @@ pub struct Interp {
     /// For each positional argument of that call: the target it could be assigned to (a name,
     /// attribute or item), for ESyS's out-parameters ([`lsm::Host::set_arg`]).
     lsm_targets: Vec<Option<Expr>>,
+    /// Python's `random` (seed 0 until the deck seeds it).
+    rng: crate::rng::Mt19937,
+    /// When the deck started (`time.clock`).
+    started_at: std::time::Instant,
     /// The span of the `esys.lsm` call in flight (where a Runnable's `run()` is called from).
     lsm_sp: Sp,
     /// Only check: parse and bind, do not run time steps.
@@ -115,6 +120,8 @@ impl Interp {
             frames: Vec::new(),
             temp_args: Vec::new(),
             lsm_targets: Vec::new(),
+            rng: crate::rng::python_seeded(0),
+            started_at: std::time::Instant::now(),
             lsm_sp: Sp { start: 0, end: 0 },
             sims: Vec::new(),
             check_only: false,
@@ -747,6 +754,14 @@ impl Interp {
                     .insert("inf".into(), Value::Float(f64::INFINITY));
                 true
             }
+            m if stdlib::is_stdlib(m) => {
+                stdlib::fill(m, &dict);
+                if m == "os" {
+                    dict.borrow_mut()
+                        .insert("path".into(), Value::Module(self.import("os.path", sp)?));
+                }
+                true
+            }
             "sys" => {
                 let argv: Vec<Value> = self.argv.iter().map(|a| Value::str(a)).collect();
                 dict.borrow_mut().insert("argv".into(), Value::list(argv));
@@ -770,11 +785,17 @@ impl Interp {
         }
         // the deck's own helper module, from its folder
         let path = self.deck_dir.join(format!("{}.py", name.replace('.', "/")));
+        if !path.exists() && matches!(name.split('.').next(), Some("numpy" | "scipy")) {
+            return Err(self.err(
+                sp,
+                format!("cannot import '{name}': esys-rs's built-in deck reader has no {}; decks that need it will run on the CPython front end (esys.lsm as a Python module), which is not built yet", name.split('.').next().unwrap_or(name)),
+            ));
+        }
         if !path.exists() {
             return Err(self.err(
                 sp,
                 format!(
-                    "cannot import '{name}': esys-rs provides esys.lsm, esys.lsm.util, esys.lsm.geometry, math and sys, and no '{}' exists beside the deck",
+                    "cannot import '{name}': esys-rs provides esys.lsm, esys.lsm.util, esys.lsm.geometry, math, sys, os, os.path, shutil, time and random, and no '{}' exists beside the deck",
                     path.file_name().unwrap().to_string_lossy()
                 ),
             ));

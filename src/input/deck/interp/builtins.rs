@@ -24,6 +24,9 @@ impl Interp {
                 .cloned()
                 .ok_or_else(|| s.err(sp, format!("{name}() needs an argument")))
         };
+        if let Some(r) = self.stdlib(name, &pos, &kw, sp) {
+            return r;
+        }
         if let Some(m) = name.strip_prefix("math.") {
             let x = num(self, &one(self)?)?;
             let y = pos.get(1).map(|v| num(self, v)).transpose()?;

@@ -54,6 +54,15 @@ impl Interp {
         Ok(f)
     }
 
+    /// A file this run made (it goes if the run fails): the simulation's list, or the deck's
+    /// before any `LsmMpi` exists.
+    pub(super) fn record_created(&mut self, path: &std::path::Path) {
+        match self.sims.last() {
+            Some(m) => m.sim.borrow_mut().created.push(path.to_path_buf()),
+            None => self.created_early.push(path.to_path_buf()),
+        }
+    }
+
     fn file_obj(
         &self,
         path: PathBuf,
