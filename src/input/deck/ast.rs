@@ -32,6 +32,30 @@ pub enum Expr {
     Lambda(Vec<Param>, Box<Expr>, Sp),
 }
 
+impl Stmt {
+    /// The statement's own expressions and the blocks nested in it.
+    pub fn parts(&self) -> (Vec<&Expr>, Vec<&[Stmt]>) {
+        use Stmt::*;
+        match self {
+            Expr(e) => (vec![e], vec![]),
+            Assign(ts, v, _) => (ts.iter().chain([v]).collect(), vec![]),
+            AugAssign(t, _, v, _) => (vec![t, v], vec![]),
+            If(arms, other, _) => (
+                arms.iter().map(|(c, _)| c).collect(),
+                arms.iter().map(|(_, b)| b.as_slice()).chain(other.as_deref()).collect(),
+            ),
+            For(t, it, body, other, _) => (vec![t, it], [body.as_slice()].into_iter().chain(other.as_deref()).collect()),
+            While(c, body, _) => (vec![c], vec![body.as_slice()]),
+            Return(e, _) | Raise(e, _) => (e.iter().collect(), vec![]),
+            Def(f) => (vec![], vec![f.body.as_slice()]),
+            Class(_, bases, body, _) => (bases.iter().collect(), vec![body.as_slice()]),
+            Print(es, _, _) | Del(es, _) => (es.iter().collect(), vec![]),
+            Assert(a, b, _) => ([a].into_iter().chain(b.as_ref()).collect(), vec![]),
+            Break(_) | Continue(_) | Pass | Import(..) | FromImport(..) | Global(_) => (vec![], vec![]),
+        }
+    }
+}
+
 impl Expr {
     /// A comprehension whose span ends at `end` (its closing bracket).
     pub fn with_end(self, end: usize) -> Expr {

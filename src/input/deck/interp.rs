@@ -27,6 +27,7 @@ mod files;
 mod format;
 mod host;
 mod methods;
+mod scan;
 mod stdlib;
 
 use builtins::{BUILTINS, MATH_FUNCS};
@@ -69,6 +70,9 @@ pub struct Interp {
     /// For each positional argument of that call: the target it could be assigned to (a name,
     /// attribute or item), for ESyS's out-parameters ([`lsm::Host::set_arg`]).
     lsm_targets: Vec<Option<Expr>>,
+    /// Every source parsed (the deck and its helper modules), for check's scan of the calls a
+    /// run would make later ([`Self::scan_unrun_calls`]).
+    parsed: Vec<(Arc<Source>, Rc<Vec<Stmt>>)>,
     /// Python's `random` (seed 0 until the deck seeds it).
     rng: crate::rng::Mt19937,
     /// When the deck started (`time.clock`).
@@ -120,6 +124,7 @@ impl Interp {
             frames: Vec::new(),
             temp_args: Vec::new(),
             lsm_targets: Vec::new(),
+            parsed: Vec::new(),
             rng: crate::rng::python_seeded(0),
             started_at: std::time::Instant::now(),
             lsm_sp: Sp { start: 0, end: 0 },
@@ -235,7 +240,8 @@ impl Interp {
     /// Run a deck file as `__main__`.
     pub fn run_main(&mut self, src: Arc<Source>) -> crate::error::Result<i32> {
         self.stack_floor = limits::stack_floor();
-        let stmts = super::parse(&src)?;
+        let stmts = Rc::new(super::parse(&src)?);
+        self.parsed.push((src.clone(), stmts.clone()));
         let globals: Dict = Rc::new(RefCell::new(HashMap::new()));
         globals
             .borrow_mut()
@@ -247,6 +253,9 @@ impl Interp {
             global_names: vec![],
         });
         let mut r = self.exec_block(&stmts);
+        if r.is_ok() && self.check_only {
+            r = self.scan_unrun_calls();
+        }
         let _ = std::io::stdout().flush();
         let closed = self.close_files();
         if matches!(r, Ok(()) | Err(Ctl::Exit(0))) {
@@ -801,7 +810,8 @@ impl Interp {
             ));
         }
         let src = Source::read(&path)?;
-        let stmts = super::parse(&src)?;
+        let stmts = Rc::new(super::parse(&src)?);
+        self.parsed.push((src.clone(), stmts.clone()));
         dict.borrow_mut()
             .insert("__name__".into(), Value::str(name));
         let m = Rc::new(Module {
