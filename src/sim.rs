@@ -48,6 +48,9 @@ pub struct Simulation {
     /// Triangle meshes (`readMesh`, `createTriMesh`) and the laws acting through them.
     pub meshes: Vec<crate::model::mesh::Mesh>,
     pub mesh_groups: Vec<crate::interactions::mesh::MeshGroup>,
+    /// Rigid sphere bodies (`createSphereBody`) and their laws.
+    pub bodies: Vec<crate::model::bodies::SphereBody>,
+    pub body_groups: Vec<crate::interactions::sphere_body::SphereBodyGroup>,
     /// `addVectorTriangleSaveField` savers.
     pub tri_savers: Vec<crate::output::mesh::TriangleSaver>,
     /// Interaction histories of a loaded checkpoint, given to the RotFriction groups at the
@@ -123,6 +126,8 @@ impl Simulation {
             wall_groups: Vec::new(),
             meshes: Vec::new(),
             mesh_groups: Vec::new(),
+            bodies: Vec::new(),
+            body_groups: Vec::new(),
             tri_savers: Vec::new(),
             init_bounds: None,
             restored: None,
@@ -352,6 +357,7 @@ impl Simulation {
             GroupSpec::Gravity(g) => g.name.clone(),
             GroupSpec::Damping(d) => d.name.clone(),
             GroupSpec::Mesh { name, .. } => name.clone(),
+            GroupSpec::SphereBody { name, .. } => name.clone(),
         };
         if self.group_names().iter().any(|n| *n == name) {
             return Err(format!(
@@ -416,6 +422,24 @@ impl Simulation {
                 self.gravity.push(g);
                 self.gravity.sort_by(|a, b| a.name.cmp(&b.name));
             }
+            GroupSpec::SphereBody {
+                name,
+                body,
+                normal_k,
+            } => {
+                if filter.is_some() {
+                    return Err("a sphere-body interaction cannot be tagged".into());
+                }
+                let bi = self.bodies.iter().position(|b| b.name == body).ok_or_else(|| {
+                    format!("NRotElasticSphereBodyPrms '{name}' refers to sphere body '{body}', which does not exist (make it with createSphereBody first)")
+                })?;
+                self.body_groups
+                    .push(crate::interactions::sphere_body::SphereBodyGroup {
+                        name,
+                        body: bi,
+                        normal_k,
+                    });
+            }
             GroupSpec::Mesh {
                 name,
                 mesh,
@@ -451,6 +475,7 @@ impl Simulation {
         let mut v: Vec<&str> = self.pairs.iter().map(|g| g.name.as_str()).collect();
         v.extend(self.wall_groups.iter().map(|g| g.name.as_str()));
         v.extend(self.mesh_groups.iter().map(|g| g.name.as_str()));
+        v.extend(self.body_groups.iter().map(|g| g.name.as_str()));
         v.extend(self.gravity.iter().map(|g| g.name.as_str()));
         v.extend(self.damping.iter().map(|g| g.name.as_str()));
         v
@@ -468,6 +493,7 @@ impl Simulation {
         self.pairs.retain(|g| g.name != name);
         self.wall_groups.retain(|g| g.name != name);
         self.mesh_groups.retain(|g| g.name != name);
+        self.body_groups.retain(|g| g.name != name);
         self.gravity.retain(|g| g.name != name);
         self.damping.retain(|g| g.name != name);
         n != self.group_names().len()
@@ -898,6 +924,12 @@ impl Simulation {
         }
         for g in &self.mesh_groups {
             g.apply(p, &mut self.meshes);
+        }
+        for b in self.bodies.iter_mut() {
+            b.force = Vec3::zeros();
+        }
+        for g in &self.body_groups {
+            g.apply(p, &mut self.bodies);
         }
         for g in &self.gravity {
             g.apply(p);

@@ -240,5 +240,6 @@ cases!(
     block_pack,
     restart,
     mesh_floor,
-    mesh_hopper
+    mesh_hopper,
+    sphere_body
 );

@@ -17,6 +17,7 @@ pub mod mesh;
 pub mod order;
 pub mod rolling;
 pub mod rot_friction;
+pub mod sphere_body;
 pub mod wall;
 
 use crate::math::Vec3;
@@ -38,6 +39,12 @@ pub enum GroupSpec {
     },
     Gravity(body::Gravity),
     Damping(damping::Damping),
+    /// The elastic law of the sphere body of that name.
+    SphereBody {
+        name: String,
+        body: String,
+        normal_k: f64,
+    },
     /// A triangle-mesh law on the mesh of that name.
     Mesh {
         name: String,

@@ -433,6 +433,23 @@ pub const ROWS: &[Row] = &[
             })
         },
     },
+    Row {
+        sig: Sig {
+            name: "NRotElasticSphereBodyPrms",
+            overloads: &[&[
+                req("name", Str),
+                req("sphereName", Str),
+                req("normalK", Float),
+            ]],
+        },
+        build: |a| {
+            Ok(GroupSpec::SphereBody {
+                name: a.string("name"),
+                body: a.string("sphereName"),
+                normal_k: nonneg(a, "normalK")?,
+            })
+        },
+    },
 ];
 
 pub fn row(name: &str) -> Option<&'static Row> {

@@ -270,6 +270,69 @@ pub const METHODS: &[M] = &[
         create_wall
     ),
     row!(
+        sig!("createSphereBody" [req("name", Str), req("posn", Vec3), req("radius", Float)]),
+        |m, a, _| {
+            let mut s = m.sim.borrow_mut();
+            let name = a.string("name");
+            if s.bodies.iter().any(|b| b.name == name) {
+                return Err(fail(
+                    a,
+                    format!("a sphere body named '{name}' exists already"),
+                ));
+            }
+            let radius = a.f64("radius");
+            if !(radius.is_finite() && radius > 0.0) {
+                return Err(fail(
+                    a,
+                    format!("radius must be a finite number > 0, found {radius}"),
+                ));
+            }
+            s.bodies.push(crate::model::bodies::SphereBody {
+                name,
+                pos: a.vec3("posn"),
+                radius,
+                force: Vec3::zeros(),
+            });
+            none()
+        }
+    ),
+    row!(
+        sig!("moveSphereBodyBy" [req("sphereName", Str), req("d", Vec3)]),
+        |m, a, _| {
+            let mut s = m.sim.borrow_mut();
+            let name = a.string("sphereName");
+            let b = s
+                .bodies
+                .iter_mut()
+                .find(|b| b.name == name)
+                .ok_or_else(|| fail(a, format!("no sphere body named '{name}'")))?;
+            b.pos += a.vec3("d");
+            none()
+        }
+    ),
+    // (0, 0, 0) for an unknown name, as ESyS answers (measured)
+    row!(
+        sig!("getSphereBodyPosition"[req("name", Str)]),
+        |m, a, _| {
+            let s = m.sim.borrow();
+            Ok(Val::Vec3(
+                s.bodies
+                    .iter()
+                    .find(|b| b.name == a.string("name"))
+                    .map_or_else(Vec3::zeros, |b| b.pos),
+            ))
+        }
+    ),
+    row!(sig!("getSphereBodyForce"[req("name", Str)]), |m, a, _| {
+        let s = m.sim.borrow();
+        Ok(Val::Vec3(
+            s.bodies
+                .iter()
+                .find(|b| b.name == a.string("name"))
+                .map_or_else(Vec3::zeros, |b| b.force),
+        ))
+    }),
+    row!(
         sig!("readMesh" [req("fileName", Str), req("meshName", Str), opt("tag", Int, Def::Int(0))]),
         super::mesh::read_mesh
     ),

@@ -1,5 +1,6 @@
 //! The world: one subdomain of particles (plus, later, ghosts), walls, and the spatial domain.
 
+pub mod bodies;
 pub mod domain;
 pub mod mesh;
 pub mod particles;

@@ -42,16 +42,27 @@ impl Stmt {
             AugAssign(t, _, v, _) => (vec![t, v], vec![]),
             If(arms, other, _) => (
                 arms.iter().map(|(c, _)| c).collect(),
-                arms.iter().map(|(_, b)| b.as_slice()).chain(other.as_deref()).collect(),
+                arms.iter()
+                    .map(|(_, b)| b.as_slice())
+                    .chain(other.as_deref())
+                    .collect(),
             ),
-            For(t, it, body, other, _) => (vec![t, it], [body.as_slice()].into_iter().chain(other.as_deref()).collect()),
+            For(t, it, body, other, _) => (
+                vec![t, it],
+                [body.as_slice()]
+                    .into_iter()
+                    .chain(other.as_deref())
+                    .collect(),
+            ),
             While(c, body, _) => (vec![c], vec![body.as_slice()]),
             Return(e, _) | Raise(e, _) => (e.iter().collect(), vec![]),
             Def(f) => (vec![], vec![f.body.as_slice()]),
             Class(_, bases, body, _) => (bases.iter().collect(), vec![body.as_slice()]),
             Print(es, _, _) | Del(es, _) => (es.iter().collect(), vec![]),
             Assert(a, b, _) => ([a].into_iter().chain(b.as_ref()).collect(), vec![]),
-            Break(_) | Continue(_) | Pass | Import(..) | FromImport(..) | Global(_) => (vec![], vec![]),
+            Break(_) | Continue(_) | Pass | Import(..) | FromImport(..) | Global(_) => {
+                (vec![], vec![])
+            }
         }
     }
 }

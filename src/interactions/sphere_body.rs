@@ -1,0 +1,33 @@
+//! Particle-sphere-body interactions: ESyS `NRotElasticSphereBodyPrms(name, sphereName,
+//! normalK)` (measured, reference_data/esys/findings/particle_api.md §2): with `D = x - c`,
+//! `d = |D|` and body radius `R`, a particle of radius `r` with `d < R + r` gets
+//! `F = (D/d) pi r normalK (R + r - d)`, with ESyS's pi = 3.141592654 as for walls; a particle
+//! inside the body is pushed outwards, without bound. Frictionless, no moment.
+
+use crate::math::ESYS_PI;
+use crate::model::bodies::SphereBody;
+use crate::model::particles::Particles;
+
+#[derive(Debug, Clone)]
+pub struct SphereBodyGroup {
+    pub name: String,
+    pub body: usize,
+    pub normal_k: f64,
+}
+
+impl SphereBodyGroup {
+    pub fn apply(&self, p: &mut Particles, bodies: &mut [SphereBody]) {
+        let b = &mut bodies[self.body];
+        for i in 0..p.len() {
+            let r = p.radius[i];
+            let dv = p.pos[i] - b.pos;
+            let d = dv.norm();
+            if d < b.radius + r {
+                let k = ESYS_PI * r * self.normal_k;
+                let f = dv / d * (k * (b.radius + r - d));
+                p.force[i] += f;
+                b.force += f;
+            }
+        }
+    }
+}
