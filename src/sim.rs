@@ -50,6 +50,12 @@ pub struct Simulation {
     pub mesh_groups: Vec<crate::interactions::mesh::MeshGroup>,
     /// Rigid sphere bodies (`createSphereBody`) and their laws.
     pub bodies: Vec<crate::model::bodies::SphereBody>,
+    /// ESyS's 2D mode (`force2dComputations`): forces in x-y and moments about z only, discs'
+    /// masses, stiffnesses per length (reference_data/esys/findings/mesh_2d.md §4).
+    pub two_d: bool,
+    /// 2D line meshes (`readMesh2D`) and their laws.
+    pub line_meshes: Vec<crate::interactions::line_mesh::LineMesh>,
+    pub line_groups: Vec<crate::interactions::line_mesh::LineMeshGroup>,
     pub body_groups: Vec<crate::interactions::sphere_body::SphereBodyGroup>,
     /// `addVectorTriangleSaveField` savers.
     pub tri_savers: Vec<crate::output::mesh::TriangleSaver>,
@@ -127,6 +133,9 @@ impl Simulation {
             meshes: Vec::new(),
             mesh_groups: Vec::new(),
             bodies: Vec::new(),
+            two_d: false,
+            line_meshes: Vec::new(),
+            line_groups: Vec::new(),
             body_groups: Vec::new(),
             tri_savers: Vec::new(),
             init_bounds: None,
@@ -226,8 +235,8 @@ impl Simulation {
     /// `readGeometry`: particles and bonds from a .geo, unit-density masses; the file's box and
     /// periodicity become the domain unless `setSpatialDomain` came first.
     pub fn read_geometry(&mut self, g: &Geometry) -> std::result::Result<(), String> {
-        if g.is_2d {
-            return Err("2D geometry (Dimension 2D) is not supported by esys-rs yet".into());
+        if g.is_2d && !self.two_d {
+            self.warn("a 2D geometry (Dimension 2D) read without force2dComputations(True): ESyS computes it in 3D".into());
         }
         if self.domain.is_none() {
             self.domain = Some(Domain {
@@ -252,8 +261,14 @@ impl Simulation {
         for i in 0..self.p.len() {
             if tag_matches(self.p.tag[i], tag, mask) {
                 let r = self.p.radius[i];
-                self.p.mass[i] = 4.0 / 3.0 * rho * ESYS_PI * r * r * r;
-                self.p.inertia[i] = 0.4 * self.p.mass[i] * r * r;
+                if self.two_d {
+                    // discs: m = rho pi r^2, left to right (measured), I = m r^2 / 2
+                    self.p.mass[i] = rho * ESYS_PI * r * r;
+                    self.p.inertia[i] = 0.5 * self.p.mass[i] * r * r;
+                } else {
+                    self.p.mass[i] = 4.0 / 3.0 * rho * ESYS_PI * r * r * r;
+                    self.p.inertia[i] = 0.4 * self.p.mass[i] * r * r;
+                }
             }
         }
     }
@@ -444,6 +459,23 @@ impl Simulation {
                 name,
                 mesh,
                 normal_k,
+            } if self.line_meshes.iter().any(|m| m.name == mesh) => {
+                let mi = self
+                    .line_meshes
+                    .iter()
+                    .position(|m| m.name == mesh)
+                    .unwrap_or(0);
+                self.line_groups
+                    .push(crate::interactions::line_mesh::LineMeshGroup {
+                        name,
+                        mesh: mi,
+                        normal_k,
+                    });
+            }
+            GroupSpec::Mesh {
+                name,
+                mesh,
+                normal_k,
             } => {
                 if filter.is_some() {
                     return Err("a mesh interaction cannot be tagged".into());
@@ -476,6 +508,7 @@ impl Simulation {
         v.extend(self.wall_groups.iter().map(|g| g.name.as_str()));
         v.extend(self.mesh_groups.iter().map(|g| g.name.as_str()));
         v.extend(self.body_groups.iter().map(|g| g.name.as_str()));
+        v.extend(self.line_groups.iter().map(|g| g.name.as_str()));
         v.extend(self.gravity.iter().map(|g| g.name.as_str()));
         v.extend(self.damping.iter().map(|g| g.name.as_str()));
         v
@@ -494,6 +527,7 @@ impl Simulation {
         self.wall_groups.retain(|g| g.name != name);
         self.mesh_groups.retain(|g| g.name != name);
         self.body_groups.retain(|g| g.name != name);
+        self.line_groups.retain(|g| g.name != name);
         self.gravity.retain(|g| g.name != name);
         self.damping.retain(|g| g.name != name);
         n != self.group_names().len()
@@ -536,6 +570,19 @@ impl Simulation {
         self.esys_compat_warnings();
         self.started = true;
         self.init_bounds = Some(self.bounds());
+        if self.two_d {
+            // discs: I = m r^2 / 2 (the mass is the .geo's pi r^2 or setParticleDensity's)
+            for i in 0..self.p.len() {
+                let (m, r) = (self.p.mass[i], self.p.radius[i]);
+                self.p.inertia[i] = 0.5 * m * r * r;
+            }
+            for g in self.pairs.iter_mut() {
+                g.law.to_2d();
+            }
+            for g in self.wall_groups.iter_mut() {
+                g.two_d = true;
+            }
+        }
         // ESyS order at t = 0: field savers (no interactions exist yet), neighbour search,
         // checkpoints. (Some decks with `createExclusion` make ESyS list candidate pairs in its
         // t = 0 interaction files; the rule is not determined yet, see the README.)
@@ -931,11 +978,17 @@ impl Simulation {
         for g in &self.body_groups {
             g.apply(p, &mut self.bodies);
         }
+        for g in &self.line_groups {
+            g.apply(p, &self.line_meshes);
+        }
         for g in &self.gravity {
             g.apply(p);
         }
         for g in self.pairs.iter_mut() {
             g.apply(p, self.dt);
+        }
+        if self.two_d {
+            flatten(p);
         }
         if track && !self.damping.is_empty() {
             self.pre_damping.clear();
@@ -944,6 +997,9 @@ impl Simulation {
         }
         for d in &self.damping {
             d.apply(p, self.dt);
+        }
+        if self.two_d {
+            flatten(p);
         }
         if track {
             let g = self.gravity_vector();
@@ -1231,5 +1287,17 @@ impl Simulation {
         self.savers.clear();
         crate::output::remove_created(&self.created);
         self.created.clear();
+    }
+}
+
+/// ESyS's 2D mode: no force along z and no moment about x or y (measured: a z velocity set on a
+/// particle is kept, not damped, and never changed by a contact).
+fn flatten(p: &mut Particles) {
+    for f in p.force.iter_mut() {
+        f.z = 0.0;
+    }
+    for m in p.moment.iter_mut() {
+        m.x = 0.0;
+        m.y = 0.0;
     }
 }

@@ -36,6 +36,7 @@ fn rot_friction(mu_d: f64, mu_s: f64) -> RotFriction {
         shear_k: 2.7e5,
         scaling: false,
         mean_r_scaling: true,
+        two_d: false,
     }
 }
 

@@ -243,3 +243,8 @@ cases!(
     mesh_hopper,
     sphere_body
 );
+
+// deck_2d (2D mode, reference_data/esys/deck_2d) is not yet in this list: esys-rs follows ESyS
+// bit for bit in every particle field up to step 3800, but its interaction potential energy
+// (epot12.dat) parts from ESyS's at step 2800 with the positions still equal, so the 2D
+// energy formula is not ESyS's yet.

@@ -21,6 +21,7 @@ fn law(beta: f64, eta: f64) -> RollingFriction {
             shear_k: 2.7e5,
             scaling: false,
             mean_r_scaling: true,
+            two_d: false,
         },
         beta,
         eta,

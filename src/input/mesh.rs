@@ -39,3 +39,31 @@ pub fn read_mesh(path: &Path, tag: i64) -> Result<MeshData> {
     }
     Ok((nodes, tris))
 }
+
+/// A 2D line mesh: `2D-Nodes N` then N lines `id dofId tag x y`, `Line2 M` then M lines
+/// `id tag node0 node1`; the segments (node0 -> node1) whose tag equals `tag`.
+pub fn read_mesh_2d(path: &Path, tag: i64) -> Result<Vec<(Vec3, Vec3)>> {
+    let mut t = Tokens::new(Source::read(path)?);
+    t.word("2D-Nodes")?;
+    let n = t.count("the number of nodes")?;
+    let mut nodes = std::collections::HashMap::new();
+    for _ in 0..n {
+        let id = t.i64("a node id")?;
+        t.i64("a dof id")?;
+        t.i64("a node tag")?;
+        let (x, y) = (t.f64("x")?, t.f64("y")?);
+        nodes.insert(id, Vec3::new(x, y, 0.0));
+    }
+    t.word("Line2")?;
+    let m = t.count("the number of segments")?;
+    let mut out = Vec::new();
+    for _ in 0..m {
+        t.i64("a segment id")?;
+        let stag = t.i64("a segment tag")?;
+        let (p, q) = (t.node(&nodes)?, t.node(&nodes)?);
+        if stag == tag {
+            out.push((p, q));
+        }
+    }
+    Ok(out)
+}

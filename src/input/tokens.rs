@@ -89,4 +89,16 @@ impl Tokens {
         let rest = &self.src.text[self.pos..];
         self.pos += rest.find('\n').map_or(rest.len(), |k| k + 1);
     }
+
+    /// A node id, looked up in `nodes`.
+    pub fn node(&mut self, nodes: &std::collections::HashMap<i64, Vec3>) -> Result<Vec3> {
+        let (t, s, e) = self.token();
+        let id: i64 = t
+            .parse()
+            .map_err(|_| self.err_at(s, e, format!("expected a node id, found '{t}'")))?;
+        nodes
+            .get(&id)
+            .copied()
+            .ok_or_else(|| self.err_at(s, e, format!("no node with id {id} in this mesh")))
+    }
 }

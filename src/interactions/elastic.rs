@@ -18,6 +18,9 @@ pub enum ElasticScaling {
     MeanArea,
     /// RotElastic: `k = K (R1+R2)/2`
     MeanRadius,
+    /// NRotElastic scaled in 2D mode: `k = K/r0` (effA = 1, effL = r0; measured,
+    /// reference_data/esys/findings/mesh_2d.md §4)
+    PerLength,
 }
 
 #[derive(Debug, Clone)]
@@ -38,6 +41,7 @@ impl PairLaw for Elastic {
                 self.normal_k * (eff_r * eff_r) / r0
             }
             ElasticScaling::MeanRadius => 0.5 * r0 * self.normal_k,
+            ElasticScaling::PerLength => self.normal_k / r0,
         };
         (k, 0.0)
     }

@@ -13,6 +13,7 @@ pub mod damping;
 pub mod dashpot;
 pub mod elastic;
 pub mod friction;
+pub mod line_mesh;
 pub mod mesh;
 pub mod order;
 pub mod rolling;
@@ -359,6 +360,24 @@ pub enum Law {
     RotFriction(rot_friction::RotFriction),
     RollingFriction(rolling::RollingFriction),
     LinearDashpot(dashpot::LinearDashpot),
+}
+
+impl Law {
+    /// The law as ESyS's 2D mode (`force2dComputations`) computes it (dossier §8.3): NRotElastic
+    /// scaled per contact length, `K/(R1+R2)` (measured); RotFriction and RotElastic unscaled.
+    pub fn to_2d(&mut self) {
+        match self {
+            Law::Elastic(e) => {
+                e.scaling = match e.scaling {
+                    elastic::ElasticScaling::MeanArea => elastic::ElasticScaling::PerLength,
+                    elastic::ElasticScaling::MeanRadius => elastic::ElasticScaling::None,
+                    s => s,
+                }
+            }
+            Law::RotFriction(f) => f.two_d = true,
+            _ => {}
+        }
+    }
 }
 
 macro_rules! with_law {

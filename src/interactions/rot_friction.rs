@@ -22,11 +22,13 @@ pub struct RotFriction {
     pub shear_k: f64,
     pub scaling: bool,
     pub mean_r_scaling: bool,
+    /// 2D mode: no stiffness scaling at all (dossier §8.3; the deck_2d reference).
+    pub two_d: bool,
 }
 
 impl PairLaw for RotFriction {
     fn stiffness(&self, r1: f64, r2: f64) -> (f64, f64) {
-        if !self.scaling {
+        if !self.scaling || self.two_d {
             return (self.normal_k, self.shear_k);
         }
         let eff_r = if self.mean_r_scaling {

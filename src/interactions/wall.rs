@@ -39,6 +39,8 @@ pub struct WallGroup {
     bonded_ids: Option<std::collections::HashSet<i64>>,
     /// Energy budget ([`crate::output::energy`]): record this step's forces and spring energy.
     pub track: bool,
+    /// 2D mode: the stiffness is `normalK` itself, not `pi R normalK` (measured).
+    pub two_d: bool,
     /// (particle index, force on it) of this step, when tracking.
     pub last: Vec<(u32, Vec3)>,
     /// Elastic energy of the wall springs after this step's evaluation, when tracking.
@@ -64,6 +66,7 @@ impl WallGroup {
             tied: Vec::new(),
             bonded_ids: None,
             track: false,
+            two_d: false,
             last: Vec::new(),
             energy: 0.0,
         }
@@ -149,7 +152,11 @@ impl WallGroup {
                     if dist >= r {
                         continue;
                     }
-                    let k = ESYS_PI * r * self.normal_k;
+                    let k = if self.two_d {
+                        self.normal_k
+                    } else {
+                        ESYS_PI * r * self.normal_k
+                    };
                     (
                         w.normal * (k * (r - dist)),
                         0.5 * k * (r - dist) * (r - dist),

@@ -61,6 +61,7 @@ fn rot_friction(a: &Args) -> Result<RotFriction, String> {
         shear_k: nonneg(a, "shearK")?,
         scaling: a.bool("scaling"),
         mean_r_scaling: a.bool("meanR_scaling"),
+        two_d: false,
     })
 }
 
@@ -92,6 +93,21 @@ const VISCOUS: &[P] = &[
     req("viscosity", Float),
     opt("maxIterations", Int, Def::Int(100)),
 ];
+const MESH: &[P] = &[
+    req("name", Str),
+    req("meshName", Str),
+    req("normalK", Float),
+];
+
+/// The 2D line-mesh law (its mesh is found by name when the group is added).
+fn line_mesh(a: &Args) -> Result<GroupSpec, String> {
+    Ok(GroupSpec::Mesh {
+        name: a.string("name"),
+        mesh: a.string("meshName"),
+        normal_k: nonneg(a, "normalK")?,
+    })
+}
+
 const LOCAL: &[P] = &[req("name", Str), req("viscosity", Float)];
 
 pub const ROWS: &[Row] = &[
@@ -243,6 +259,7 @@ pub const ROWS: &[Row] = &[
                     static_mu: nonneg(a, "staticMu")?,
                     scaling: true,
                     mean_r_scaling: a.bool("meanR_scaling"),
+                    two_d: false,
                 }),
             )
         },
@@ -449,6 +466,20 @@ pub const ROWS: &[Row] = &[
                 normal_k: nonneg(a, "normalK")?,
             })
         },
+    },
+    Row {
+        sig: Sig {
+            name: "NRotElasticLinMeshPrms",
+            overloads: &[MESH],
+        },
+        build: line_mesh,
+    },
+    Row {
+        sig: Sig {
+            name: "NRotElasticMesh2DPrms",
+            overloads: &[MESH],
+        },
+        build: line_mesh,
     },
 ];
 

@@ -337,6 +337,10 @@ pub const METHODS: &[M] = &[
         super::mesh::read_mesh
     ),
     row!(
+        sig!("readMesh2D" [req("fileName", Str), req("meshName", Str), opt("tag", Int, Def::Int(0))]),
+        super::mesh::read_mesh_2d
+    ),
+    row!(
         sig!("createTriMesh" [req("meshName", Str), req("nodeSequence", Seq), req("faceSequence", Seq)]),
         super::mesh::create_tri_mesh
     ),
@@ -440,7 +444,10 @@ pub const METHODS: &[M] = &[
     }),
     row!(
         sig!("force2dComputations"[opt("do2d", Bool, Def::Bool(true))]),
-        |_, a, _| { Err(fail(a, "2D mode is not supported by esys-rs yet")) }
+        |m, a, _| {
+            m.sim.borrow_mut().two_d = a.bool("do2d");
+            none()
+        }
     ),
     row!(sig!("setVerbosity"[req("verbose", Bool)]), ignored),
     row!(sig!("setVerbosityLevel"[req("verbose", Int)]), ignored),

@@ -34,6 +34,21 @@ pub fn read_mesh(m: &LsmMpi, a: &Args, _: &mut dyn Host) -> Ret {
     add_mesh(m, a, mesh)
 }
 
+/// `readMesh2D(fileName, meshName, tag)`: a line mesh for 2D mode (`2D-Nodes`, `Line2`).
+pub fn read_mesh_2d(m: &LsmMpi, a: &Args, _: &mut dyn Host) -> Ret {
+    let f = a.string("fileName");
+    let segments = crate::input::mesh::read_mesh_2d(&PathBuf::from(&f), a.i64("tag"))
+        .map_err(|e| at_call(a, e))?;
+    let name = a.string("meshName");
+    let mut s = m.sim.borrow_mut();
+    if s.mesh_index(&name).is_some() || s.line_meshes.iter().any(|l| l.name == name) {
+        return Err(fail(a, format!("a mesh named '{name}' exists already")));
+    }
+    s.line_meshes
+        .push(crate::interactions::line_mesh::LineMesh { name, segments });
+    Ok(Val::None)
+}
+
 /// One item of a node or face sequence: a tuple `(id, value[, tag])`.
 fn item<'v>(v: &'v Val, what: &str, a: &Args) -> Result<(i64, &'v Val, i64), LsmError> {
     let bad = || {

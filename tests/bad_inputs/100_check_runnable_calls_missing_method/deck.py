@@ -15,7 +15,7 @@ class Loader(Runnable):
 
     def run(self):
         if self.sim.getTimeStep() == 5:
-            self.sim.moveSphereBodyBy("ball", Vec3(0.0, -1.0e-3, 0.0))
+            self.sim.createConnections([])
 
 
 loader = Loader(sim)
