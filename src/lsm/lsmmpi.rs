@@ -18,11 +18,72 @@ pub struct LsmMpi {
     runnables: RefCell<Vec<(Val, bool)>>,
 }
 
-pub const CLASSES: &[Class] = &[Class {
-    module: "esys.lsm",
-    sig: sig!("LsmMpi" [req("numWorkerProcesses", Int), req("mpiDimList", Seq)]),
-    new: new_lsmmpi,
-}];
+pub const CLASSES: &[Class] = &[
+    Class {
+        module: "esys.lsm",
+        sig: sig!("LsmMpi" [req("numWorkerProcesses", Int), req("mpiDimList", Seq)]),
+        new: new_lsmmpi,
+    },
+    // module functions: ESyS's console verbosity (esys-rs has no such console)
+    Class {
+        module: "esys.lsm",
+        sig: sig!("setVerbosity"[opt("verbose", Any, Def::Absent)]),
+        new: |_, _| none(),
+    },
+    Class {
+        module: "esys.lsm",
+        sig: sig!("setVerbosityLevel"[opt("level", Any, Def::Absent)]),
+        new: |_, _| none(),
+    },
+    Class {
+        module: "esys.lsm",
+        sig: sig!("checkMpiDimensions" [req("numProcesses", Int), req("mpiDimList", Seq)]),
+        new: check_mpi_dimensions,
+    },
+    Class {
+        module: "esys.lsm",
+        sig: sig!("checkParticleType"[req("particleType", Str)]),
+        new: |a, _| {
+            let t = a.string("particleType");
+            if PARTICLE_TYPES.contains(&t.as_str()) {
+                return none();
+            }
+            Err(fail(
+                a,
+                format!(
+                    "ValueError: invalid particle type '{t}'; ESyS knows {}",
+                    PARTICLE_TYPES.join(", ")
+                ),
+            ))
+        },
+    },
+];
+
+/// The particle types ESyS-Particle 2.3.5 accepts (esys-rs runs the first two).
+const PARTICLE_TYPES: &[&str] = &["NRotSphere", "RotSphere", "RotSphereVi", "RotThermalSphere"];
+
+/// ESyS's `checkMpiDimensions`: the product of the non-zero entries must divide the number of
+/// worker processes (dossier §3.1), else ValueError.
+fn check_mpi_dimensions(a: &Args, _: &mut dyn Host) -> Ret {
+    let dims: Vec<i64> = a
+        .seq("mpiDimList")
+        .unwrap_or_default()
+        .iter()
+        .filter_map(|v| v.as_i64())
+        .collect();
+    let n = a.i64("numProcesses");
+    let prod: i64 = dims
+        .iter()
+        .filter(|&&d| d != 0)
+        .fold(1i64, |p, &d| p.saturating_mul(d));
+    if dims.len() != 3 || dims.iter().any(|&d| d < 0) || prod == 0 || n % prod != 0 {
+        return Err(fail(
+            a,
+            format!("ValueError: mpiDimList {dims:?} does not fit {n} worker processes"),
+        ));
+    }
+    none()
+}
 
 fn new_lsmmpi(a: &Args, host: &mut dyn Host) -> Ret {
     let dims = a.seq("mpiDimList").unwrap_or_default();
