@@ -6,12 +6,11 @@ mod common;
 
 use std::process::Command;
 
-#[test]
-fn python3_subset_prints_what_cpython_prints() {
-    let dir = common::root().join("tests/decks");
+/// What CPython prints running `deck` in `dir`.
+fn cpython(dir: &std::path::Path, deck: &str) -> std::process::Output {
     let py = Command::new("python3")
-        .arg("lang_py3.py")
-        .current_dir(&dir)
+        .arg(deck)
+        .current_dir(dir)
         .output()
         .expect("python3 is on PATH (CI installs it)");
     assert!(
@@ -19,6 +18,13 @@ fn python3_subset_prints_what_cpython_prints() {
         "CPython failed: {}",
         String::from_utf8_lossy(&py.stderr)
     );
+    py
+}
+
+#[test]
+fn python3_subset_prints_what_cpython_prints() {
+    let dir = common::root().join("tests/decks");
+    let py = cpython(&dir, "lang_py3.py");
     // (in a copy: a run writes its status file into its folder)
     let staged = common::stage(&dir);
     let out = common::run(staged.path(), "lang_py3.py", &[], 1);

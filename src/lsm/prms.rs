@@ -46,51 +46,28 @@ pub fn make(a: &Args, _: &mut dyn Host) -> Ret {
     }))))
 }
 
-const FS: &[P] = &[
-    req("fieldName", Str),
-    req("fileName", Str),
-    req("fileFormat", Str),
-    req("beginTimeStep", Int),
-    req("endTimeStep", Int),
-    req("timeStepIncr", Int),
-];
-const TFS: &[P] = &[
-    req("fieldName", Str),
-    req("fileName", Str),
-    req("fileFormat", Str),
-    req("beginTimeStep", Int),
-    req("endTimeStep", Int),
-    req("timeStepIncr", Int),
-    req("tag", Int),
-    req("mask", Int),
-];
-const IFS: &[P] = &[
-    req("interactionName", Str),
-    req("fieldName", Str),
-    req("fileName", Str),
-    req("fileFormat", Str),
-    req("beginTimeStep", Int),
-    req("endTimeStep", Int),
-    req("timeStepIncr", Int),
-];
-const MFS: &[P] = &[
-    req("meshName", Str),
-    req("fieldName", Str),
-    req("fileName", Str),
-    req("fileFormat", Str),
-    req("beginTimeStep", Int),
-    req("endTimeStep", Int),
-    req("timeStepIncr", Int),
-];
-const WFS: &[P] = &[
-    req("wallName", Names),
-    req("fieldName", Str),
-    req("fileName", Str),
-    req("fileFormat", Str),
-    req("beginTimeStep", Int),
-    req("endTimeStep", Int),
-    req("timeStepIncr", Int),
-];
+/// A field saver's parameters: those before the common ones, the common ones (field, file,
+/// format, schedule), then those after.
+macro_rules! saver_params {
+    ([$($pre:expr),*], [$($post:expr),*]) => {
+        &[
+            $($pre,)*
+            req("fieldName", Str),
+            req("fileName", Str),
+            req("fileFormat", Str),
+            req("beginTimeStep", Int),
+            req("endTimeStep", Int),
+            req("timeStepIncr", Int),
+            $($post,)*
+        ]
+    };
+}
+
+const FS: &[P] = saver_params!([], []);
+const TFS: &[P] = saver_params!([], [req("tag", Int), req("mask", Int)]);
+const IFS: &[P] = saver_params!([req("interactionName", Str)], []);
+const MFS: &[P] = saver_params!([req("meshName", Str)], []);
+const WFS: &[P] = saver_params!([req("wallName", Names)], []);
 
 /// A `*Prms` class of `esys.lsm` with the shared constructor.
 macro_rules! prms {

@@ -1020,6 +1020,16 @@ impl Interp {
     ) -> R<Value> {
         let sp = &sp;
         let it = self.eval(iter)?;
+        // without a condition the list has one item per item of the range: too many is known
+        // now, not after minutes of work (a generator expression is evaluated as this list)
+        if let (Value::Range(a, b, st), None) = (&it, cond) {
+            let n = range_len(*a, *b, *st);
+            self.check_items(
+                "this comprehension (or generator expression)",
+                n.min(usize::MAX as u128) as usize,
+                *sp,
+            )?;
+        }
         let mut out = Vec::new();
         self.each_item(&it, *sp, &mut |s, v| {
             s.assign(target, v)?;
