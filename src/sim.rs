@@ -357,6 +357,26 @@ impl Simulation {
         self.meshes.iter().position(|m| m.name == name)
     }
 
+    /// Particle indices in ESyS's storage order once the run has started (before that, by id):
+    /// the order `getParticleList` and `visitParticlesWithId` give.
+    pub fn storage_order(&self) -> Vec<usize> {
+        let (Some(dom), true) = (&self.domain, self.started) else {
+            return (0..self.p.len()).collect();
+        };
+        let cells = EsysCells::new(dom, self.grid_spacing);
+        let mut seen = vec![false; self.p.len()];
+        let mut out: Vec<usize> = self
+            .cell_order
+            .storage_order(&cells, self.mpi_dims)
+            .into_iter()
+            .filter_map(|id| self.index_of(id))
+            .filter(|&i| !std::mem::replace(&mut seen[i], true))
+            .collect();
+        // (a particle added since the last rebuild has no cell yet: it comes last, by id)
+        out.extend((0..self.p.len()).filter(|&i| !seen[i]));
+        out
+    }
+
     pub fn wall_index(&self, name: &str) -> Option<usize> {
         self.walls.iter().position(|w| w.name == name)
     }

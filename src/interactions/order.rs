@@ -86,6 +86,9 @@ impl EsysCells {
 #[derive(Debug, Clone, Default)]
 pub struct CellOrder {
     lists: HashMap<[i64; 3], Vec<i64>>,
+    /// The particle store's own order per cell (what `getParticleList` shows): a particle
+    /// moving into a cell is appended to it.
+    store: HashMap<[i64; 3], Vec<i64>>,
     cell_of: HashMap<i64, [i64; 3]>,
     rank: HashMap<i64, u32>,
 }
@@ -121,8 +124,18 @@ impl CellOrder {
                 if let Some(l) = self.lists.get_mut(&c) {
                     l.retain(|&x| x != id);
                 }
+                if let Some(l) = self.store.get_mut(&c) {
+                    l.retain(|&x| x != id);
+                }
             }
         }
+        // the store's order before this binning: moves are appended in it
+        let before: HashMap<i64, usize> = self
+            .storage_order(cells, workers)
+            .into_iter()
+            .enumerate()
+            .map(|(k, id)| (id, k))
+            .collect();
         let mut moves: Vec<(i64, Option<[i64; 3]>, [i64; 3])> = Vec::new();
         for (&id, x) in ids.iter().zip(pos) {
             let c = cells.cell_of(x);
@@ -138,6 +151,22 @@ impl CellOrder {
                     l.retain(|x| x != id);
                 }
             }
+        }
+        for (id, old, _) in &moves {
+            if let Some(o) = old {
+                if let Some(l) = self.store.get_mut(o) {
+                    // the last particle of the cell takes the leaver's place (measured)
+                    if let Some(k) = l.iter().position(|x| x == id) {
+                        l.swap_remove(k);
+                    }
+                }
+            }
+        }
+        // appended in the order the particles were stored before (by id at the first binning)
+        let mut arrivals: Vec<&(i64, Option<[i64; 3]>, [i64; 3])> = moves.iter().collect();
+        arrivals.sort_by_key(|m| (before.get(&m.0).copied().unwrap_or(usize::MAX), m.0));
+        for (id, _, new) in arrivals {
+            self.store.entry(*new).or_default().push(*id);
         }
         for (id, old, new) in moves {
             let l = self.lists.entry(new).or_default();
@@ -156,6 +185,26 @@ impl CellOrder {
                 self.rank.insert(id, k as u32);
             }
         }
+    }
+
+    /// The particles' ids in ESyS's storage order (what `getParticleList` returns): worker by
+    /// worker (MPI rank order, the last axis fastest), within a worker cell by cell with z most
+    /// significant, then y, then x, and inside a cell in the cell's list order (measured).
+    pub fn storage_order(&self, cells: &EsysCells, workers: [i64; 3]) -> Vec<i64> {
+        let worker = |c: &[i64; 3]| -> [i64; 3] {
+            let mut w = [0i64; 3];
+            for k in 0..3 {
+                let p = workers[k].max(1);
+                let ck = c[k].clamp(0, cells.n[k] - 1);
+                w[k] = ck * p / cells.n[k];
+            }
+            w
+        };
+        let mut keys: Vec<&[i64; 3]> = self.store.keys().collect();
+        keys.sort_by_key(|c| (worker(c), c[2], c[1], c[0]));
+        keys.into_iter()
+            .flat_map(|c| self.store[c].iter().copied())
+            .collect()
     }
 
     fn rank(&self, id: i64) -> i64 {

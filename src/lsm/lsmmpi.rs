@@ -718,7 +718,9 @@ fn get_particle_list(m: &LsmMpi, a: &Args, _: &mut dyn Host) -> Ret {
     let ids: Option<std::collections::HashSet<i64>> = a
         .seq("idList")
         .map(|l| l.iter().filter_map(|v| v.as_i64()).collect());
-    let out: Vec<Val> = (0..s.p.len())
+    let out: Vec<Val> = s
+        .storage_order()
+        .into_iter()
         .filter(|&i| ids.as_ref().is_none_or(|l| l.contains(&s.p.id[i])))
         .map(|i| Val::Obj(Obj::Particle(Rc::new(RefCell::new(s.p.get(i))), rot)))
         .collect();
@@ -745,7 +747,9 @@ fn visit_particles(m: &LsmMpi, a: &Args, host: &mut dyn Host) -> Ret {
         .collect();
     let (rot, copies) = {
         let s = m.sim.borrow();
-        let copies: Vec<_> = (0..s.p.len())
+        let copies: Vec<_> = s
+            .storage_order()
+            .into_iter()
             .filter(|&i| ids.is_empty() || ids.contains(&s.p.id[i]))
             .map(|i| s.p.get(i))
             .collect();
