@@ -82,6 +82,9 @@ impl EsysCells {
     }
 }
 
+/// A particle's move at a rebuild: (id, old cell if it had one, new cell).
+type Move = (i64, Option<[i64; 3]>, [i64; 3]);
+
 /// The order of particles in each of ESyS's cells, kept from one neighbour rebuild to the next.
 #[derive(Debug, Clone, Default)]
 pub struct CellOrder {
@@ -136,7 +139,7 @@ impl CellOrder {
             .enumerate()
             .map(|(k, id)| (id, k))
             .collect();
-        let mut moves: Vec<(i64, Option<[i64; 3]>, [i64; 3])> = Vec::new();
+        let mut moves: Vec<Move> = Vec::new();
         for (&id, x) in ids.iter().zip(pos) {
             let c = cells.cell_of(x);
             match self.cell_of.get(&id) {
@@ -163,7 +166,7 @@ impl CellOrder {
             }
         }
         // appended in the order the particles were stored before (by id at the first binning)
-        let mut arrivals: Vec<&(i64, Option<[i64; 3]>, [i64; 3])> = moves.iter().collect();
+        let mut arrivals: Vec<&Move> = moves.iter().collect();
         arrivals.sort_by_key(|m| (before.get(&m.0).copied().unwrap_or(usize::MAX), m.0));
         for (id, _, new) in arrivals {
             self.store.entry(*new).or_default().push(*id);
