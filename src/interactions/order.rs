@@ -82,6 +82,17 @@ impl EsysCells {
     }
 }
 
+/// The MPI worker (its coordinates in the deck's `mpiDimList` grid) that owns grid cell `c`.
+fn worker_of(cells: &EsysCells, workers: [i64; 3], c: &[i64; 3]) -> [i64; 3] {
+    let mut w = [0i64; 3];
+    for k in 0..3 {
+        let p = workers[k].max(1);
+        let ck = c[k].clamp(0, cells.n[k] - 1);
+        w[k] = ck * p / cells.n[k];
+    }
+    w
+}
+
 /// A particle's move at a rebuild: (id, old cell if it had one, new cell).
 type Move = (i64, Option<[i64; 3]>, [i64; 3]);
 
@@ -105,15 +116,7 @@ impl CellOrder {
     /// Re-bin the particles (ids with their positions) as ESyS's rebuild does; `workers` is the
     /// deck's `mpiDimList`, which decides whether a move crosses into another worker's cells.
     pub fn update(&mut self, cells: &EsysCells, workers: [i64; 3], ids: &[i64], pos: &[Vec3]) {
-        let worker = |c: &[i64; 3]| -> [i64; 3] {
-            let mut w = [0i64; 3];
-            for k in 0..3 {
-                let p = workers[k].max(1);
-                let ck = c[k].clamp(0, cells.n[k] - 1);
-                w[k] = ck * p / cells.n[k];
-            }
-            w
-        };
+        let worker = |c: &[i64; 3]| worker_of(cells, workers, c);
         let present: std::collections::HashSet<i64> = ids.iter().copied().collect();
         // particles that are gone (left the domain)
         let gone: Vec<i64> = self
@@ -194,15 +197,7 @@ impl CellOrder {
     /// worker (MPI rank order, the last axis fastest), within a worker cell by cell with z most
     /// significant, then y, then x, and inside a cell in the cell's list order (measured).
     pub fn storage_order(&self, cells: &EsysCells, workers: [i64; 3]) -> Vec<i64> {
-        let worker = |c: &[i64; 3]| -> [i64; 3] {
-            let mut w = [0i64; 3];
-            for k in 0..3 {
-                let p = workers[k].max(1);
-                let ck = c[k].clamp(0, cells.n[k] - 1);
-                w[k] = ck * p / cells.n[k];
-            }
-            w
-        };
+        let worker = |c: &[i64; 3]| worker_of(cells, workers, c);
         let mut keys: Vec<&[i64; 3]> = self.store.keys().collect();
         keys.sort_by_key(|c| (worker(c), c[2], c[1], c[0]));
         keys.into_iter()
