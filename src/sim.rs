@@ -312,6 +312,15 @@ impl Simulation {
         Ok(())
     }
 
+    /// Of the particles `among`, the one whose centre is nearest `pt` (the first of equals).
+    pub fn nearest(&self, among: impl Iterator<Item = usize>, pt: Vec3) -> Option<usize> {
+        among.min_by(|&i, &j| {
+            (self.p.pos[i] - pt)
+                .norm()
+                .total_cmp(&(self.p.pos[j] - pt).norm())
+        })
+    }
+
     /// `tagParticleNearestTo(tag, mask, pt)`: ESyS looks only in the neighbour-grid cell that
     /// holds `pt` (cells as of the last rebuild), so nothing is tagged when that cell is empty,
     /// even beside a particle (measured, reference_data/esys/findings/particle_api.md §2). The nearest centre
@@ -325,13 +334,7 @@ impl Simulation {
                 .cell(self.p.id[i])
                 .unwrap_or_else(|| cells.cell_of(&self.p.pos[i]))
         };
-        let best = (0..self.p.len())
-            .filter(|&i| cell_of(i) == home)
-            .min_by(|&i, &j| {
-                (self.p.pos[i] - pt)
-                    .norm()
-                    .total_cmp(&(self.p.pos[j] - pt).norm())
-            });
+        let best = self.nearest((0..self.p.len()).filter(|&i| cell_of(i) == home), pt);
         if let Some(i) = best {
             self.p.tag[i] = (self.p.tag[i] & !mask) | (tag & mask);
         }

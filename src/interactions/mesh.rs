@@ -19,12 +19,21 @@ use crate::model::mesh::Mesh;
 use crate::model::particles::Particles;
 
 #[derive(Debug, Clone)]
+struct Candidate {
+    particle: u32,
+    tris: Vec<u32>,
+    edges: Vec<u32>,
+    nodes: Vec<u32>,
+}
+
+#[derive(Debug, Clone)]
 pub struct MeshGroup {
     pub name: String,
     pub mesh: usize,
     pub normal_k: f64,
-    /// Per candidate particle (index), its candidate triangles.
-    candidates: Vec<(u32, Vec<u32>)>,
+    /// Per candidate particle: its index, its candidate triangles, and the edges and corners
+    /// of those (the contacts to test at each step, fixed at the rebuild).
+    candidates: Vec<Candidate>,
 }
 
 impl MeshGroup {
@@ -42,6 +51,25 @@ impl MeshGroup {
         let planes: Vec<(Vec3, Vec3)> = (0..m.tris.len())
             .map(|t| (m.corners(t)[0], m.normal(t)))
             .collect();
+        let edges_of = |tris: &[u32]| -> Vec<u32> {
+            (0..m.edges.len() as u32)
+                .filter(|&e| {
+                    m.edges[e as usize]
+                        .tris
+                        .iter()
+                        .any(|t| tris.contains(&(*t as u32)))
+                })
+                .collect()
+        };
+        let nodes_of = |tris: &[u32]| -> Vec<u32> {
+            (0..m.nodes.len() as u32)
+                .filter(|&v| {
+                    m.node_tris[v as usize]
+                        .iter()
+                        .any(|t| tris.contains(&(*t as u32)))
+                })
+                .collect()
+        };
         self.candidates = (0..p.len())
             .filter_map(|i| {
                 let tris: Vec<u32> = planes
@@ -50,7 +78,12 @@ impl MeshGroup {
                     .filter(|(_, (p0, n))| (p.pos[i] - p0).dot(n).abs() < p.radius[i] + skin)
                     .map(|(t, _)| t as u32)
                     .collect();
-                (!tris.is_empty()).then_some((i as u32, tris))
+                (!tris.is_empty()).then(|| Candidate {
+                    particle: i as u32,
+                    edges: edges_of(&tris),
+                    nodes: nodes_of(&tris),
+                    tris,
+                })
             })
             .collect();
     }
@@ -58,11 +91,12 @@ impl MeshGroup {
     pub fn apply(&self, p: &mut Particles, meshes: &mut [Mesh]) {
         let m = &mut meshes[self.mesh];
         let k_n = self.normal_k;
-        for (i, tris) in &self.candidates {
-            let i = *i as usize;
+        let mut f_tri: Vec<(usize, Vec3)> = Vec::new();
+        for c in &self.candidates {
+            let i = c.particle as usize;
             let (x, r) = (p.pos[i], p.radius[i]);
-            let mut f_tri: Vec<(usize, Vec3)> = Vec::new();
-            for &t in tris {
+            f_tri.clear();
+            for &t in &c.tris {
                 let t = t as usize;
                 let n = m.normal(t);
                 let d = (x - m.corners(t)[0]).dot(&n);
@@ -70,15 +104,12 @@ impl MeshGroup {
                     f_tri.push((t, n * (k_n * r * (r - d))));
                 }
             }
-            let near = |t: usize| tris.contains(&(t as u32));
             let radial = |d: Vec3| {
                 let dist = d.norm();
                 (dist < r).then(|| d / dist * (k_n * r * (r - dist)))
             };
-            for e in &m.edges {
-                if !e.tris.iter().any(|&t| near(t)) {
-                    continue;
-                }
+            for &e in &c.edges {
+                let e = &m.edges[e as usize];
                 let (a, b) = (m.nodes[e.a], m.nodes[e.b]);
                 let len = (b - a).norm();
                 let u = (b - a) / len;
@@ -91,15 +122,12 @@ impl MeshGroup {
                     f_tri.push((e.tris[0], f));
                 }
             }
-            for (v, vt) in m.node_tris.iter().enumerate() {
-                if !vt.iter().any(|&t| near(t)) {
-                    continue;
-                }
-                if let Some(f) = radial(x - m.nodes[v]) {
-                    f_tri.push((vt[0], f));
+            for &v in &c.nodes {
+                if let Some(f) = radial(x - m.nodes[v as usize]) {
+                    f_tri.push((m.node_tris[v as usize][0], f));
                 }
             }
-            for (t, f) in f_tri {
+            for &(t, f) in &f_tri {
                 p.force[i] += f;
                 m.force[t] -= f;
             }

@@ -135,13 +135,6 @@ impl CellOrder {
                 }
             }
         }
-        // the store's order before this binning: moves are appended in it
-        let before: HashMap<i64, usize> = self
-            .storage_order(cells, workers)
-            .into_iter()
-            .enumerate()
-            .map(|(k, id)| (id, k))
-            .collect();
         let mut moves: Vec<Move> = Vec::new();
         for (&id, x) in ids.iter().zip(pos) {
             let c = cells.cell_of(x);
@@ -158,6 +151,21 @@ impl CellOrder {
                 }
             }
         }
+        // arrivals are appended in the order they were stored before (the place of the old
+        // cell in the storage order, then the place in it), new particles last by id
+        let mut arrivals: Vec<_> = moves
+            .iter()
+            .map(|(id, old, new)| {
+                let at = old.map(|o| {
+                    let k = self
+                        .store
+                        .get(&o)
+                        .and_then(|l| l.iter().position(|x| x == id));
+                    (worker(&o), [o[2], o[1], o[0]], k.unwrap_or(usize::MAX))
+                });
+                (at.is_none(), at, *id, *new)
+            })
+            .collect();
         for (id, old, _) in &moves {
             if let Some(o) = old {
                 if let Some(l) = self.store.get_mut(o) {
@@ -168,11 +176,9 @@ impl CellOrder {
                 }
             }
         }
-        // appended in the order the particles were stored before (by id at the first binning)
-        let mut arrivals: Vec<&Move> = moves.iter().collect();
-        arrivals.sort_by_key(|m| (before.get(&m.0).copied().unwrap_or(usize::MAX), m.0));
-        for (id, _, new) in arrivals {
-            self.store.entry(*new).or_default().push(*id);
+        arrivals.sort();
+        for (_, _, id, new) in arrivals {
+            self.store.entry(new).or_default().push(id);
         }
         for (id, old, new) in moves {
             let l = self.lists.entry(new).or_default();

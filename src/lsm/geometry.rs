@@ -321,27 +321,6 @@ pub const COLLECTION_METHODS: &[Method<RefCell<Spheres>>] = &[
 
 type S = RefCell<Sphere>;
 
-macro_rules! get {
-    ($name:literal, $f:expr) => {
-        Method {
-            sig: sig!($name []),
-            body: |s: &S, _, _| Ok($f(&*s.borrow())),
-        }
-    };
-}
-
-macro_rules! set {
-    ($name:literal, $key:literal, $ty:expr, $f:expr) => {
-        Method {
-            sig: sig!($name[req($key, $ty)]),
-            body: |s: &S, a, _| {
-                $f(&mut *s.borrow_mut(), a);
-                Ok(Val::None)
-            },
-        }
-    };
-}
-
 fn set_pos(s: &mut Sphere, a: &Args) {
     s.pos = a.vec3("position");
 }
@@ -351,29 +330,36 @@ fn set_radius(s: &mut Sphere, a: &Args) {
 }
 
 pub const SPHERE_METHODS: &[Method<S>] = &[
-    get!("getId", |s: &Sphere| Val::Int(s.id)),
-    get!("getTag", |s: &Sphere| Val::Int(s.tag)),
-    get!("getPosn", |s: &Sphere| Val::Vec3(s.pos)),
-    get!("getPos", |s: &Sphere| Val::Vec3(s.pos)),
-    get!("getCentre", |s: &Sphere| Val::Vec3(s.pos)),
-    get!("getCenter", |s: &Sphere| Val::Vec3(s.pos)),
-    get!("getRadius", |s: &Sphere| Val::Float(s.radius)),
-    get!("getRad", |s: &Sphere| Val::Float(s.radius)),
-    get!("getMass", |s: &Sphere| Val::Float(s.mass)),
-    set!("setId", "id", Int, |s: &mut Sphere, a: &Args| s.id =
+    get!(Sphere, "getId", |s: &Sphere| Val::Int(s.id)),
+    get!(Sphere, "getTag", |s: &Sphere| Val::Int(s.tag)),
+    get!(Sphere, "getPosn", |s: &Sphere| Val::Vec3(s.pos)),
+    get!(Sphere, "getPos", |s: &Sphere| Val::Vec3(s.pos)),
+    get!(Sphere, "getCentre", |s: &Sphere| Val::Vec3(s.pos)),
+    get!(Sphere, "getCenter", |s: &Sphere| Val::Vec3(s.pos)),
+    get!(Sphere, "getRadius", |s: &Sphere| Val::Float(s.radius)),
+    get!(Sphere, "getRad", |s: &Sphere| Val::Float(s.radius)),
+    get!(Sphere, "getMass", |s: &Sphere| Val::Float(s.mass)),
+    set!(Sphere, "setId", "id", Int, |s: &mut Sphere, a: &Args| s
+        .id =
         a.i64("id")),
-    set!("setTag", "tag", Int, |s: &mut Sphere, a: &Args| s.tag =
+    set!(Sphere, "setTag", "tag", Int, |s: &mut Sphere, a: &Args| s
+        .tag =
         a.i64("tag")),
-    set!("setMass", "mass", Float, |s: &mut Sphere, a: &Args| s
-        .mass =
-        a.f64("mass")),
-    set!("setPosn", "position", Vec3, set_pos),
-    set!("setPos", "position", Vec3, set_pos),
-    set!("setCentre", "position", Vec3, set_pos),
-    set!("setCenter", "position", Vec3, set_pos),
-    set!("setRadius", "radius", Float, set_radius),
-    set!("setRad", "radius", Float, set_radius),
     set!(
+        Sphere,
+        "setMass",
+        "mass",
+        Float,
+        |s: &mut Sphere, a: &Args| s.mass = a.f64("mass")
+    ),
+    set!(Sphere, "setPosn", "position", Vec3, set_pos),
+    set!(Sphere, "setPos", "position", Vec3, set_pos),
+    set!(Sphere, "setCentre", "position", Vec3, set_pos),
+    set!(Sphere, "setCenter", "position", Vec3, set_pos),
+    set!(Sphere, "setRadius", "radius", Float, set_radius),
+    set!(Sphere, "setRad", "radius", Float, set_radius),
+    set!(
+        Sphere,
         "translate",
         "translation",
         Vec3,

@@ -212,7 +212,8 @@ pub const METHODS: &[M] = &[
     row!(sig!("findClosestParticle"[req("pt", Vec3)]), |m, a, _| {
         let s = m.sim.borrow();
         Ok(Val::Int(
-            closest(&s, a.vec3("pt")).map_or(-1, |i| s.p.id[i]),
+            s.nearest(0..s.p.len(), a.vec3("pt"))
+                .map_or(-1, |i| s.p.id[i]),
         ))
     }),
     row!(
@@ -766,15 +767,6 @@ fn visit_particles(m: &LsmMpi, a: &Args, host: &mut dyn Host) -> Ret {
         host.call_method(visitor, method, vec![p])?;
     }
     none()
-}
-
-/// The index of the particle nearest `pt` (the first of equals), if any.
-fn closest(s: &Simulation, pt: Vec3) -> Option<usize> {
-    (0..s.p.len()).min_by(|&i, &j| {
-        (s.p.pos[i] - pt)
-            .norm()
-            .total_cmp(&(s.p.pos[j] - pt).norm())
-    })
 }
 
 fn set_particle_density(m: &LsmMpi, a: &Args, _: &mut dyn Host) -> Ret {

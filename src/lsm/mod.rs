@@ -15,6 +15,31 @@
 //! and their saver), [`util`] (`Vec3`, `BoundingBox`, `Quaternion`), [`geometry`] (spheres and
 //! lattice blocks).
 
+/// A getter row of a record kept in a `RefCell<$rec>` (particles, spheres): `name()` returns
+/// `f(record)`.
+macro_rules! get {
+    ($rec:ty, $name:literal, $f:expr) => {
+        $crate::lsm::Method {
+            sig: $crate::sig!($name []),
+            body: |x: &std::cell::RefCell<$rec>, _, _| Ok($f(&*x.borrow())),
+        }
+    };
+}
+
+/// A setter row of such a record: `name(v)` with one argument `$key` of type `$ty` does
+/// `f(record, args)`.
+macro_rules! set {
+    ($rec:ty, $name:literal, $key:literal, $ty:expr, $f:expr) => {
+        $crate::lsm::Method {
+            sig: $crate::sig!($name[$crate::lsm::sig::req($key, $ty)]),
+            body: |x: &std::cell::RefCell<$rec>, a, _| {
+                $f(&mut *x.borrow_mut(), a);
+                Ok($crate::lsm::Val::None)
+            },
+        }
+    };
+}
+
 pub mod geometry;
 pub mod interactions;
 pub mod lsmmpi;
@@ -337,23 +362,9 @@ fn invoke<R: ?Sized>(
     (m.body)(recv, &a, host)
 }
 
-/// Whether `recv.name` is a method esys-rs implements; otherwise the error to show.
-pub fn method_check(recv: &Val, name: &str) -> Result<(), String> {
-    let found = match recv {
-        Val::Obj(Obj::Sim(_)) => find(lsmmpi::METHODS, name).is_some(),
-        Val::Obj(Obj::Particle(_, rot)) => find(particle::methods(*rot), name).is_some(),
-        Val::Obj(Obj::Prms(p)) => p.getter(name).is_some(),
-        Val::Vec3(_) => find(util::VEC3_METHODS, name).is_some(),
-        Val::BBox(..) => find(util::BBOX_METHODS, name).is_some(),
-        Val::Obj(Obj::Quat(_)) => find(util::QUAT_METHODS, name).is_some(),
-        Val::Obj(Obj::Sphere(_)) => find(geometry::SPHERE_METHODS, name).is_some(),
-        Val::Obj(Obj::Spheres(_)) => find(geometry::COLLECTION_METHODS, name).is_some(),
-        _ => false,
-    };
-    if found {
-        return Ok(());
-    }
-    Err(match recv {
+/// The error for a method `recv.name` esys-rs does not have.
+fn no_method(recv: &Val, name: &str) -> String {
+    match recv {
         Val::Obj(Obj::Sim(_)) | Val::Obj(Obj::Particle(..)) => {
             missing_method(recv.type_name(), name)
         }
@@ -361,7 +372,54 @@ pub fn method_check(recv: &Val, name: &str) -> Result<(), String> {
             format!("Vec3 has no method '{name}' (ESyS's Vec3 is indexed: v[0], v[1], v[2])")
         }
         other => format!("{} has no method '{name}'", other.type_name()),
-    })
+    }
+}
+
+/// Call `recv.name(pos, kw)`, or with `call` false only look the method up: the error to show
+/// if esys-rs lacks it.
+fn dispatch(
+    recv: &Val,
+    name: &str,
+    pos: &[Val],
+    kw: &[(String, Val)],
+    host: Option<&mut dyn Host>,
+) -> Ret {
+    let missing = || LsmError::call(no_method(recv, name));
+    macro_rules! run {
+        ($table:expr, $recv:expr) => {{
+            let m = find($table, name).ok_or_else(missing)?;
+            match host {
+                Some(h) => invoke(m, $recv, pos, kw, h),
+                None => Ok(Val::None),
+            }
+        }};
+    }
+    match recv {
+        Val::Obj(Obj::Sim(s)) => run!(lsmmpi::METHODS, &**s),
+        Val::Obj(Obj::Particle(p, rot)) => run!(particle::methods(*rot), &**p),
+        Val::Obj(Obj::Prms(p)) => {
+            let v = p.getter(name).ok_or_else(missing)?;
+            if host.is_some() && (!pos.is_empty() || !kw.is_empty()) {
+                return Err(LsmError::call(format!("{name}() takes no arguments")));
+            }
+            Ok(v)
+        }
+        Val::Obj(Obj::Quat(q)) => run!(util::QUAT_METHODS, &**q),
+        Val::Obj(Obj::Sphere(x)) => run!(geometry::SPHERE_METHODS, &**x),
+        Val::Obj(Obj::Spheres(c)) => run!(geometry::COLLECTION_METHODS, &**c),
+        Val::Vec3(v) => run!(util::VEC3_METHODS, v),
+        Val::BBox(lo, hi) => run!(util::BBOX_METHODS, &(*lo, *hi)),
+        _ => Err(missing()),
+    }
+}
+
+/// Whether `recv.name` is a method esys-rs implements; otherwise the error to show.
+pub fn method_check(recv: &Val, name: &str) -> Result<(), String> {
+    match dispatch(recv, name, &[], &[], None) {
+        Ok(_) => Ok(()),
+        Err(LsmError::Call { msg, .. }) => Err(msg),
+        Err(_) => Ok(()),
+    }
 }
 
 /// Call `recv.name(pos, kw)`.
@@ -372,35 +430,7 @@ pub fn call_method(
     kw: &[(String, Val)],
     host: &mut dyn Host,
 ) -> Ret {
-    method_check(recv, name).map_err(LsmError::call)?;
-    let missing = || LsmError::call(format!("{} has no method '{name}'", recv.type_name()));
-    macro_rules! run {
-        ($table:expr, $recv:expr) => {
-            invoke(
-                find($table, name).ok_or_else(missing)?,
-                $recv,
-                pos,
-                kw,
-                host,
-            )
-        };
-    }
-    match recv {
-        Val::Obj(Obj::Sim(s)) => run!(lsmmpi::METHODS, &**s),
-        Val::Obj(Obj::Particle(p, rot)) => run!(particle::methods(*rot), &**p),
-        Val::Obj(Obj::Prms(p)) => {
-            if !pos.is_empty() || !kw.is_empty() {
-                return Err(LsmError::call(format!("{name}() takes no arguments")));
-            }
-            p.getter(name).ok_or_else(missing)
-        }
-        Val::Obj(Obj::Quat(q)) => run!(util::QUAT_METHODS, &**q),
-        Val::Obj(Obj::Sphere(x)) => run!(geometry::SPHERE_METHODS, &**x),
-        Val::Obj(Obj::Spheres(c)) => run!(geometry::COLLECTION_METHODS, &**c),
-        Val::Vec3(v) => run!(util::VEC3_METHODS, v),
-        Val::BBox(lo, hi) => run!(util::BBOX_METHODS, &(*lo, *hi)),
-        _ => Err(missing()),
-    }
+    dispatch(recv, name, pos, kw, Some(host))
 }
 
 /// The items of an iterable native object (`for s in block:`), if it is one.

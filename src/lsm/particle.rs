@@ -44,29 +44,6 @@ pub const CLASSES: &[Class] = &[
 
 type Particle = RefCell<ParticleData>;
 
-/// A getter row: `name()` returns `f(particle)`.
-macro_rules! get {
-    ($name:literal, $f:expr) => {
-        Method {
-            sig: sig!($name []),
-            body: |p: &Particle, _, _| Ok($f(&*p.borrow())),
-        }
-    };
-}
-
-/// A setter row: `name(v)` with one argument `$key` of type `$ty` does `$f(particle, args)`.
-macro_rules! set {
-    ($name:literal, $key:literal, $ty:expr, $f:expr) => {
-        Method {
-            sig: sig!($name[req($key, $ty)]),
-            body: |p: &Particle, a, _| {
-                $f(&mut *p.borrow_mut(), a);
-                Ok(Val::None)
-            },
-        }
-    };
-}
-
 /// ESyS keeps a particle's force, and returns an acceleration as `F * (1/m)`; setting one stores
 /// `F = a m` (measured bit for bit over 2000 random cases, reference_data/esys/findings/particle_api.md §1.2).
 fn acceleration(d: &ParticleData) -> Val {
@@ -102,33 +79,61 @@ fn set_force(d: &mut ParticleData, a: &super::Args) {
 
 /// Methods both kinds of sphere have.
 const COMMON: &[Method<Particle>] = &[
-    get!("getId", |d: &ParticleData| Val::Int(d.id)),
-    get!("getTag", |d: &ParticleData| Val::Int(d.tag)),
-    get!("getPosn", |d: &ParticleData| Val::Vec3(d.pos)),
-    get!("getPosition", |d: &ParticleData| Val::Vec3(d.pos)),
-    get!("getCenter", |d: &ParticleData| Val::Vec3(d.pos)),
-    get!("getCentre", |d: &ParticleData| Val::Vec3(d.pos)),
-    get!("getInitialPosn", |d: &ParticleData| Val::Vec3(d.init_pos)),
-    get!("getInitialPosition", |d: &ParticleData| Val::Vec3(
-        d.init_pos
+    get!(ParticleData, "getId", |d: &ParticleData| Val::Int(d.id)),
+    get!(ParticleData, "getTag", |d: &ParticleData| Val::Int(d.tag)),
+    get!(ParticleData, "getPosn", |d: &ParticleData| Val::Vec3(d.pos)),
+    get!(ParticleData, "getPosition", |d: &ParticleData| Val::Vec3(
+        d.pos
     )),
-    get!("getVelocity", |d: &ParticleData| Val::Vec3(d.vel)),
-    get!("getLinearVelocity", |d: &ParticleData| Val::Vec3(d.vel)),
-    get!("getAcceleration", acceleration),
-    get!("getLinearAcceleration", acceleration),
-    get!("getMass", |d: &ParticleData| Val::Float(d.mass)),
-    get!("getRad", |d: &ParticleData| Val::Float(d.radius)),
-    get!("getRadius", |d: &ParticleData| Val::Float(d.radius)),
+    get!(ParticleData, "getCenter", |d: &ParticleData| Val::Vec3(
+        d.pos
+    )),
+    get!(ParticleData, "getCentre", |d: &ParticleData| Val::Vec3(
+        d.pos
+    )),
+    get!(
+        ParticleData,
+        "getInitialPosn",
+        |d: &ParticleData| Val::Vec3(d.init_pos)
+    ),
+    get!(ParticleData, "getInitialPosition", |d: &ParticleData| {
+        Val::Vec3(d.init_pos)
+    }),
+    get!(ParticleData, "getVelocity", |d: &ParticleData| Val::Vec3(
+        d.vel
+    )),
+    get!(ParticleData, "getLinearVelocity", |d: &ParticleData| {
+        Val::Vec3(d.vel)
+    }),
+    get!(ParticleData, "getAcceleration", acceleration),
+    get!(ParticleData, "getLinearAcceleration", acceleration),
+    get!(ParticleData, "getMass", |d: &ParticleData| Val::Float(
+        d.mass
+    )),
+    get!(ParticleData, "getRad", |d: &ParticleData| Val::Float(
+        d.radius
+    )),
+    get!(ParticleData, "getRadius", |d: &ParticleData| Val::Float(
+        d.radius
+    )),
     set!(
+        ParticleData,
         "setTag",
         "tag",
         Int,
         |d: &mut ParticleData, a: &super::Args| d.tag = a.i64("tag")
     ),
-    set!("setPosn", "posn", Vec3, set_posn),
-    set!("setPosition", "posn", Vec3, set_posn),
-    set!("setLinearVelocity", "velocity", Vec3, set_velocity),
+    set!(ParticleData, "setPosn", "posn", Vec3, set_posn),
+    set!(ParticleData, "setPosition", "posn", Vec3, set_posn),
     set!(
+        ParticleData,
+        "setLinearVelocity",
+        "velocity",
+        Vec3,
+        set_velocity
+    ),
+    set!(
+        ParticleData,
         "setLinearAcceleration",
         "acceleration",
         Vec3,
@@ -137,18 +142,22 @@ const COMMON: &[Method<Particle>] = &[
 ];
 
 const ROT_ONLY: &[Method<Particle>] = &[
-    get!("getAngularVelocity", |d: &ParticleData| Val::Vec3(d.angvel)),
-    get!("getAngularAcceleration", angular_acceleration),
-    get!("getOrientation", |d: &ParticleData| {
+    get!(ParticleData, "getAngularVelocity", |d: &ParticleData| {
+        Val::Vec3(d.angvel)
+    }),
+    get!(ParticleData, "getAngularAcceleration", angular_acceleration),
+    get!(ParticleData, "getOrientation", |d: &ParticleData| {
         super::util::quaternion([d.quat.w, d.quat.i, d.quat.j, d.quat.k])
     }),
     set!(
+        ParticleData,
         "setAngularVelocity",
         "angularVelocity",
         Vec3,
         |d: &mut ParticleData, a: &super::Args| { d.angvel = a.vec3("angularVelocity") }
     ),
     set!(
+        ParticleData,
         "setAngularAcceleration",
         "angularAcceleration",
         Vec3,
@@ -178,12 +187,24 @@ const ROT_ONLY: &[Method<Particle>] = &[
 /// (ESyS 2.3.5's NRotSphere force and acceleration accessors crash or hang, measured; esys-rs
 /// gives the values they are documented to give.)
 const NROT_ONLY: &[Method<Particle>] = &[
-    get!("getForce", |d: &ParticleData| Val::Vec3(d.force)),
-    get!("getLinearForce", |d: &ParticleData| Val::Vec3(d.force)),
-    set!("setVelocity", "velocity", Vec3, set_velocity),
-    set!("setAcceleration", "acceleration", Vec3, set_acceleration),
-    set!("setForce", "force", Vec3, set_force),
-    set!("setLinearForce", "force", Vec3, set_force),
+    get!(ParticleData, "getForce", |d: &ParticleData| Val::Vec3(
+        d.force
+    )),
+    get!(
+        ParticleData,
+        "getLinearForce",
+        |d: &ParticleData| Val::Vec3(d.force)
+    ),
+    set!(ParticleData, "setVelocity", "velocity", Vec3, set_velocity),
+    set!(
+        ParticleData,
+        "setAcceleration",
+        "acceleration",
+        Vec3,
+        set_acceleration
+    ),
+    set!(ParticleData, "setForce", "force", Vec3, set_force),
+    set!(ParticleData, "setLinearForce", "force", Vec3, set_force),
 ];
 
 static ROT: LazyLock<Vec<Method<Particle>>> =

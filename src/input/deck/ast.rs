@@ -1,7 +1,7 @@
 //! Syntax tree of the Python subset that ESyS decks use. Every node keeps its byte span so the
 //! evaluator can point at the exact expression that failed.
 
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone, Copy, Default)]
 pub struct Sp {
     pub start: usize,
     pub end: usize,

@@ -64,12 +64,8 @@ pub struct Interp {
     frames: Vec<Frame>,
     /// The deck's `LsmMpi` objects, in creation order.
     pub sims: Vec<Rc<LsmMpi>>,
-    /// For each argument of the `esys.lsm` call being made: whether it is a call expression
-    /// (a temporary object, see [`lsm::Host::temporary_arg`]).
-    temp_args: Vec<bool>,
-    /// For each positional argument of that call: the target it could be assigned to (a name,
-    /// attribute or item), for ESyS's out-parameters ([`lsm::Host::set_arg`]).
-    lsm_targets: Vec<Option<Expr>>,
+    /// The `esys.lsm` call in flight, for the bindings' [`lsm::Host`] questions.
+    lsm_call: host::LsmCall,
     /// Every source parsed (the deck and its helper modules), for check's scan of the calls a
     /// run would make later ([`Self::scan_unrun_calls`]).
     parsed: Vec<(Arc<Source>, Rc<Vec<Stmt>>)>,
@@ -77,8 +73,6 @@ pub struct Interp {
     rng: crate::rng::Mt19937,
     /// When the deck started (`time.clock`).
     started_at: std::time::Instant,
-    /// The span of the `esys.lsm` call in flight (where a Runnable's `run()` is called from).
-    lsm_sp: Sp,
     /// Only check: parse and bind, do not run time steps.
     pub check_only: bool,
     pub progress: bool,
@@ -122,12 +116,10 @@ impl Interp {
             modules: HashMap::new(),
             src: Vec::new(),
             frames: Vec::new(),
-            temp_args: Vec::new(),
-            lsm_targets: Vec::new(),
+            lsm_call: host::LsmCall::default(),
             parsed: Vec::new(),
             rng: crate::rng::python_seeded(0),
             started_at: std::time::Instant::now(),
-            lsm_sp: Sp { start: 0, end: 0 },
             sims: Vec::new(),
             check_only: false,
             progress: false,

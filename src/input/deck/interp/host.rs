@@ -66,10 +66,16 @@ fn foreign(f: &lsm::Foreign) -> Value {
 }
 
 /// What an `esys.lsm` call in flight tells the bindings' [`lsm::Host`] questions.
-struct LsmCall {
+#[derive(Default)]
+pub(super) struct LsmCall {
+    /// Per argument: whether it is a call expression (a temporary object,
+    /// [`lsm::Host::temporary_arg`]).
     temp_args: Vec<bool>,
-    lsm_targets: Vec<Option<Expr>>,
-    lsm_sp: Sp,
+    /// Per positional argument: the target it could be assigned to (a name, attribute or
+    /// item), for ESyS's out-parameters ([`lsm::Host::set_arg`]).
+    targets: Vec<Option<Expr>>,
+    /// Where the call is (a Runnable's `run()` is called from there).
+    sp: Sp,
 }
 
 /// A call's arguments for the bindings: positional, and keyword.
@@ -113,18 +119,19 @@ impl Interp {
                 _ => None,
             })
             .collect();
-        LsmCall {
-            temp_args: std::mem::replace(&mut self.temp_args, temps),
-            lsm_targets: std::mem::replace(&mut self.lsm_targets, targets),
-            lsm_sp: std::mem::replace(&mut self.lsm_sp, sp),
-        }
+        std::mem::replace(
+            &mut self.lsm_call,
+            LsmCall {
+                temp_args: temps,
+                targets,
+                sp,
+            },
+        )
     }
 
     /// Back to the enclosing call's state after an `esys.lsm` call (a Runnable's calls nest).
     fn leave_lsm(&mut self, saved: LsmCall) {
-        self.temp_args = saved.temp_args;
-        self.lsm_targets = saved.lsm_targets;
-        self.lsm_sp = saved.lsm_sp;
+        self.lsm_call = saved;
     }
 
     /// An `esys.lsm` call: a constructor (`recv` none: `RotFrictionPrms(...)`, `LsmMpi(...)`)
@@ -210,7 +217,7 @@ impl lsm::Host for Interp {
             return Err(LsmError::call("a Runnable must be a deck object"));
         };
         let r = foreign(f);
-        let sp = self.lsm_sp;
+        let sp = self.lsm_call.sp;
         let m = self.getattr(r.clone(), "run", sp).map_err(ctl_to_lsm)?;
         match self.call(m, vec![], vec![], sp) {
             Err(Ctl::Err(Error::At { span, msg })) => {
@@ -234,7 +241,7 @@ impl lsm::Host for Interp {
     }
 
     fn call_method(&mut self, obj: &Val, name: &str, args: Vec<Val>) -> lsm::Ret {
-        let sp = self.lsm_sp;
+        let sp = self.lsm_call.sp;
         let o = from_val(obj.clone());
         let m = self.getattr(o, name, sp).map_err(ctl_to_lsm)?;
         let args = args.into_iter().map(from_val).collect();
@@ -243,7 +250,7 @@ impl lsm::Host for Interp {
     }
 
     fn set_arg(&mut self, k: usize, v: Val) -> Result<(), LsmError> {
-        match self.lsm_targets.get(k).cloned().flatten() {
+        match self.lsm_call.targets.get(k).cloned().flatten() {
             Some(target) => self.assign(&target, from_val(v)).map_err(ctl_to_lsm),
             None => Err(LsmError::arg(
                 k,
@@ -253,6 +260,6 @@ impl lsm::Host for Interp {
     }
 
     fn temporary_arg(&self, k: usize) -> bool {
-        self.temp_args.get(k).copied().unwrap_or(false)
+        self.lsm_call.temp_args.get(k).copied().unwrap_or(false)
     }
 }
