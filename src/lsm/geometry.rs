@@ -208,11 +208,6 @@ const BLOCK: &[super::P] = &[
 pub const CLASSES: &[Class] = &[
     Class {
         module: "esys.lsm.geometry",
-        sig: sig!("CubicBoxPacker" [req("radius", Float), req("bBox", BBox), opt("circDimList", Seq, Def::Absent), opt("tolerance", Float, Def::Float(0.001))]),
-        new: super::prms::make,
-    },
-    Class {
-        module: "esys.lsm.geometry",
         sig: sig!("SimpleSphere" [opt("centre", Vec3, Def::Absent), opt("radius", Float, Def::Float(1.0)), opt("id", Int, Def::Int(0)), opt("tag", Int, Def::Int(0)), opt("mass", Float, Def::Float(-1.0))] | [req("id", Int), req("posn", Vec3), req("radius", Float), req("mass", Float)]),
         new: simple_sphere,
     },

@@ -675,9 +675,13 @@ fn create_particle(m: &LsmMpi, a: &Args, _: &mut dyn Host) -> Ret {
 /// `getSimpleSphereCollection()`) or of a list of spheres becomes a particle with its id, tag,
 /// position, radius and mass unchanged (measured: the mass is not taken from a density).
 fn create_particles(m: &LsmMpi, a: &Args, _: &mut dyn Host) -> Ret {
-    let spheres: Vec<super::geometry::Sphere> = match a.get("iterable") {
-        Val::Obj(Obj::Spheres(c)) => c.borrow().items.clone(),
-        v => match v.items() {
+    let listed = match a.get("iterable") {
+        Val::Obj(o @ Obj::Native(_)) => super::items_of(o).map(Val::List),
+        _ => None,
+    };
+    let spheres: Vec<super::geometry::Sphere> = match (a.get("iterable"), listed) {
+        (Val::Obj(Obj::Spheres(c)), _) => c.borrow().items.clone(),
+        (v, listed) => match listed.as_ref().or(Some(v)).and_then(|v| v.items()) {
             Some(items) => items
                 .iter()
                 .map(|x| {

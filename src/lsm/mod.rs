@@ -44,6 +44,7 @@ pub mod geometry;
 pub mod interactions;
 pub mod lsmmpi;
 pub mod mesh;
+pub mod packers;
 pub mod particle;
 pub mod prms;
 pub mod savers;
@@ -91,6 +92,52 @@ pub enum Obj {
     Sphere(Rc<RefCell<geometry::Sphere>>),
     /// A sphere collection: `SimpleSphereCollection` or a lattice block.
     Spheres(Rc<RefCell<geometry::Spheres>>),
+    /// Any other class: it carries its own method table ([`Native`]).
+    Native(Rc<dyn Native>),
+}
+
+/// An object of a class that answers its own methods: a packer, an id pair set, a bounding
+/// sphere. The class keeps a table of [`Method`] rows and looks names up in it with
+/// [`table_call`].
+pub trait Native {
+    fn class(&self) -> &'static str;
+    /// Call `name(pos, kw)`, or with no host only check that the method exists.
+    fn call(
+        &self,
+        name: &str,
+        pos: &[Val],
+        kw: &[(String, Val)],
+        host: Option<&mut dyn Host>,
+    ) -> Option<Ret>;
+    /// The items of an iterable object (`for x in obj:`).
+    fn items(&self) -> Option<Vec<Val>> {
+        None
+    }
+    fn as_any(&self) -> &dyn std::any::Any;
+}
+
+/// Look `name` up in `table` and call it on `recv` (none if the table lacks it).
+pub fn table_call<R: ?Sized>(
+    table: &'static [Method<R>],
+    recv: &R,
+    name: &str,
+    pos: &[Val],
+    kw: &[(String, Val)],
+    host: Option<&mut dyn Host>,
+) -> Option<Ret> {
+    let m = find(table, name)?;
+    Some(match host {
+        Some(h) => invoke(m, recv, pos, kw, h),
+        None => Ok(Val::None),
+    })
+}
+
+/// The object behind a value, if it is a native object of type `T`.
+pub fn native<T: 'static>(v: &Val) -> Option<&T> {
+    match v {
+        Val::Obj(Obj::Native(n)) => n.as_any().downcast_ref::<T>(),
+        _ => None,
+    }
 }
 
 /// A value crossing the binding layer.
@@ -173,6 +220,7 @@ impl Obj {
             Obj::Quat(_) => "Quaternion",
             Obj::Sphere(_) => "SimpleSphere",
             Obj::Spheres(c) => c.borrow().class,
+            Obj::Native(n) => n.class(),
         }
     }
 }
@@ -265,9 +313,10 @@ pub struct Class {
 }
 
 /// Every class with a constructor, in every module.
-fn class_tables() -> [&'static [Class]; 5] {
+fn class_tables() -> [&'static [Class]; 6] {
     [
         lsmmpi::CLASSES,
+        packers::CLASSES,
         particle::CLASSES,
         prms::CLASSES,
         util::CLASSES,
@@ -409,6 +458,9 @@ fn dispatch(
         Val::Obj(Obj::Spheres(c)) => run!(geometry::COLLECTION_METHODS, &**c),
         Val::Vec3(v) => run!(util::VEC3_METHODS, v),
         Val::BBox(lo, hi) => run!(util::BBOX_METHODS, &(*lo, *hi)),
+        Val::Obj(Obj::Native(n)) => n
+            .call(name, pos, kw, host)
+            .unwrap_or_else(|| Err(missing())),
         _ => Err(missing()),
     }
 }
@@ -437,6 +489,7 @@ pub fn call_method(
 pub fn items_of(o: &Obj) -> Option<Vec<Val>> {
     match o {
         Obj::Spheres(c) => Some(geometry::items(c)),
+        Obj::Native(n) => n.items(),
         _ => None,
     }
 }

@@ -1,9 +1,9 @@
-//! `esys.lsm.util`: `Vec3`, `BoundingBox` and `Quaternion` (also exported by
+//! `esys.lsm.util`: `Vec3`, `BoundingBox`, `BoundingSphere` and `Quaternion` (also exported by
 //! `esys.lsm.geometry`). (Vec3 arithmetic and indexing are operators, done
 //! by the front end's language; the named methods are here.)
 
 use super::sig::{opt, req, Def, Ty::*};
-use super::{Class, Method, Obj, Val};
+use super::{table_call, Class, Host, Method, Native, Obj, Ret, Val};
 use crate::math::{v3, Vec3};
 use crate::sig;
 use std::cell::RefCell;
@@ -19,6 +19,21 @@ pub const CLASSES: &[Class] = &[
         module: "esys.lsm.util",
         sig: sig!("BoundingBox" [req("minPt", Vec3), req("maxPt", Vec3)]),
         new: |a, _| Ok(Val::BBox(a.vec3("minPt"), a.vec3("maxPt"))),
+    },
+    Class {
+        module: "esys.lsm.util",
+        sig: sig!("BoundingSphere" [opt("centrePt", Vec3, Def::Absent), opt("radius", Float, Def::Float(0.0))]),
+        new: |a, _| {
+            let c = if a.has("centrePt") {
+                a.vec3("centrePt")
+            } else {
+                Vec3::zeros()
+            };
+            Ok(Val::Obj(Obj::Native(Rc::new(BoundingSphere {
+                centre: c,
+                radius: a.f64("radius"),
+            }))))
+        },
     },
     Class {
         module: "esys.lsm.util",
@@ -148,4 +163,72 @@ pub const BBOX_METHODS: &[Method<(Vec3, Vec3)>] = &[
         sig: sig!("getMaxPt" []),
         body: |b, _, _| Ok(Val::Vec3(b.1)),
     },
+    Method {
+        sig: sig!("getCentre" []),
+        body: |b, _, _| Ok(Val::Vec3((b.0 + b.1) * 0.5)),
+    },
+    Method {
+        sig: sig!("getCenter" []),
+        body: |b, _, _| Ok(Val::Vec3((b.0 + b.1) * 0.5)),
+    },
+    Method {
+        sig: sig!("getSize" []),
+        body: |b, _, _| Ok(Val::Vec3(b.1 - b.0)),
+    },
+    // whether the boxes share a point (closed boxes)
+    Method {
+        sig: sig!("intersectsWith"[req("bBox", BBox)]),
+        body: |b, a, _| {
+            let Val::BBox(lo, hi) = a.get("bBox") else {
+                unreachable!("bound as a BoundingBox")
+            };
+            Ok(Val::Bool(
+                (0..3).all(|k| b.0[k] <= hi[k] && lo[k] <= b.1[k]),
+            ))
+        },
+    },
 ];
+
+/// A `BoundingSphere(centrePt, radius)` (the region of a `RandomSpherePacker`).
+pub struct BoundingSphere {
+    pub centre: Vec3,
+    pub radius: f64,
+}
+
+const SPHERE_METHODS: &[Method<BoundingSphere>] = &[
+    Method {
+        sig: sig!("getCentre" []),
+        body: |b, _, _| Ok(Val::Vec3(b.centre)),
+    },
+    Method {
+        sig: sig!("getCenter" []),
+        body: |b, _, _| Ok(Val::Vec3(b.centre)),
+    },
+    Method {
+        sig: sig!("getRadius" []),
+        body: |b, _, _| Ok(Val::Float(b.radius)),
+    },
+];
+
+impl Native for BoundingSphere {
+    fn class(&self) -> &'static str {
+        "BoundingSphere"
+    }
+    fn call(
+        &self,
+        name: &str,
+        pos: &[Val],
+        kw: &[(String, Val)],
+        host: Option<&mut dyn Host>,
+    ) -> Option<Ret> {
+        table_call(SPHERE_METHODS, self, name, pos, kw, host)
+    }
+    fn as_any(&self) -> &dyn std::any::Any {
+        self
+    }
+}
+
+/// The centre and radius of a `BoundingSphere` value.
+pub fn bounding_sphere(v: &Val) -> Option<(Vec3, f64)> {
+    super::native::<BoundingSphere>(v).map(|b| (b.centre, b.radius))
+}

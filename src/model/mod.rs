@@ -3,5 +3,7 @@
 pub mod bodies;
 pub mod domain;
 pub mod mesh;
+pub mod packing;
 pub mod particles;
+pub mod tangent;
 pub mod walls;

@@ -1,0 +1,514 @@
+//! ESyS-Particle's random packers (`RandomBoxPacker`, `RandomSpherePacker`, `CubicBoxPacker`):
+//! a close-packed seed lattice of random radii, then random insertion, each trial fitted to its
+//! neighbours, until `maxInsertFails` trials in a row fail.
+//!
+//! Everything here was measured on the installed ESyS 2.3.5 (no source read):
+//! reference_data/esys/findings/packers.md §5 and §7. Exact to the bit: the generator (one
+//! process-global mt19937, `u = next/2^32`, radius `minR + (maxR - minR) u`), the seed lattice
+//! (its extent, loop order i-k-j, a radius drawn for every site, the box test; only the z of
+//! odd-layer sites is at times 1 ulp from ESyS's, whose grouping there is not found), the four draws of
+//! a trial (z, y, x, then r), the neighbour grid (spacing 8 minR, a sphere in every cell it
+//! overlaps), the candidates (the grid cell of the point, sorted by surface distance), the
+//! nearest wall, and the move to the nearest neighbour's surface. Not exact: the tangent-sphere
+//! solver ([`super::tangent`], own arithmetic) and the rule choosing the four-sphere fit
+//! ("the 4th neighbour nearer than the wall", right in 1120 of 1141 traced trials); periodic
+//! clones and the 2D and bounding-sphere fitters follow the same design but were not traced.
+//! So the lattice and the first insertions are ESyS's, and the packing as a whole matches ESyS
+//! statistically (count, solid fraction, radii, contacts: tests/packers.rs against ESyS's lists
+//! over ten seeds in reference_data/esys/geometry/packer_stats/).
+
+use super::tangent::fit;
+use crate::math::{v3, Vec3};
+use crate::rng::Mt19937;
+
+/// The region a packer fills.
+#[derive(Clone, Copy, Debug)]
+pub enum Region {
+    /// A box; 2D when it has no thickness in z.
+    Box { lo: Vec3, hi: Vec3 },
+    /// A ball (`RandomSpherePacker`), in 3D or, with `flat`, the disc z = centre.z.
+    Ball {
+        centre: Vec3,
+        radius: f64,
+        flat: bool,
+    },
+}
+
+/// A packer's arguments.
+#[derive(Clone, Copy, Debug)]
+pub struct PackSpec {
+    pub min_r: f64,
+    pub max_r: f64,
+    /// Radius of the seed lattice's spacing (`cubicPackRadius`).
+    pub cpr: f64,
+    /// Consecutive failed trials that end the insertion (0: the lattice only).
+    pub max_fails: u64,
+    pub region: Region,
+    /// Periodic axes (`circDimList`).
+    pub circ: [bool; 3],
+    pub tol: f64,
+}
+
+/// A packed sphere, in generation order (ESyS's ids 0..N-1).
+#[derive(Clone, Copy, Debug)]
+pub struct Packed {
+    pub pos: Vec3,
+    pub r: f64,
+}
+
+/// Limits that keep a packer finite: cells of the neighbour grid, spheres in all.
+pub const MAX_CELLS: f64 = 5.0e7;
+pub const MAX_SPHERES: usize = 20_000_000;
+
+/// boost's `uniform_real<double>(0, 1)` on a 32-bit engine: `next / 2^32`, redrawn at 1.
+fn u01(g: &mut Mt19937) -> f64 {
+    loop {
+        let u = g.next_u32() as f64 / 4_294_967_296.0;
+        if u < 1.0 {
+            return u;
+        }
+    }
+}
+
+fn norm(d: Vec3) -> f64 {
+    (d.x * d.x + d.y * d.y + d.z * d.z).sqrt()
+}
+
+/// The neighbour table: a regular grid over the box, spacing 8 minR (at least one cell per
+/// axis), each sphere registered in every cell its bounding cube touches; indices outside the
+/// box are clamped to the edge cells.
+struct Grid {
+    lo: Vec3,
+    spacing: f64,
+    dims: [usize; 3],
+    cells: Vec<Vec<u32>>,
+}
+
+impl Grid {
+    fn new(lo: Vec3, hi: Vec3, spacing: f64) -> Result<Grid, String> {
+        let dims: [usize; 3] =
+            std::array::from_fn(|k| ((hi[k] - lo[k]) / spacing).floor().max(1.0) as usize);
+        let total = dims.iter().map(|&d| d as f64).product::<f64>();
+        if !total.is_finite() || total > MAX_CELLS {
+            return Err(format!("the packer's neighbour grid would have {total:.3e} cells (the box is {:.3e} times minRadius wide); esys-rs packs at most {MAX_CELLS:.0e}", (hi - lo).max() / (spacing / 8.0)));
+        }
+        Ok(Grid {
+            lo,
+            spacing,
+            dims,
+            cells: vec![Vec::new(); total as usize],
+        })
+    }
+    fn idx(&self, x: f64, k: usize) -> usize {
+        let i = ((x - self.lo[k]) / self.spacing).floor();
+        i.clamp(0.0, (self.dims[k] - 1) as f64) as usize
+    }
+    fn range(&self, p: Vec3, r: f64) -> [(usize, usize); 3] {
+        std::array::from_fn(|k| (self.idx(p[k] - r, k), self.idx(p[k] + r, k)))
+    }
+    fn cell(&self, i: usize, j: usize, k: usize) -> usize {
+        (i * self.dims[1] + j) * self.dims[2] + k
+    }
+    fn insert(&mut self, p: Vec3, r: f64, id: u32) {
+        let [a, b, c] = self.range(p, r);
+        for i in a.0..=a.1 {
+            for j in b.0..=b.1 {
+                for k in c.0..=c.1 {
+                    let n = self.cell(i, j, k);
+                    self.cells[n].push(id);
+                }
+            }
+        }
+    }
+    /// Entries registered in the cells within `r` of `p`, each once, in cell then insertion
+    /// order.
+    fn query(&self, p: Vec3, r: f64, seen: &mut Vec<u32>) -> Vec<u32> {
+        let [a, b, c] = self.range(p, r);
+        let mut out = Vec::new();
+        for i in a.0..=a.1 {
+            for j in b.0..=b.1 {
+                for k in c.0..=c.1 {
+                    for &e in &self.cells[self.cell(i, j, k)] {
+                        if seen[e as usize] != u32::MAX {
+                            continue;
+                        }
+                        seen[e as usize] = 0;
+                        out.push(e);
+                    }
+                }
+            }
+        }
+        for &e in &out {
+            seen[e as usize] = u32::MAX;
+        }
+        out
+    }
+}
+
+/// A surface a sphere may be fitted against: a box face (point, inward normal) or the inside of
+/// the bounding ball.
+#[derive(Clone, Copy)]
+enum Bound {
+    Plane(Vec3, Vec3),
+    Ball(Vec3, f64),
+}
+
+/// The packer at work: spheres so far, and the table of them and their periodic clones.
+struct Packer<'a> {
+    s: PackSpec,
+    lo: Vec3,
+    hi: Vec3,
+    two_d: bool,
+    g: &'a mut Mt19937,
+    grid: Grid,
+    /// Table entries: spheres and clones (position, radius).
+    entries: Vec<(Vec3, f64)>,
+    seen: Vec<u32>,
+    out: Vec<Packed>,
+}
+
+impl<'a> Packer<'a> {
+    fn radius(&mut self) -> f64 {
+        self.s.min_r + (self.s.max_r - self.s.min_r) * u01(self.g)
+    }
+
+    /// The axes a sphere must fit along (a box's non-periodic axes; z not in 2D).
+    fn walled(&self, k: usize) -> bool {
+        !self.s.circ[k] && !(self.two_d && k == 2)
+    }
+
+    /// ESyS's fit test: inside the region to within `tol`.
+    fn inside(&self, c: Vec3, r: f64) -> bool {
+        match self.s.region {
+            Region::Box { .. } => (0..3).filter(|&k| self.walled(k)).all(|k| {
+                c[k] - r >= self.lo[k] - self.s.tol && c[k] + r <= self.hi[k] + self.s.tol
+            }),
+            Region::Ball { centre, radius, .. } => norm(c - centre) + r <= radius + self.s.tol,
+        }
+    }
+
+    fn neighbours(&mut self, p: Vec3, r: f64) -> Vec<u32> {
+        self.grid.query(p, r, &mut self.seen)
+    }
+
+    /// No sphere of the table overlaps `(c, r)` by more than `tol`.
+    fn free(&mut self, c: Vec3, r: f64) -> bool {
+        let near = self.neighbours(c, r + self.s.tol);
+        near.iter().all(|&e| {
+            let (q, rq) = self.entries[e as usize];
+            norm(c - q) >= r + rq - self.s.tol
+        })
+    }
+
+    fn valid(&mut self, c: Vec3, r: f64) -> bool {
+        (self.s.min_r..=self.s.max_r).contains(&r) && self.inside(c, r) && self.free(c, r)
+    }
+
+    fn table(&mut self, p: Vec3, r: f64) {
+        let id = self.entries.len() as u32;
+        self.entries.push((p, r));
+        self.seen.push(u32::MAX);
+        self.grid.insert(p, r, id);
+    }
+
+    /// Keep a sphere: in the output, in the table, and as clones across periodic faces within
+    /// the border width 4 max(maxR, cpr) (measured).
+    fn add(&mut self, c: Vec3, r: f64) {
+        self.out.push(Packed { pos: c, r });
+        self.table(c, r);
+        let border = 4.0 * self.s.max_r.max(self.s.cpr);
+        let circ = self.s.circ;
+        for k in (0..3).filter(|&k| circ[k]) {
+            let l = self.hi[k] - self.lo[k];
+            let mut shift = Vec3::zeros();
+            if c[k] - self.lo[k] < border {
+                shift[k] = l;
+                self.table(c + shift, r);
+            }
+            if self.hi[k] - c[k] < border {
+                shift[k] = -l;
+                self.table(c + shift, r);
+            }
+        }
+    }
+
+    /// Sites counted by ESyS's lattice loops: `n` while `len > cpr (t0 + step n)`.
+    fn count(&self, len: f64, t0: f64, step: f64) -> usize {
+        let mut n = 0;
+        while len > self.s.cpr * (t0 + step * n as f64) && n < MAX_SPHERES {
+            n += 1;
+        }
+        n
+    }
+
+    /// The seed lattice (HCP; packers.md §7.2, bit-exact but for odd-layer z, see the header): columns i along x outermost, rows k
+    /// along z, layers j along y; a radius drawn for every site, kept if it fits.
+    fn lattice(&mut self) {
+        let cpr = self.s.cpr;
+        let (x0, y0, z0) = (self.lo.x, self.lo.y, self.lo.z);
+        let l = self.hi - self.lo;
+        let h = 3.0f64.sqrt() * cpr;
+        if self.two_d {
+            let nk = 1 + self.count(l.y / 3.0f64.sqrt(), 1.5, 1.0);
+            let ni = self.count(l.x, 1.25, 2.0);
+            for i in 0..ni {
+                for k in 0..nk {
+                    let x = (x0 + cpr) + (2.0 * cpr * i as f64 + cpr * (k % 2) as f64);
+                    let y = (y0 + cpr) + k as f64 * h;
+                    self.site(v3(x, y, z0));
+                }
+            }
+            return;
+        }
+        let wl = (8.0f64 / 3.0).sqrt() * cpr;
+        let c = cpr * (1.0 / 3.0f64.sqrt());
+        let nk = 1 + self.count(l.z / 3.0f64.sqrt(), 1.5, 1.0);
+        let nj = 1 + self.count(l.y / (8.0f64 / 3.0).sqrt(), 1.5, 1.0);
+        let t0 = if nk > 1 && nj > 1 { 3.25 } else { -0.75 };
+        let ni = self.count(l.x, t0, 2.0);
+        for i in 0..ni {
+            for k in 0..nk {
+                for j in 0..nj {
+                    let x = (x0 + cpr) + (2.0 * cpr * i as f64 + cpr * (k % 2 + j % 2) as f64);
+                    let z = ((z0 + cpr) + k as f64 * h) + if j % 2 == 1 { c } else { 0.0 };
+                    let y = (y0 + cpr) + j as f64 * wl;
+                    self.site(v3(x, y, z));
+                }
+            }
+        }
+    }
+
+    fn site(&mut self, p: Vec3) {
+        let r = self.radius();
+        if self.inside(p, r) && self.free(p, r) && self.out.len() < MAX_SPHERES {
+            self.add(p, r);
+        }
+    }
+
+    /// The bounding surfaces: box faces on walled axes, or the ball.
+    fn bounds(&self) -> Vec<Bound> {
+        match self.s.region {
+            Region::Ball { centre, radius, .. } => vec![Bound::Ball(centre, radius)],
+            Region::Box { .. } => {
+                let mut v = Vec::new();
+                for k in (0..3).filter(|&k| self.walled(k)) {
+                    let mut n = Vec3::zeros();
+                    n[k] = 1.0;
+                    v.push(Bound::Plane(self.lo, n));
+                    v.push(Bound::Plane(self.hi, -n));
+                }
+                v
+            }
+        }
+    }
+
+    /// The bound nearest to `p` (the first of equals), and its distance.
+    fn nearest_bound(&self, bounds: &[Bound], p: Vec3) -> Option<(Bound, f64)> {
+        let dist = |b: &Bound| match *b {
+            Bound::Plane(q, n) => (p - q).dot(&n).abs(),
+            Bound::Ball(c, r) => r - norm(p - c),
+        };
+        bounds
+            .iter()
+            .fold(None, |best: Option<(Bound, f64)>, b| match best {
+                Some((_, d)) if d <= dist(b) => best,
+                _ => Some((*b, dist(b))),
+            })
+    }
+
+    /// The insertion trials.
+    fn insert(&mut self) {
+        let bounds = self.bounds();
+        let (lo, l) = (self.lo, self.hi - self.lo);
+        let mut fails = 0;
+        while fails < self.s.max_fails && self.out.len() < MAX_SPHERES {
+            // the point's components are drawn z, y, x (packers.md §5.3)
+            let uz = u01(self.g);
+            let uy = u01(self.g);
+            let ux = u01(self.g);
+            let p = v3(lo.x + l.x * ux, lo.y + l.y * uy, lo.z + l.z * uz);
+            let r = self.radius();
+            if let Region::Ball { centre, radius, .. } = self.s.region {
+                if norm(p - centre) > radius {
+                    continue;
+                }
+            }
+            match self.trial(&bounds, p, r) {
+                Some((c, rc)) => {
+                    self.add(c, rc);
+                    fails = 0;
+                }
+                None => fails += 1,
+            }
+        }
+    }
+
+    /// The table entries near `p` by surface distance, nearest first, at most `n`.
+    fn closest(&mut self, p: Vec3, n: usize) -> Vec<(Vec3, f64, f64)> {
+        let near = self.neighbours(p, self.s.tol);
+        let mut v: Vec<(Vec3, f64, f64)> = near
+            .iter()
+            .map(|&e| {
+                let (q, rq) = self.entries[e as usize];
+                (q, rq, norm(p - q) - rq)
+            })
+            .collect();
+        v.sort_by(|a, b| a.2.total_cmp(&b.2));
+        v.truncate(n);
+        v
+    }
+
+    /// One trial at `p` with drawn radius `r`: the fitters in ESyS's order, the first valid
+    /// result wins.
+    fn trial(&mut self, bounds: &[Bound], p: Vec3, r: f64) -> Option<(Vec3, f64)> {
+        let many = if self.two_d { 3 } else { 4 };
+        let nb = self.closest(p, many);
+        let first = *nb.first()?;
+        // move to the surface of the nearest sphere if the point lies inside reach of it
+        let d = p - first.0;
+        let n = norm(d);
+        let c = if n < first.1 + r {
+            first.0 + (d / n) * (r + first.1)
+        } else {
+            p
+        };
+        if self.valid(c, r) {
+            return Some((c, r));
+        }
+        // no bound at all (a box periodic on every walled axis): only four-sphere fits
+        let (bound, bd) = match self.nearest_bound(bounds, p) {
+            Some((b, d)) => (Some(b), d),
+            None => (None, f64::INFINITY),
+        };
+        let full = nb.len() == many;
+        if full && bd > nb[many - 1].2 {
+            if let Some(f) = self.fit_spheres(&nb) {
+                if self.valid(f.0, f.1) {
+                    return Some(f);
+                }
+            }
+        }
+        if nb.len() >= many - 1 && (!full || bd < nb[many - 1].2) {
+            if let Some(f) = bound.and_then(|b| self.fit_bound(&nb[..many - 1], b)) {
+                if self.valid(f.0, f.1) {
+                    return Some(f);
+                }
+            }
+        }
+        None
+    }
+
+    /// The sphere touching all of `nb` (4 in 3D, 3 discs in 2D). ESyS's solver fails whenever
+    /// a coordinate of some p_j - p_1 is exactly zero (packers.md §7.4), which keeps many seed
+    /// lattice neighbours out of four-sphere fits: that failure is kept.
+    fn fit_spheres(&self, nb: &[(Vec3, f64, f64)]) -> Option<(Vec3, f64)> {
+        let dims = if self.two_d { 2 } else { 3 };
+        if nb[1..]
+            .iter()
+            .any(|q| (0..dims).any(|k| q.0[k] - nb[0].0[k] == 0.0))
+        {
+            return None;
+        }
+        self.solve(nb, None)
+    }
+
+    fn fit_bound(&self, nb: &[(Vec3, f64, f64)], b: Bound) -> Option<(Vec3, f64)> {
+        match b {
+            Bound::Plane(q, n) => self.solve(nb, Some((q, n))),
+            Bound::Ball(c, r) => {
+                let mut all = nb.to_vec();
+                all.push((c, -r, 0.0));
+                self.solve(&all, None)
+            }
+        }
+    }
+
+    fn solve(&self, nb: &[(Vec3, f64, f64)], plane: Option<(Vec3, Vec3)>) -> Option<(Vec3, f64)> {
+        if self.two_d {
+            let s: Vec<([f64; 2], f64)> = nb.iter().map(|q| ([q.0.x, q.0.y], q.1)).collect();
+            let (c, r) = fit::<2>(&s, plane.map(|(q, n)| ([q.x, q.y], [n.x, n.y])))?;
+            Some((v3(c[0], c[1], self.lo.z), r))
+        } else {
+            let s: Vec<([f64; 3], f64)> = nb.iter().map(|q| (q.0.into(), q.1)).collect();
+            let (c, r) = fit::<3>(&s, plane.map(|(q, n)| (q.into(), n.into())))?;
+            Some((v3(c[0], c[1], c[2]), r))
+        }
+    }
+}
+
+/// Check a packer's arguments (what ESyS would accept, and what esys-rs can finish).
+fn check(s: &PackSpec) -> Result<(Vec3, Vec3, bool), String> {
+    let finite = [s.min_r, s.max_r, s.cpr, s.tol]
+        .iter()
+        .all(|x| x.is_finite());
+    if !finite || s.min_r <= 0.0 || s.max_r < s.min_r || s.cpr <= 0.0 || s.tol < 0.0 {
+        return Err(format!(
+            "radii must be positive and finite with minRadius <= maxRadius, and the tolerance >= 0 (found minRadius {}, maxRadius {}, cubicPackRadius {}, tolerance {})",
+            s.min_r, s.max_r, s.cpr, s.tol
+        ));
+    }
+    let (lo, hi, two_d) = match s.region {
+        Region::Box { lo, hi } => (lo, hi, hi.z == lo.z),
+        Region::Ball {
+            centre,
+            radius,
+            flat,
+        } => {
+            if !(radius > 0.0 && radius.is_finite()) {
+                return Err(format!(
+                    "the bounding sphere's radius must be positive, found {radius}"
+                ));
+            }
+            let e = v3(radius, radius, if flat { 0.0 } else { radius });
+            (centre - e, centre + e, flat)
+        }
+    };
+    if (0..3).any(|k| !(hi[k] >= lo[k]) || !(hi[k] - lo[k]).is_finite())
+        || (0..2).any(|k| hi[k] == lo[k])
+    {
+        return Err(format!("the packing box must have finite extent in x and y, and maxPt >= minPt (found {lo:?} to {hi:?})"));
+    }
+    Ok((lo, hi, two_d))
+}
+
+/// Pack: the seed lattice, then insertion until `max_fails` trials in a row fail. The
+/// generator is ESyS's global one, which the packing advances.
+pub fn pack(s: &PackSpec, g: &mut Mt19937) -> Result<Vec<Packed>, String> {
+    let (lo, hi, two_d) = check(s)?;
+    let grid = Grid::new(lo, hi, 8.0 * s.min_r)?;
+    let mut p = Packer {
+        s: *s,
+        lo,
+        hi,
+        two_d,
+        g,
+        grid,
+        entries: Vec::new(),
+        seen: Vec::new(),
+        out: Vec::new(),
+    };
+    p.lattice();
+    p.insert();
+    Ok(p.out)
+}
+
+/// `CubicBoxPacker(radius, ...)`: the seed lattice alone, every radius `radius` (measured: the
+/// same HCP sites as the random packer, no draws).
+pub fn lattice_only(
+    radius: f64,
+    lo: Vec3,
+    hi: Vec3,
+    circ: [bool; 3],
+    tol: f64,
+) -> Result<Vec<Packed>, String> {
+    let s = PackSpec {
+        min_r: radius,
+        max_r: radius,
+        cpr: radius,
+        max_fails: 0,
+        region: Region::Box { lo, hi },
+        circ,
+        tol,
+    };
+    pack(&s, &mut Mt19937::new(5489))
+}
