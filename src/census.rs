@@ -47,10 +47,23 @@ pub fn has_method(class: &str, method: &str) -> bool {
     methods(class).contains(&method)
 }
 
+/// Why a name of ESyS esys-rs lacks is not there yet (the README lists the same).
+const REASONS: &[(&str, &str)] = &[
+    ("Process", "it runs a shell command line, which esys-rs does not run from a deck (as it refuses os.system)"),
+    ("ThreadedWriter", "it captures the output of a Process, which esys-rs does not run"),
+];
+
+/// The reason for `what` (a name, or `Class.method()`), if one is recorded.
+fn reason(what: &str) -> Option<&'static str> {
+    let name = what.trim_end_matches("()");
+    REASONS.iter().find(|(n, _)| *n == name).map(|(_, r)| *r)
+}
+
 /// The message for a name or method that ESyS has and esys-rs does not, or that neither has.
 pub fn missing(what: &str, in_esys: bool) -> String {
     if in_esys {
-        format!("{what} is part of ESyS-Particle 2.3.5 but not implemented in esys-rs yet")
+        let why = reason(what).map(|r| format!(": {r}")).unwrap_or_default();
+        format!("{what} is part of ESyS-Particle 2.3.5 but not implemented in esys-rs yet{why}")
     } else {
         format!("{what} does not exist in ESyS-Particle 2.3.5 (nor in esys-rs)")
     }

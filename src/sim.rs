@@ -59,6 +59,9 @@ pub struct Simulation {
     pub body_groups: Vec<crate::interactions::sphere_body::SphereBodyGroup>,
     /// `addVectorTriangleSaveField` savers.
     pub tri_savers: Vec<crate::output::mesh::TriangleSaver>,
+    /// `createConnections`: (id1, id2, tag) with id1 < id2, for the bonded groups made after
+    /// (ESyS bonds exactly the connections made before the group, measured: helpers.md §4).
+    pub connections: std::collections::BTreeSet<(i64, i64, i64)>,
     /// Interaction histories of a loaded checkpoint, given to the RotFriction groups at the
     /// start ([`Self::load_restart`]).
     restored: Option<Vec<Vec<crate::input::restart::RestartFriction>>>,
@@ -138,6 +141,7 @@ impl Simulation {
             line_groups: Vec::new(),
             body_groups: Vec::new(),
             tri_savers: Vec::new(),
+            connections: Default::default(),
             init_bounds: None,
             restored: None,
             gravity: Vec::new(),

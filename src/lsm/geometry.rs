@@ -295,6 +295,17 @@ pub const COLLECTION_METHODS: &[Method<RefCell<Spheres>>] = &[
             Ok(Val::None)
         },
     },
+    // by |axis| radians about the axis through pt, ESyS's (clockwise) sense
+    Method {
+        sig: sig!("rotate" [req("axis", Vec3), req("pt", Vec3)]),
+        body: |c, a, _| {
+            let (axis, pt) = (a.vec3("axis"), a.vec3("pt"));
+            for s in c.borrow_mut().items.iter_mut() {
+                s.pos = super::collections::rotate(s.pos, axis, pt);
+            }
+            Ok(Val::None)
+        },
+    },
     // stores a copy, id and tag as given (measured)
     Method {
         sig: sig!("create"[req("sphere", Any)]),
@@ -353,6 +364,14 @@ pub const SPHERE_METHODS: &[Method<S>] = &[
     set!(Sphere, "setCenter", "position", Vec3, set_pos),
     set!(Sphere, "setRadius", "radius", Float, set_radius),
     set!(Sphere, "setRad", "radius", Float, set_radius),
+    Method {
+        sig: sig!("rotate" [req("axis", Vec3), req("pt", Vec3)]),
+        body: |x: &S, a, _| {
+            let mut s = x.borrow_mut();
+            s.pos = super::collections::rotate(s.pos, a.vec3("axis"), a.vec3("pt"));
+            Ok(Val::None)
+        },
+    },
     set!(
         Sphere,
         "translate",

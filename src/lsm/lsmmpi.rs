@@ -469,6 +469,10 @@ pub const METHODS: &[M] = &[
         create_exclusion
     ),
     row!(
+        sig!("createConnections"[req("iterable", Any)]),
+        create_connections
+    ),
+    row!(
         sig!("createFieldSaver"[req("prms", Any)]),
         savers::create_field_saver
     ),
@@ -971,4 +975,47 @@ fn progress_bar(total: u64) -> indicatif::ProgressBar {
             .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
     );
     b
+}
+
+/// `createConnections(iterable)`: TaggedIdConnections, or a ConnectionFinder itself (measured:
+/// tuples and ParticleIdPairs are refused; duplicate and reversed pairs are one bond; ids of no
+/// particle are kept and ignored, as ESyS ignores them).
+fn create_connections(m: &LsmMpi, a: &Args, _: &mut dyn Host) -> Ret {
+    let v = a.get("iterable");
+    let list = match super::collections::finder_connections(v) {
+        Some(l) => l,
+        None => {
+            let items = match v {
+                Val::Obj(o) => super::items_of(o),
+                other => other.items().map(<[Val]>::to_vec),
+            }
+            .ok_or_else(|| {
+                fail(
+                    a,
+                    format!(
+                        "expected TaggedIdConnections or a ConnectionFinder, found {}",
+                        v.type_name()
+                    ),
+                )
+            })?;
+            items
+                .iter()
+                .map(|x| {
+                    super::native::<super::pairs::Connection>(x)
+                        .map(|c| (c.id1.min(c.id2), c.id1.max(c.id2), c.tag))
+                        .ok_or_else(|| {
+                            fail(
+                                a,
+                                format!(
+                                    "TypeError: a {} is not a TaggedIdConnection",
+                                    x.type_name()
+                                ),
+                            )
+                        })
+                })
+                .collect::<Result<_, _>>()?
+        }
+    };
+    m.sim.borrow_mut().connections.extend(list);
+    none()
 }

@@ -40,13 +40,16 @@ macro_rules! set {
     };
 }
 
+pub mod collections;
 pub mod geometry;
 pub mod interactions;
 pub mod lsmmpi;
 pub mod mesh;
 pub mod packers;
+pub mod pairs;
 pub mod particle;
 pub mod prms;
+pub mod pyutil;
 pub mod savers;
 pub mod sig;
 pub mod util;
@@ -113,7 +116,28 @@ pub trait Native {
     fn items(&self) -> Option<Vec<Val>> {
         None
     }
+    /// The value an object compares equal by (`ParticleIdPair(1, 3) == ParticleIdPair(3, 1)`);
+    /// none compares by identity.
+    fn key(&self) -> Option<Vec<i64>> {
+        None
+    }
     fn as_any(&self) -> &dyn std::any::Any;
+}
+
+/// Whether two native objects are equal: the same object, or equal keys.
+pub fn obj_eq(a: &Obj, b: &Obj) -> bool {
+    match (a, b) {
+        (Obj::Native(x), Obj::Native(y)) => {
+            Rc::ptr_eq(x, y) || (x.class() == y.class() && x.key().is_some() && x.key() == y.key())
+        }
+        (Obj::Sim(x), Obj::Sim(y)) => Rc::ptr_eq(x, y),
+        (Obj::Particle(x, _), Obj::Particle(y, _)) => Rc::ptr_eq(x, y),
+        (Obj::Prms(x), Obj::Prms(y)) => Rc::ptr_eq(x, y),
+        (Obj::Quat(x), Obj::Quat(y)) => Rc::ptr_eq(x, y),
+        (Obj::Sphere(x), Obj::Sphere(y)) => Rc::ptr_eq(x, y),
+        (Obj::Spheres(x), Obj::Spheres(y)) => Rc::ptr_eq(x, y),
+        _ => false,
+    }
 }
 
 /// Look `name` up in `table` and call it on `recv` (none if the table lacks it).
@@ -313,10 +337,13 @@ pub struct Class {
 }
 
 /// Every class with a constructor, in every module.
-fn class_tables() -> [&'static [Class]; 6] {
+fn class_tables() -> [&'static [Class]; 9] {
     [
         lsmmpi::CLASSES,
+        pyutil::CLASSES,
+        collections::CLASSES,
         packers::CLASSES,
+        pairs::CLASSES,
         particle::CLASSES,
         prms::CLASSES,
         util::CLASSES,

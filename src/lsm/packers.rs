@@ -216,11 +216,15 @@ fn cubic_box(a: &Args, _: &mut dyn Host) -> Ret {
     packer("CubicBoxPacker", kind)
 }
 
-/// A base class of ESyS's packers and iterators: exported, but (as in ESyS) not constructible.
+/// A base class of ESyS's packers, iterators and interaction groups: exported, but (as in ESyS)
+/// not constructible.
 macro_rules! base {
     ($name:literal) => {
+        base!("esys.lsm.geometry", $name)
+    };
+    ($module:literal, $name:literal) => {
         Class {
-            module: "esys.lsm.geometry",
+            module: $module,
             sig: sig!($name[opt("args", Any, Def::Absent)]),
             new: |_, _| {
                 Err(LsmError::call(concat!(
@@ -273,4 +277,8 @@ pub const CLASSES: &[Class] = &[
     base!("SsNeighbourParticleIdPairIterator"),
     base!("TaggedIdConnectionIterator"),
     base!("GrainCollectionGrainIterator"),
+    // what ESyS's createInteractionGroup would hand back, if it returned anything (it returns
+    // None, measured)
+    base!("esys.lsm", "InteractionGroup"),
+    base!("esys.lsm", "BondInteractionGroup"),
 ];

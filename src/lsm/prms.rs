@@ -66,6 +66,10 @@ macro_rules! saver_params {
 const FS: &[P] = saver_params!([], []);
 const TFS: &[P] = saver_params!([], [req("tag", Int), req("mask", Int)]);
 const IFS: &[P] = saver_params!([req("interactionName", Str)], []);
+const TIFS: &[P] = saver_params!(
+    [req("interactionName", Str)],
+    [req("tag", Int), req("mask", Int)]
+);
 const MFS: &[P] = saver_params!([req("meshName", Str)], []);
 const WFS: &[P] = saver_params!([req("wallName", Names)], []);
 
@@ -99,6 +103,11 @@ pub const CLASSES: &[Class] = &[
     with!("InteractionVectorFieldSaverPrms", IFS),
     with!("CheckedInteractionScalarFieldSaverPrms", IFS),
     with!("CheckedInteractionVectorFieldSaverPrms", IFS),
+    with!("TaggedInteractionScalarFieldSaverPrms", TIFS),
+    // the base classes: constructible records that no saver takes (as in ESyS)
+    with!("FieldSaverPrms", FS),
+    with!("ParticleFieldSaverPrms", FS),
+    with!("InteractionFieldSaverPrms", IFS),
     with!("WallVectorFieldSaverPrms", WFS),
     with!("WallFieldSaverPrms", WFS),
     with!("TriangleVectorFieldSaverPrms", MFS),
@@ -109,6 +118,11 @@ pub const CLASSES: &[Class] = &[
     prms!(
         sig!("FluxPlaneSaverPrms" [req("fileName", Str), req("positions", Seq), req("beginTimeStep", Int), req("endTimeStep", Int), req("timeStepIncr", Int), opt("normal", Vec3, Def::Absent), opt("up", Vec3, Def::Absent), opt("base", Float, Def::Float(0.0)), opt("layers", Int, Def::Int(5)), opt("band", Float, Def::Float(0.0)), opt("tag", Int, Def::Absent), opt("mask", Int, Def::Int(-1))]),
     ),
+    // the base class of the interaction Prms: constructible, taken by no group (as in ESyS)
+    prms!(sig!("InteractionPrms" [])),
+    // mesh build parameters of the bonded mesh laws (which are not implemented yet)
+    prms!(sig!("MeshTagBuildPrms" [req("tag", Int), req("mask", Int)])),
+    prms!(sig!("MeshGapBuildPrms"[req("maxDistance", Float)])),
     prms!(
         sig!("CheckPointPrms" [req("fileNamePrefix", Str), req("beginTimeStep", Int), req("endTimeStep", Int), req("timeStepIncr", Int)]),
     ),

@@ -127,10 +127,12 @@ fn source(s: &Simulation, p: &Prms, field: &str) -> Result<savers::Source, Strin
             check_field(savers::PARTICLE_VECTORS)?;
             savers::Source::ParticleVector { field, tag }
         }
-        "InteractionScalarFieldSaverPrms" | "CheckedInteractionScalarFieldSaverPrms" => {
+        "InteractionScalarFieldSaverPrms"
+        | "CheckedInteractionScalarFieldSaverPrms"
+        | "TaggedInteractionScalarFieldSaverPrms" => {
             check_field(savers::INTERACTION_SCALARS)?;
             let group = pair_group(s, &a.string("interactionName"))?;
-            savers::Source::InteractionScalar { group, field }
+            savers::Source::InteractionScalar { group, field, tag }
         }
         "InteractionVectorFieldSaverPrms" | "CheckedInteractionVectorFieldSaverPrms" => {
             check_field(savers::INTERACTION_VECTORS)?;
@@ -146,6 +148,9 @@ fn source(s: &Simulation, p: &Prms, field: &str) -> Result<savers::Source, Strin
                 ));
             }
             savers::Source::Wall { walls, field }
+        }
+        "FieldSaverPrms" | "ParticleFieldSaverPrms" | "InteractionFieldSaverPrms" => {
+            return Err(format!("{} is the base class of ESyS's field savers and saves nothing; use one of its Scalar or Vector subclasses", p.class))
         }
         other => return Err(format!("{other} is not a field saver parameter object")),
     })

@@ -64,6 +64,9 @@ pub enum Source {
     InteractionScalar {
         group: String,
         field: String,
+        /// `TaggedInteractionScalarFieldSaverPrms`: a pair counts if either particle's tag
+        /// matches (measured: SUM and RAW keep only those; the other formats write every pair).
+        tag: Option<(i64, i64)>,
     },
     InteractionVector {
         group: String,
@@ -287,9 +290,14 @@ impl Saver {
                     _ => unreachable!("checked by check_format"),
                 }
             }
-            Source::InteractionScalar { group, field } => {
+            Source::InteractionScalar { group, field, tag } => {
                 let g = find_group(v, group)?;
-                let contacts = g.stored_contacts();
+                let mut contacts = g.stored_contacts();
+                if let (Some((t, m)), Format::Sum | Format::Max | Format::Raw) = (tag, self.format)
+                {
+                    let hit = |i: u32| tag_matches(v.p.tag[i as usize], *t, *m);
+                    contacts.retain(|c| hit(c.i) || hit(c.j));
+                }
                 let vals: Vec<f64> = contacts
                     .iter()
                     .map(|c| interaction_scalar(g, c, field))

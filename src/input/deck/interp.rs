@@ -1106,6 +1106,11 @@ impl Interp {
                     Ok(k) => self.err(sp, format!("KeyError: {k}")),
                     Err(e) => e,
                 }),
+            Value::Obj(x) if lsm::items_of(x).is_some() => {
+                let items = lsm::items_of(x).unwrap_or_default();
+                let k = self.index(&i, items.len(), sp)?;
+                Ok(host::from_val(items[k].clone()))
+            }
             _ => Err(self.err(sp, format!("a {} is not subscriptable", o.type_name()))),
         }
     }
@@ -1236,6 +1241,10 @@ impl Interp {
                         };
                         x.is_some_and(|x| range_contains(*lo, *hi, *st, x))
                     }
+                    Value::Obj(o) => lsm::items_of(o)
+                        .unwrap_or_default()
+                        .into_iter()
+                        .any(|x| values_eq(&host::from_val(x), a)),
                     other => other
                         .seq()
                         .map(|s| s.iter().any(|x| values_eq(x, a)))
@@ -1605,6 +1614,7 @@ fn values_eq_at(a: &Value, b: &Value, depth: usize) -> bool {
                 && x.iter().zip(&y).all(|(p, q)| values_eq_at(p, q, depth + 1))
         }
         (Value::Dict(x), Value::Dict(y)) if Rc::ptr_eq(x, y) => true,
+        (Value::Obj(x), Value::Obj(y)) => lsm::obj_eq(x, y),
         _ => match (a.as_f64(), b.as_f64()) {
             (Some(x), Some(y)) => x == y,
             _ => false,

@@ -1,0 +1,21 @@
+from common import *
+S = lambda x,i,r=1.0: SimpleSphere(Vec3(x,0,0),r,i)
+for cls in (ConnectionFinder, DistConnections):
+  print("==", cls.__name__)
+  c = cls(0.0, 1)
+  c.addParticles([S(0,0), S(2,1)], 7)
+  c.addParticles([S(4,2), S(6,3)])
+  print("batch2 internal+cross:", [(x.getId1(), x.getId2(), x.getTag()) for x in c], c.getNumParticles())
+  c.addParticles([S(8,4), S(10,5)], 9)
+  print("batch3 with tag 9:", [(x.getId1(), x.getId2(), x.getTag()) for x in c], c.getNumParticles())
+  c = cls(0.0, 1, [S(0,0), S(2,1)])
+  c.addParticles([S(0,0), S(2,1)], 4)
+  print("same pair re-added with tag 4:", [(x.getId1(), x.getId2(), x.getTag()) for x in c], c.getNumParticles())
+  c = cls(0.0, 1, [S(0,3), S(2,1), S(4,2)])
+  c.addParticles([S(6,0)])
+  print("order after 2 batches:", [(x.getId1(), x.getId2(), x.getTag()) for x in c])
+  # is it iterating a snapshot? 
+  c = cls(0.0, 1, [S(0,0), S(2,1)])
+  it = iter(c)
+  c.addParticles([S(-2,5), S(-4,6)])
+  print("iterator made before add:", [(x.getId1(), x.getId2()) for x in it], "len now", len(c))

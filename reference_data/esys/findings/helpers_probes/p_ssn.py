@@ -1,0 +1,20 @@
+from common import *
+S = lambda x,i,r=1.0,y=0,z=0: SimpleSphere(Vec3(x,y,z),r,i)
+T("SimpleSphereNeighbours.__init__.__doc__")
+T("SimpleSphereNeighbours.getNeighbours.__doc__")
+T("SimpleSphereNeighbours.getNumIdPairs.__doc__")
+T("SimpleSphereNeighbours.__doc__")
+n = T("SimpleSphereNeighbours()")
+T("len(n)"); T("n.getNumIdPairs()"); T("n.getNumSpheres()")
+T("list(n)")
+A = [S(0,10), S(2,4), S(4,7), S(0,1,y=2)]
+r = T("n.getNeighbours(A)")
+T("iter(r) is r")
+L = list(r); print("items:", L)
+T("type(L[0]).__name__ if L else None")
+if L: 
+    p = L[0]; print("dir item:", [x for x in dir(p) if not x.startswith('__')])
+T("len(n)"); T("n.getNumIdPairs()"); T("n.getNumSpheres()")
+print("iter n:", list(n))
+T("n.getNeighbours()")
+T("n.getNeighbours(1,2)")
