@@ -269,10 +269,7 @@ fn stats(
     let mut overlap = f64::NEG_INFINITY;
     for i in 0..s.len() {
         for j in i + 1..s.len() {
-            let mut d = [0.0; 3];
-            for k in 0..3 {
-                d[k] = s[i].p[k] - s[j].p[k];
-            }
+            let mut d: [f64; 3] = std::array::from_fn(|k| s[i].p[k] - s[j].p[k]);
             if let Some(l) = period_x {
                 d[0] -= l * (d[0] / l).round();
             }
@@ -306,7 +303,8 @@ fn mean_sd(v: &[f64]) -> (f64, f64) {
 fn packings_match_esys_statistics_over_seeds() {
     use std::f64::consts::PI;
     // set: (minR, maxR, tolerance, region volume, 2D, periodic x period)
-    let sets: [(&str, f64, f64, f64, f64, bool, Option<f64>); 5] = [
+    type Set = (&'static str, f64, f64, f64, f64, bool, Option<f64>);
+    let sets: [Set; 5] = [
         ("box4", 0.2, 0.5, 1e-3, 64.0, false, None),
         ("fine3", 0.1, 0.3, 1e-6, 27.0, false, None),
         ("circx", 0.5, 1.0, 1e-6, 150.0, false, Some(6.0)),

@@ -245,6 +245,7 @@ cases!(
 );
 
 // deck_2d (2D mode, reference_data/esys/deck_2d) is not yet in this list: esys-rs follows ESyS
-// bit for bit in every particle field up to step 3800, but its interaction potential energy
-// (epot12.dat) parts from ESyS's at step 2800 with the positions still equal, so the 2D
-// energy formula is not ESyS's yet.
+// bit for bit in every file, interaction energy included (since NRotElastic keeps a parted
+// pair's last energy as ESyS does, findings/laws_stale.md), through step 3800 (row 19); at step
+// 4000 (the last row) every field parts from ESyS's while ESyS's layouts still agree, after an
+// event not found yet (the contact count is 12 against ESyS's 11).

@@ -44,4 +44,5 @@ sim.createFieldSaver(ParticleVectorFieldSaverPrms(fieldName="velocity", fileName
 sim.createFieldSaver(InteractionScalarFieldSaverPrms(interactionName="friction", fieldName="count", fileName="count.dat", fileFormat="SUM", beginTimeStep=0, endTimeStep=N, timeStepIncr=every))
 sim.createFieldSaver(ParticleVectorFieldSaverPrms(fieldName="position", fileName="pos", fileFormat="RAW_WITH_ID", beginTimeStep=0, endTimeStep=N, timeStepIncr=1000))
 sim.addVectorTriangleSaveField(TriangleVectorFieldSaverPrms(meshName="floor", fieldName="force", fileName="tri_force", fileFormat="RAW", beginTimeStep=0, endTimeStep=N, timeStepIncr=500))
+sim.addScalarTriangleSaveField(TriangleScalarFieldSaverPrms(meshName="floor", fieldName="pressure", fileName="tri_pressure", fileFormat="RAW", beginTimeStep=0, endTimeStep=N, timeStepIncr=500))
 sim.run()

@@ -76,4 +76,5 @@ sim.createFieldSaver(InteractionScalarFieldSaverPrms(interactionName="friction",
 sim.createFieldSaver(WallVectorFieldSaverPrms(wallName=("back", "front"), fieldName="Force", fileName="wall_force.dat", fileFormat="RAW_SERIES", beginTimeStep=0, endTimeStep=N, timeStepIncr=every))
 sim.createFieldSaver(ParticleVectorFieldSaverPrms(fieldName="position", fileName="pos", fileFormat="RAW_WITH_ID", beginTimeStep=0, endTimeStep=N, timeStepIncr=1000))
 sim.addVectorTriangleSaveField(TriangleVectorFieldSaverPrms(meshName="hopper", fieldName="force", fileName="tri_force", fileFormat="RAW", beginTimeStep=0, endTimeStep=N, timeStepIncr=500))
+sim.addScalarTriangleSaveField(TriangleScalarFieldSaverPrms(meshName="hopper", fieldName="pressure", fileName="tri_pressure", fileFormat="RAW", beginTimeStep=0, endTimeStep=N, timeStepIncr=500))
 sim.run()

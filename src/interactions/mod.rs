@@ -205,6 +205,11 @@ pub trait PairLaw: Send + Sync {
         };
         [en, es, 0.0]
     }
+    /// Whether the saved `force` and `potential_energy` of a parted pair stay those of its
+    /// last contact (ESyS's elastic law) rather than zero; the force is not applied either way.
+    fn keeps_last_force(&self) -> bool {
+        false
+    }
     /// Whether `eval` reads the inverse masses of [`PairKin`] (contact damping).
     fn needs_mass(&self) -> bool {
         false
@@ -417,6 +422,9 @@ impl Law {
     pub fn needs_mass(&self) -> bool {
         with_law!(self, l => l.needs_mass())
     }
+    pub fn keeps_last_force(&self) -> bool {
+        with_law!(self, l => l.keeps_last_force())
+    }
 }
 
 /// Evaluate one contact with p1 at `x1` and p2 at `x2` (one of them a periodic image).
@@ -428,7 +436,11 @@ fn eval_contact(law: &Law, c: &mut Contact, pp: &Particles, x1: Vec3, x2: Vec3, 
     // own, `dist^2 < r0^2`, so no pair is treated differently)
     let r0 = r1 + r2;
     if (x1 - x2).norm_squared() >= r0 * r0 && !law.reaches_apart() {
+        let last = c.fn1;
         c.clear();
+        if law.keeps_last_force() {
+            c.fn1 = last;
+        }
         return;
     }
     let inv_mass = |k: usize| {

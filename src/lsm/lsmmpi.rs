@@ -419,6 +419,10 @@ pub const METHODS: &[M] = &[
         super::mesh::add_vector_triangle_save_field
     ),
     row!(
+        sig!("addScalarTriangleSaveField"[req("prms", Any)]),
+        super::mesh::add_scalar_triangle_save_field
+    ),
+    row!(
         sig!("moveWallBy" [req("wallName", Str), req("d", Vec3)]),
         |m, a, _| {
             let d = a.vec3("d");

@@ -6,7 +6,7 @@ use super::lsmmpi::{at_call, fail, prms_arg};
 use super::{Args, Host, LsmError, LsmMpi, Ret, Val};
 use crate::math::Vec3;
 use crate::model::mesh::Mesh;
-use crate::output::mesh::TriangleSaver;
+use crate::output::mesh::{TriField, TriangleSaver};
 use crate::output::Schedule;
 use std::path::PathBuf;
 
@@ -154,23 +154,41 @@ pub fn move_single_mesh_node_by(m: &LsmMpi, a: &Args, _: &mut dyn Host) -> Ret {
     })
 }
 
-/// Only `force` in `RAW` writes anything in ESyS 2.3.5 (other formats print an error at every
-/// save and write nothing; `Force` crashes its worker): esys-rs refuses the rest.
+/// Only `force` (vector) or `pressure` (scalar) in `RAW` writes anything in ESyS 2.3.5 (other
+/// formats print an error at every save and write nothing; `Force` and other names crash its
+/// worker): esys-rs refuses the rest.
 pub fn add_vector_triangle_save_field(m: &LsmMpi, a: &Args, _: &mut dyn Host) -> Ret {
-    let p = prms_arg(a, "a TriangleVectorFieldSaverPrms")?;
+    add_triangle_saver(
+        m,
+        a,
+        "TriangleVectorFieldSaverPrms",
+        "force",
+        TriField::Force,
+    )
+}
+
+pub fn add_scalar_triangle_save_field(m: &LsmMpi, a: &Args, _: &mut dyn Host) -> Ret {
+    add_triangle_saver(
+        m,
+        a,
+        "TriangleScalarFieldSaverPrms",
+        "pressure",
+        TriField::Pressure,
+    )
+}
+
+fn add_triangle_saver(m: &LsmMpi, a: &Args, class: &str, name: &str, kind: TriField) -> Ret {
+    let p = prms_arg(a, class)?;
     let pa = &p.args;
-    if p.class != "TriangleVectorFieldSaverPrms" {
-        return Err(fail(
-            a,
-            format!("expected a TriangleVectorFieldSaverPrms, found {}", p.class),
-        ));
+    if p.class != class {
+        return Err(fail(a, format!("expected a {class}, found {}", p.class)));
     }
     let (field, format) = (pa.string("fieldName"), pa.string("fileFormat"));
-    if field != "force" {
-        return Err(LsmError::arg(0, format!("TriangleVectorFieldSaverPrms: unknown fieldName '{field}'; the triangle vector field is 'force' (lowercase: real ESyS crashes on 'Force')")));
+    if field != name {
+        return Err(LsmError::arg(0, format!("{class}: unknown fieldName '{field}'; the field is '{name}' (real ESyS crashes on other names, even capitalised)")));
     }
     if format != "RAW" {
-        return Err(LsmError::arg(0, format!("TriangleVectorFieldSaverPrms: fileFormat '{format}' writes nothing in real ESyS-Particle 2.3.5 (only RAW does, measured)")));
+        return Err(LsmError::arg(0, format!("{class}: fileFormat '{format}' writes nothing in real ESyS-Particle 2.3.5 (only RAW does, measured)")));
     }
     let incr = pa.i64("timeStepIncr");
     if incr <= 0 {
@@ -179,13 +197,10 @@ pub fn add_vector_triangle_save_field(m: &LsmMpi, a: &Args, _: &mut dyn Host) ->
     let mesh = pa.string("meshName");
     let mut s = m.sim.borrow_mut();
     if s.mesh_index(&mesh).is_none() {
-        return Err(LsmError::arg(
-            0,
-            format!("TriangleVectorFieldSaverPrms: no mesh named '{mesh}'"),
-        ));
+        return Err(LsmError::arg(0, format!("{class}: no mesh named '{mesh}'")));
     }
     let when = Schedule::new(pa.i64("beginTimeStep"), pa.i64("endTimeStep"), incr);
     s.tri_savers
-        .push(TriangleSaver::new(mesh, pa.string("fileName"), when));
+        .push(TriangleSaver::new(kind, mesh, pa.string("fileName"), when));
     Ok(Val::None)
 }

@@ -111,6 +111,7 @@ pub const CLASSES: &[Class] = &[
     with!("WallVectorFieldSaverPrms", WFS),
     with!("WallFieldSaverPrms", WFS),
     with!("TriangleVectorFieldSaverPrms", MFS),
+    with!("TriangleScalarFieldSaverPrms", MFS),
     // esys-rs extensions (not in ESyS 2.3.5): the energy budget and the measurement planes
     prms!(
         sig!("EnergyBudgetSaverPrms" [req("fileName", Str), req("beginTimeStep", Int), req("endTimeStep", Int), req("timeStepIncr", Int)]),

@@ -122,7 +122,7 @@ impl Grid {
     }
     /// Entries registered in the cells within `r` of `p`, each once, in cell then insertion
     /// order.
-    fn query(&self, p: Vec3, r: f64, seen: &mut Vec<u32>) -> Vec<u32> {
+    fn query(&self, p: Vec3, r: f64, seen: &mut [u32]) -> Vec<u32> {
         let [a, b, c] = self.range(p, r);
         let mut out = Vec::new();
         for i in a.0..=a.1 {
@@ -174,7 +174,7 @@ impl<'a> Packer<'a> {
 
     /// The axes a sphere must fit along (a box's non-periodic axes; z not in 2D).
     fn walled(&self, k: usize) -> bool {
-        !self.s.circ[k] && !(self.two_d && k == 2)
+        !(self.s.circ[k] || self.two_d && k == 2)
     }
 
     /// ESyS's fit test: inside the region to within `tol`.
@@ -463,7 +463,8 @@ fn check(s: &PackSpec) -> Result<(Vec3, Vec3, bool), String> {
             (centre - e, centre + e, flat)
         }
     };
-    if (0..3).any(|k| !(hi[k] >= lo[k]) || !(hi[k] - lo[k]).is_finite())
+    if (0..3)
+        .any(|k| hi[k] < lo[k] || hi[k].is_nan() || lo[k].is_nan() || !(hi[k] - lo[k]).is_finite())
         || (0..2).any(|k| hi[k] == lo[k])
     {
         return Err(format!("the packing box must have finite extent in x and y, and maxPt >= minPt (found {lo:?} to {hi:?})"));

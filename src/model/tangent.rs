@@ -46,13 +46,14 @@ fn solve<const N: usize>(mut a: [[f64; N]; N], mut b: [[f64; 2]; N]) -> Option<[
         }
         a.swap(c, p);
         b.swap(c, p);
-        for i in c + 1..N {
-            let f = a[i][c] / a[c][c];
-            for k in c..N {
-                a[i][k] -= f * a[c][k];
+        let (pivot_row, pivot_b) = (a[c], b[c]);
+        for (row, rb) in a.iter_mut().zip(b.iter_mut()).skip(c + 1) {
+            let f = row[c] / pivot_row[c];
+            for (x, y) in row.iter_mut().zip(&pivot_row).skip(c) {
+                *x -= f * y;
             }
-            for k in 0..2 {
-                b[i][k] -= f * b[c][k];
+            for (x, y) in rb.iter_mut().zip(&pivot_b) {
+                *x -= f * y;
             }
         }
     }
