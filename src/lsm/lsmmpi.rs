@@ -477,7 +477,7 @@ pub const METHODS: &[M] = &[
         create_connections
     ),
     row!(
-        sig!("createFieldSaver"[req("prms", Any)]),
+        sig!("createFieldSaver"[req("prms", Any)] | [req("trigger", Any), req("prms", Any)]),
         savers::create_field_saver
     ),
     row!(

@@ -119,6 +119,10 @@ pub const CLASSES: &[Class] = &[
     prms!(
         sig!("FluxPlaneSaverPrms" [req("fileName", Str), req("positions", Seq), req("beginTimeStep", Int), req("endTimeStep", Int), req("timeStepIncr", Int), opt("normal", Vec3, Def::Absent), opt("up", Vec3, Def::Absent), opt("base", Float, Def::Float(0.0)), opt("layers", Int, Def::Int(5)), opt("band", Float, Def::Float(0.0)), opt("tag", Int, Def::Absent), opt("mask", Int, Def::Int(-1))]),
     ),
+    // a saver's trigger (savers::Trigger)
+    prms!(
+        sig!("MaxTriggerPrms" [req("on_value", Float), req("off_value", Float), req("buffer_size", Int), req("tail_size", Int)])
+    ),
     // the base class of the interaction Prms: constructible, taken by no group (as in ESyS)
     prms!(sig!("InteractionPrms" [])),
     // mesh build parameters of the bonded mesh laws (which are not implemented yet)

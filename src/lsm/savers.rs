@@ -20,11 +20,45 @@ pub fn create_field_saver(m: &LsmMpi, a: &Args, _: &mut dyn Host) -> Ret {
             m.sim.borrow_mut().flux.push(f);
         }
         _ => {
-            let saver = make_saver(&mut m.sim.borrow_mut(), &p).map_err(in_prms)?;
+            let mut saver = make_saver(&mut m.sim.borrow_mut(), &p).map_err(in_prms)?;
+            if a.has("trigger") {
+                saver.trigger = Some(trigger(a, &p)?);
+            }
             m.sim.borrow_mut().savers.push(saver);
         }
     }
     Ok(Val::None)
+}
+
+/// `createFieldSaver(MaxTriggerPrms(on_value, off_value, buffer_size, tail_size), prms)`: ESyS
+/// takes it with the particle vector savers only (measured, findings/helpers.md §1).
+fn trigger(a: &Args, p: &Prms) -> Result<savers::Trigger, LsmError> {
+    let t = match a.get("trigger") {
+        Val::Obj(super::Obj::Prms(t)) if t.class == "MaxTriggerPrms" => t.clone(),
+        other => {
+            return Err(LsmError::arg(
+                0,
+                format!("expected a MaxTriggerPrms, found {}", other.type_name()),
+            ))
+        }
+    };
+    if !matches!(
+        p.class,
+        "ParticleVectorFieldSaverPrms" | "TaggedParticleVectorFieldSaverPrms"
+    ) {
+        return Err(LsmError::arg(1, format!("ESyS triggers only ParticleVectorFieldSaverPrms and TaggedParticleVectorFieldSaverPrms, not {}", p.class)));
+    }
+    let ta = &t.args;
+    let (buffer, tail) = (ta.i64("buffer_size"), ta.i64("tail_size"));
+    if !(0..=1_000_000).contains(&buffer) || !(0..=i64::MAX / 2).contains(&tail) {
+        return Err(LsmError::arg(0, format!("MaxTriggerPrms: buffer_size must be 0 to 1000000 and tail_size >= 0, found {buffer} and {tail}")));
+    }
+    Ok(savers::Trigger::new(
+        ta.f64("on_value"),
+        ta.f64("off_value"),
+        buffer as usize,
+        tail as usize,
+    ))
 }
 
 fn energy_budget(m: &LsmMpi, a: &Args) -> Result<(), String> {

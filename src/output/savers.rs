@@ -132,6 +132,83 @@ pub struct Saver {
     pub when: super::Schedule,
     count: u64,
     series: Option<std::io::BufWriter<std::fs::File>>,
+    /// `createFieldSaver(MaxTriggerPrms(...), prms)`: save only around events.
+    pub trigger: Option<Trigger>,
+}
+
+/// ESyS's max trigger (measured: reference_data/esys/findings/trigger.md). At every due step the
+/// trigger value is the largest norm of the saved vector field over the selected particles.
+/// Outside an event each save goes into a ring of `buffer` slots (the next slot each time). An
+/// event starts when the value exceeds `on`: the ring is written from the current slot on,
+/// wrapping round (so the current save first, then the older ones oldest first, as slots hold
+/// them); every later save is written and kept out of the ring; a save whose value is not above
+/// `off` starts a tail of `tail` more saves (a value above `on` cancels it), after which the
+/// event ends. A tail of 0 never ends (ESyS's count wraps round, measured). Event k (from 1)
+/// writes `<fileName>.<k>` (series formats: one file per event) or `<fileName>.<k>.<n>.dat`
+/// (one file per save, n counting every save written so far).
+#[derive(Debug, Clone)]
+pub struct Trigger {
+    pub on: f64,
+    pub off: f64,
+    pub tail: usize,
+    ring: Vec<Option<String>>,
+    slot: usize,
+    /// The running event: its number, and the tail left once the value fell (none while on).
+    event: Option<(u64, Option<usize>)>,
+    events: u64,
+}
+
+impl Trigger {
+    pub fn new(on: f64, off: f64, buffer: usize, tail: usize) -> Trigger {
+        Trigger {
+            on,
+            off,
+            tail,
+            ring: vec![None; buffer.max(1)],
+            slot: 0,
+            event: None,
+            events: 0,
+        }
+    }
+
+    /// The texts to write now, for the event they belong to, and whether the event starts.
+    fn step(&mut self, value: f64, text: String) -> Option<(u64, bool, Vec<String>)> {
+        match self.event {
+            None => {
+                let n = self.ring.len();
+                self.ring[self.slot] = Some(text);
+                let from = self.slot;
+                self.slot = (self.slot + 1) % n;
+                if !(value > self.on) {
+                    return None;
+                }
+                self.events += 1;
+                self.event = Some((self.events, None));
+                let out = (0..n)
+                    .filter_map(|k| self.ring[(from + k) % n].clone())
+                    .collect();
+                Some((self.events, true, out))
+            }
+            Some((k, tail)) => {
+                let tail = if value > self.on {
+                    None
+                } else {
+                    match tail {
+                        // ESyS decrements before it compares: from 0 it never gets there
+                        Some(t) if t == 1 => {
+                            self.event = None;
+                            return Some((k, false, vec![text]));
+                        }
+                        Some(t) => Some(t.wrapping_sub(1)),
+                        None if !(value > self.off) => Some(self.tail),
+                        None => None,
+                    }
+                };
+                self.event = Some((k, tail));
+                Some((k, false, vec![text]))
+            }
+        }
+    }
 }
 
 /// What savers read: the world after a step.
@@ -158,6 +235,7 @@ impl Saver {
             when: super::Schedule::new(begin, end, incr),
             count: 0,
             series: None,
+            trigger: None,
         }
     }
 
@@ -168,6 +246,9 @@ impl Saver {
     /// Write one save. `dir` is the run's working directory; created files are pushed to `created`.
     pub fn save(&mut self, v: &View, dir: &Path, created: &mut Vec<PathBuf>) -> Result<()> {
         let text = self.render(v)?;
+        if self.trigger.is_some() {
+            return self.save_triggered(v, text, dir, created);
+        }
         if self.format.is_series() {
             if self.series.is_none() {
                 let path = dir.join(&self.file_name);
@@ -189,6 +270,51 @@ impl Saver {
             super::write_whole(&path, text.as_bytes(), created)?;
         }
         self.count += 1;
+        Ok(())
+    }
+
+    fn save_triggered(
+        &mut self,
+        v: &View,
+        text: String,
+        dir: &Path,
+        created: &mut Vec<PathBuf>,
+    ) -> Result<()> {
+        let value = match &self.source {
+            Source::ParticleVector { field, tag } => selected(v.p, *tag)
+                .iter()
+                .map(|&i| particle_vector(v, field, i).norm())
+                .fold(f64::NEG_INFINITY, f64::max),
+            _ => f64::NEG_INFINITY,
+        };
+        let t = self.trigger.as_mut().expect("checked by save");
+        let Some((k, starts, texts)) = t.step(value, text) else {
+            return Ok(());
+        };
+        for (m, text) in texts.into_iter().enumerate() {
+            let n = self.count;
+            self.count += 1;
+            let fresh = starts && m == 0;
+            if self.format.is_series() {
+                let path = dir.join(format!("{}.{k}", self.file_name));
+                let existed = path.symlink_metadata().is_ok();
+                let mut f = std::fs::OpenOptions::new()
+                    .create(true)
+                    .append(!fresh)
+                    .write(true)
+                    .truncate(fresh)
+                    .open(&path)
+                    .map_err(|e| Error::io(&path, &e))?;
+                if fresh {
+                    super::record_new(&path, existed, created);
+                }
+                f.write_all(text.as_bytes())
+                    .map_err(|e| Error::write(&path, &e))?;
+            } else {
+                let path = dir.join(format!("{}.{k}.{n}.dat", self.file_name));
+                super::write_whole(&path, text.as_bytes(), created)?;
+            }
+        }
         Ok(())
     }
 
