@@ -179,7 +179,8 @@ impl Trigger {
                 self.ring[self.slot] = Some(text);
                 let from = self.slot;
                 self.slot = (self.slot + 1) % n;
-                if !(value > self.on) {
+                // (NaN never triggers)
+                if value.partial_cmp(&self.on) != Some(std::cmp::Ordering::Greater) {
                     return None;
                 }
                 self.events += 1;
@@ -195,12 +196,16 @@ impl Trigger {
                 } else {
                     match tail {
                         // ESyS decrements before it compares: from 0 it never gets there
-                        Some(t) if t == 1 => {
+                        Some(1) => {
                             self.event = None;
                             return Some((k, false, vec![text]));
                         }
                         Some(t) => Some(t.wrapping_sub(1)),
-                        None if !(value > self.off) => Some(self.tail),
+                        None if value.partial_cmp(&self.off)
+                            != Some(std::cmp::Ordering::Greater) =>
+                        {
+                            Some(self.tail)
+                        }
                         None => None,
                     }
                 };
