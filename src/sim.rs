@@ -851,8 +851,8 @@ impl Simulation {
                 if outside.len() > 5 { ", ..." } else { "" }
             ));
             self.deleted += outside.len() as u64;
+            let g = self.gravity_vector();
             if let Some(l) = self.ledger.as_mut() {
-                let g = self.gravity.iter().fold(Vec3::zeros(), |a, b| a + b.g);
                 let p = &self.p;
                 let e: f64 = outside
                     .iter()
@@ -964,9 +964,12 @@ impl Simulation {
         Ok(())
     }
 
-    /// Total body-force acceleration (for the potential energy).
+    /// Total gravitational acceleration (for the potential energy; buoyancy not counted).
     pub fn gravity_vector(&self) -> Vec3 {
-        self.gravity.iter().fold(Vec3::zeros(), |a, g| a + g.g)
+        self.gravity
+            .iter()
+            .filter(|g| g.fluid.is_none())
+            .fold(Vec3::zeros(), |a, g| a + g.g)
     }
 
     /// Neighbours and forces on the current state; with an energy budget, then closes the budget

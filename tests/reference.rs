@@ -241,7 +241,12 @@ cases!(
     restart,
     mesh_floor,
     mesh_hopper,
-    sphere_body
+    sphere_body,
+    vw_friction,
+    buoyancy,
+    abc_damping,
+    tagged_saver,
+    trigger
 );
 
 // deck_2d (2D mode, reference_data/esys/deck_2d) is not yet in this list: esys-rs follows ESyS

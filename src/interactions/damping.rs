@@ -16,10 +16,24 @@ use rayon::prelude::*;
 
 #[derive(Debug, Clone)]
 pub enum DampingKind {
-    Linear { viscosity: f64, max_iter: i64 },
-    Rotational { viscosity: f64, max_iter: i64 },
-    Local { alpha: f64 },
-    RotLocal { alpha: f64 },
+    /// `v_ref`: zero, or `ABCDampingPrms`'s `Vref` (the only one of its extra arguments that
+    /// changes anything in ESyS 2.3.5, measured: findings/laws_extra.md §3).
+    Linear {
+        viscosity: f64,
+        max_iter: i64,
+        v_ref: Vec3,
+    },
+    Rotational {
+        viscosity: f64,
+        max_iter: i64,
+        v_ref: Vec3,
+    },
+    Local {
+        alpha: f64,
+    },
+    RotLocal {
+        alpha: f64,
+    },
 }
 
 impl DampingKind {
@@ -92,6 +106,7 @@ impl Damping {
             DampingKind::Linear {
                 viscosity,
                 max_iter,
+                v_ref,
             } => {
                 let (vel, mass) = (&p.vel, &p.mass);
                 p.force
@@ -99,12 +114,13 @@ impl Damping {
                     .enumerate()
                     .with_min_len(MIN)
                     .for_each(|(i, f)| {
-                        *f += viscous(vel[i], *f, mass[i], viscosity, dt, max_iter);
+                        *f += viscous(vel[i] - v_ref, *f, mass[i], viscosity, dt, max_iter);
                     });
             }
             DampingKind::Rotational {
                 viscosity,
                 max_iter,
+                v_ref,
             } => {
                 let (w, inertia) = (&p.angvel, &p.inertia);
                 p.moment
@@ -112,7 +128,7 @@ impl Damping {
                     .enumerate()
                     .with_min_len(MIN)
                     .for_each(|(i, m)| {
-                        *m += viscous(w[i], *m, inertia[i], viscosity, dt, max_iter);
+                        *m += viscous(w[i] - v_ref, *m, inertia[i], viscosity, dt, max_iter);
                     });
             }
             DampingKind::Local { alpha } => {

@@ -19,6 +19,7 @@ pub mod order;
 pub mod rolling;
 pub mod rot_friction;
 pub mod sphere_body;
+pub mod vw_friction;
 pub mod wall;
 
 use crate::math::Vec3;
@@ -365,6 +366,7 @@ pub enum Law {
     RotFriction(rot_friction::RotFriction),
     RollingFriction(rolling::RollingFriction),
     LinearDashpot(dashpot::LinearDashpot),
+    VWFriction(vw_friction::VWFriction),
 }
 
 impl Law {
@@ -393,6 +395,7 @@ macro_rules! with_law {
             Law::RotFriction($l) => $body,
             Law::RollingFriction($l) => $body,
             Law::LinearDashpot($l) => $body,
+            Law::VWFriction($l) => $body,
         }
     };
 }

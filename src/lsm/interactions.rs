@@ -12,8 +12,11 @@ use crate::interactions::elastic::{Elastic, ElasticScaling};
 use crate::interactions::friction::NRotFriction;
 use crate::interactions::rolling::{RollingFriction, RollingRadius};
 use crate::interactions::rot_friction::RotFriction;
+use crate::interactions::vw_friction::VWFriction;
 use crate::interactions::wall::WallLaw;
 use crate::interactions::{GroupSpec, Law, PairGroup};
+use crate::math::Vec3;
+use crate::sig;
 
 pub struct Row {
     pub sig: Sig,
@@ -82,6 +85,34 @@ fn damping(a: &Args, prms: &'static str, kind: DampingKind) -> Result<GroupSpec,
     }))
 }
 
+/// `DampingPrms(type, ...)` and `ABCDampingPrms`: 'Damping' (linear) or 'RotDamping', about `v_ref`.
+fn viscous_typed(a: &Args, prms: &'static str, v_ref: Vec3) -> Result<GroupSpec, String> {
+    let (viscosity, max_iter) = (nonneg(a, "viscosity")?, iterations(a)?);
+    match a.string("type").as_str() {
+        "Damping" => damping(
+            a,
+            prms,
+            DampingKind::Linear {
+                viscosity,
+                max_iter,
+                v_ref,
+            },
+        ),
+        "RotDamping" => damping(
+            a,
+            prms,
+            DampingKind::Rotational {
+                viscosity,
+                max_iter,
+                v_ref,
+            },
+        ),
+        t => Err(format!(
+            "{prms} type must be 'Damping' or 'RotDamping', found '{t}'"
+        )),
+    }
+}
+
 /// Parameter lists several Prms classes share.
 const ELASTIC: &[P] = &[
     req("name", Str),
@@ -145,6 +176,19 @@ pub const ROWS: &[Row] = &[
                     normal_k: nonneg(a, "normalK")?,
                     scaling: ElasticScaling::MeanRadius,
                     rotational: true,
+                }),
+            )
+        },
+    },
+    Row {
+        // Debian's ESyS 2.3.5 computes no friction here: a scaled normal spring only
+        sig: sig!("VWFrictionPrms" [req("name", Str), req("normalK", Float), req("staticMu", Float), req("shearK", Float), req("alpha", Float)]),
+        build: |a| {
+            pair(
+                a,
+                "VWFrictionPrms",
+                Law::VWFriction(VWFriction {
+                    normal_k: nonneg(a, "normalK")?,
                 }),
             )
         },
@@ -289,6 +333,21 @@ pub const ROWS: &[Row] = &[
             Ok(GroupSpec::Gravity(Gravity {
                 name: a.string("name"),
                 g: a.vec3("acceleration"),
+                fluid: None,
+            }))
+        },
+    },
+    Row {
+        sig: sig!("BuoyancyPrms" [req("name", Str), req("acceleration", Vec3), req("fluidDensity", Float), req("fluidHeight", Float)]),
+        build: |a| {
+            let g = a.vec3("acceleration");
+            if !(g.norm() > 0.0 && g.norm().is_finite()) {
+                return Err(format!("acceleration must be a finite non-zero vector (its direction is 'down'), found {g:?}"));
+            }
+            Ok(GroupSpec::Gravity(Gravity {
+                name: a.string("name"),
+                g,
+                fluid: Some((a.f64("fluidDensity"), a.f64("fluidHeight"))),
             }))
         },
     },
@@ -304,6 +363,7 @@ pub const ROWS: &[Row] = &[
                 DampingKind::Linear {
                     viscosity: nonneg(a, "viscosity")?,
                     max_iter: iterations(a)?,
+                    v_ref: Vec3::zeros(),
                 },
             )
         },
@@ -320,6 +380,7 @@ pub const ROWS: &[Row] = &[
                 DampingKind::Rotational {
                     viscosity: nonneg(a, "viscosity")?,
                     max_iter: iterations(a)?,
+                    v_ref: Vec3::zeros(),
                 },
             )
         },
@@ -334,31 +395,25 @@ pub const ROWS: &[Row] = &[
                 opt("maxIterations", Int, Def::Int(100)),
             ]],
         },
-        build: |a| {
-            let v = nonneg(a, "viscosity")?;
-            let m = iterations(a)?;
-            match a.string("type").as_str() {
-                "Damping" => damping(
-                    a,
-                    "DampingPrms",
-                    DampingKind::Linear {
-                        viscosity: v,
-                        max_iter: m,
-                    },
-                ),
-                "RotDamping" => damping(
-                    a,
-                    "DampingPrms",
-                    DampingKind::Rotational {
-                        viscosity: v,
-                        max_iter: m,
-                    },
-                ),
-                t => Err(format!(
-                    "DampingPrms type must be 'Damping' or 'RotDamping', found '{t}'"
-                )),
-            }
+        build: |a| viscous_typed(a, "DampingPrms", Vec3::zeros()),
+    },
+    Row {
+        // ESyS 2.3.5: the viscous damping with a reference velocity; pos, normal and c1 change
+        // nothing (measured: findings/laws_extra.md §3)
+        sig: Sig {
+            name: "ABCDampingPrms",
+            overloads: &[&[
+                req("type", Str),
+                req("name", Str),
+                req("viscosity", Float),
+                req("maxIterations", Int),
+                req("Vref", Vec3),
+                req("pos", Vec3),
+                req("normal", Vec3),
+                req("c1", Float),
+            ]],
         },
+        build: |a| viscous_typed(a, "ABCDampingPrms", a.vec3("Vref")),
     },
     Row {
         sig: Sig {

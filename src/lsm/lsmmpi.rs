@@ -457,6 +457,7 @@ pub const METHODS: &[M] = &[
     ),
     row!(sig!("createGravity"[req("prms", Any)]), create_group),
     row!(sig!("createDamping"[req("prms", Any)]), create_group),
+    row!(sig!("createBuoyancy"[req("prms", Any)]), create_group),
     row!(
         sig!("createInteractionGroupTagged" [req("prms", Any), req("tag1", Int), req("mask1", Int), req("tag2", Int), req("mask2", Int)] | [req("prms", Any), req("tag", Int), req("mask", Int)]),
         create_group
