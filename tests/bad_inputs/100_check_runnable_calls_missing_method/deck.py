@@ -15,7 +15,7 @@ class Loader(Runnable):
 
     def run(self):
         if self.sim.getTimeStep() == 5:
-            self.sim.createConnections([])
+            self.sim.visitRefStressPairs2d("floor", self)
 
 
 loader = Loader(sim)

@@ -2,4 +2,4 @@ from esys.lsm import *
 from esys.lsm.util import *
 sim = LsmMpi(numWorkerProcesses=1, mpiDimList=[1, 1, 1])
 sim.initNeighbourSearch(particleType="RotSphere", gridSpacing=2.5, verletDist=0.2)
-sim.createConnections([])
+sim.visitNodeRefs2d("floor", None)

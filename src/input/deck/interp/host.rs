@@ -156,11 +156,8 @@ impl Interp {
         let saved = self.enter_lsm(sp, call_args);
         let r = match &recv {
             Some(v) => lsm::call_method(v, name, &p, &k, self),
-            None => lsm::construct(name, &p, &k, self).unwrap_or_else(|| {
-                Err(LsmError::call(format!(
-                    "{name} is part of ESyS-Particle 2.3.5 but not implemented in esys-rs yet"
-                )))
-            }),
+            None => lsm::construct(name, &p, &k, self)
+                .unwrap_or_else(|| Err(LsmError::call(crate::census::missing(name, true)))),
         };
         self.leave_lsm(saved);
         r.map(from_val).map_err(|e| self.lsm_err(e, arg_sp))
