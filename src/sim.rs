@@ -181,6 +181,20 @@ impl Simulation {
         self.particle_type.as_deref() != Some("NRotSphere")
     }
 
+    /// `I = f m r^2`: 0.4 for spheres, 0.5 for ESyS's RotSphereVi and RotThermalSphere
+    /// (measured: reference_data/esys/findings/thermal.md §1).
+    pub fn inertia_factor(&self) -> f64 {
+        match self.particle_type.as_deref() {
+            Some("RotSphereVi" | "RotThermalSphere") => 0.5,
+            _ => 0.4,
+        }
+    }
+
+    /// RotThermalSpheres: their savers' quirks (thermal.md §1).
+    pub fn thermal(&self) -> bool {
+        self.particle_type.as_deref() == Some("RotThermalSphere")
+    }
+
     pub fn warn(&mut self, msg: String) {
         eprintln!("esys-rs: warning: {msg}");
         self.warnings.push(msg);
@@ -226,6 +240,11 @@ impl Simulation {
         }
         self.ids.insert(d.id, self.p.len());
         self.p.push(d);
+        let f = self.inertia_factor();
+        if f != 0.4 && !self.two_d {
+            let k = self.p.len() - 1;
+            self.p.inertia[k] = f * d.mass * d.radius * d.radius;
+        }
         self.started_guard();
         Ok(())
     }
@@ -262,6 +281,7 @@ impl Simulation {
     /// `setParticleDensity(tag, mask, rho)`: `m = 4/3 rho pi r^3` with ESyS's pi = 3.141592654,
     /// `I = 0.4 m r^2` (Model/RotParticle.cpp `setDensity`).
     pub fn set_density(&mut self, tag: i64, mask: i64, rho: f64) {
+        let f = self.inertia_factor();
         for i in 0..self.p.len() {
             if tag_matches(self.p.tag[i], tag, mask) {
                 let r = self.p.radius[i];
@@ -271,7 +291,7 @@ impl Simulation {
                     self.p.inertia[i] = 0.5 * self.p.mass[i] * r * r;
                 } else {
                     self.p.mass[i] = 4.0 / 3.0 * rho * ESYS_PI * r * r * r;
-                    self.p.inertia[i] = 0.4 * self.p.mass[i] * r * r;
+                    self.p.inertia[i] = f * self.p.mass[i] * r * r;
                 }
             }
         }
@@ -1202,6 +1222,7 @@ impl Simulation {
             pairs: &self.pairs,
             walls: &self.walls,
             rotational: self.rotational(),
+            thermal: self.thermal().then_some(t),
         };
         for s in self.savers.iter_mut() {
             if s.due(t) {

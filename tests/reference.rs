@@ -246,7 +246,9 @@ cases!(
     buoyancy,
     abc_damping,
     tagged_saver,
-    trigger
+    trigger,
+    thermal,
+    thermal_elastic
 );
 
 // deck_2d (2D mode, reference_data/esys/deck_2d) is not yet in this list: esys-rs follows ESyS

@@ -1,6 +1,7 @@
 //! ESyS mesh files for `readMesh(fileName, meshName, tag)` (measured,
 //! reference_data/esys/findings/mesh_2d.md §1.1): `3D-Nodes N` then N lines `id dofId tag x y
-//! z`, `Tri3 M` then M lines `id tag node0 node1 node2` (node ids). Only the triangles whose
+//! z`, `Tri3 M` then M lines `id tag node0 node1 node2` (node ids), after an optional first line
+//! `Triangle` (the format as ESyS's tutorial documents it). Only the triangles whose
 //! tag equals the call's `tag` are made (ESyS's documentation; every mesh measured had tag 0).
 
 use super::tokens::Tokens;
@@ -13,7 +14,18 @@ pub type MeshData = (Vec<(i64, Vec3)>, Vec<(i64, i64, [i64; 3])>);
 
 pub fn read_mesh(path: &Path, tag: i64) -> Result<MeshData> {
     let mut t = Tokens::new(Source::read(path)?);
-    t.word("3D-Nodes")?;
+    // ESyS's tutorial documents a first line `Triangle` (its hopper deck's floorMesh.msh has it)
+    let (first, s, e) = t.token();
+    if first != "Triangle" && first != "3D-Nodes" {
+        return Err(t.err_at(
+            s,
+            e,
+            format!("expected '3D-Nodes' (after an optional 'Triangle' line), found '{first}'"),
+        ));
+    }
+    if first == "Triangle" {
+        t.word("3D-Nodes")?;
+    }
     let n = t.count("the number of nodes")?;
     let mut nodes = Vec::with_capacity(n.min(1 << 20));
     for _ in 0..n {

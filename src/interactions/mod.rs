@@ -19,6 +19,7 @@ pub mod order;
 pub mod rolling;
 pub mod rot_friction;
 pub mod sphere_body;
+pub mod thermal;
 pub mod vw_friction;
 pub mod wall;
 
@@ -182,6 +183,10 @@ pub trait PairLaw: Send + Sync {
     /// Whether the law can act on a pair that is not in contact (a dashpot with cutoff > 1).
     fn reaches_apart(&self) -> bool {
         false
+    }
+    /// The interaction's `count` field: 1 while it touches.
+    fn count(&self, c: &Contact) -> f64 {
+        c.touching as i64 as f64
     }
     /// The interaction `force` field: ESyS's friction laws save the force on p1, its elastic and
     /// dashpot laws the force on p2 (measured: opposite signs in RAW_WITH_ID files).
@@ -367,6 +372,7 @@ pub enum Law {
     RollingFriction(rolling::RollingFriction),
     LinearDashpot(dashpot::LinearDashpot),
     VWFriction(vw_friction::VWFriction),
+    Thermal(thermal::Thermal),
 }
 
 impl Law {
@@ -396,6 +402,7 @@ macro_rules! with_law {
             Law::RollingFriction($l) => $body,
             Law::LinearDashpot($l) => $body,
             Law::VWFriction($l) => $body,
+            Law::Thermal($l) => $body,
         }
     };
 }
@@ -427,6 +434,9 @@ impl Law {
     }
     pub fn keeps_last_force(&self) -> bool {
         with_law!(self, l => l.keeps_last_force())
+    }
+    pub fn count(&self, c: &Contact) -> f64 {
+        with_law!(self, l => l.count(c))
     }
 }
 

@@ -295,11 +295,12 @@ pub const COLLECTION_METHODS: &[Method<RefCell<Spheres>>] = &[
             Ok(Val::None)
         },
     },
-    // by |axis| radians about the axis through pt, ESyS's (clockwise) sense
+    // by |axis| radians about the axis through axisPt, ESyS's (clockwise) sense; the keyword is
+    // `axisPt` for collections and blocks, `pt` for a SimpleSphere (measured)
     Method {
-        sig: sig!("rotate" [req("axis", Vec3), req("pt", Vec3)]),
+        sig: sig!("rotate" [req("axis", Vec3), req("axisPt", Vec3)]),
         body: |c, a, _| {
-            let (axis, pt) = (a.vec3("axis"), a.vec3("pt"));
+            let (axis, pt) = (a.vec3("axis"), a.vec3("axisPt"));
             for s in c.borrow_mut().items.iter_mut() {
                 s.pos = super::collections::rotate(s.pos, axis, pt);
             }

@@ -113,6 +113,21 @@ fn viscous_typed(a: &Args, prms: &'static str, v_ref: Vec3) -> Result<GroupSpec,
     }
 }
 
+/// The thermal laws; ESyS prints this warning when one is made.
+fn thermal(a: &Args, prms: &'static str, elastic: bool) -> Result<GroupSpec, String> {
+    let what = if elastic {
+        "RotThermElastic"
+    } else {
+        "RotThermFriction"
+    };
+    println!(" -- WARNING : EXPERIMENTAL FEATURE --- \n {what} interactions are not fully tested yet \n Use at your own risk  ");
+    let law = crate::interactions::thermal::Thermal {
+        normal_k: nonneg(a, "normalK")?,
+        elastic,
+    };
+    pair(a, prms, Law::Thermal(law))
+}
+
 /// Parameter lists several Prms classes share.
 const ELASTIC: &[P] = &[
     req("name", Str),
@@ -179,6 +194,15 @@ pub const ROWS: &[Row] = &[
                 }),
             )
         },
+    },
+    // Debian's ESyS 2.3.5 computes neither heat flow nor friction here: a normal spring only
+    Row {
+        sig: sig!("RotThermalFrictionPrms" [req("name", Str), req("normalK", Float), req("dynamicMu", Float), req("staticMu", Float), req("shearK", Float), req("diffusivity", Float)]),
+        build: |a| thermal(a, "RotThermalFrictionPrms", false),
+    },
+    Row {
+        sig: sig!("RotThermalElasticPrms" [req("name", Str), req("normalK", Float), req("diffusivity", Float)]),
+        build: |a| thermal(a, "RotThermalElasticPrms", true),
     },
     Row {
         // Debian's ESyS 2.3.5 computes no friction here: a scaled normal spring only

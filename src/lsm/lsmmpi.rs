@@ -59,7 +59,7 @@ pub const CLASSES: &[Class] = &[
     },
 ];
 
-/// The particle types ESyS-Particle 2.3.5 accepts (esys-rs runs the first two).
+/// The particle types ESyS-Particle 2.3.5 accepts.
 const PARTICLE_TYPES: &[&str] = &["NRotSphere", "RotSphere", "RotSphereVi", "RotThermalSphere"];
 
 /// ESyS's `checkMpiDimensions`: the product of the non-zero entries must divide the number of
@@ -542,8 +542,15 @@ pub const METHODS: &[M] = &[
 
 fn init_neighbour_search(m: &LsmMpi, a: &Args, _: &mut dyn Host) -> Ret {
     let pt = a.string("particleType");
-    if pt != "RotSphere" && pt != "NRotSphere" {
-        return Err(LsmError::arg(0, format!("{}(): particleType must be \"RotSphere\" or \"NRotSphere\", found \"{pt}\" (esys-rs has no thermal or RotSphereVi particles)", a.name())));
+    if super::particle::Kind::of(&pt).is_none() {
+        return Err(LsmError::arg(
+            0,
+            format!(
+                "{}(): particleType must be one of {}, found \"{pt}\"",
+                a.name(),
+                PARTICLE_TYPES.join(", ")
+            ),
+        ));
     }
     let gs = a.f64("gridSpacing");
     let skin = a.f64("verletDist");
@@ -604,10 +611,13 @@ fn set_spatial_domain(m: &LsmMpi, a: &Args, _: &mut dyn Host) -> Ret {
             periodic[k] = c[k].truthy();
         }
     }
-    if (0..3).any(|k| hi[k] <= lo[k]) {
+    // a 2D deck may give its domain no thickness in z (ESyS's tutorial shear cell does), unless
+    // z is periodic
+    if (0..3).any(|k| hi[k] < lo[k] || (hi[k] == lo[k] && (k < 2 || periodic[k]))) {
+        let flat = if periodic[2] { "" } else { " (z may be flat, for a 2D deck)" };
         return Err(fail(
             a,
-            "the box's maximum corner must exceed its minimum corner on every axis",
+            format!("the box's maximum corner must exceed its minimum corner on every axis{flat}"),
         ));
     }
     m.sim.borrow_mut().domain = Some(crate::model::domain::Domain {
@@ -650,25 +660,29 @@ fn load_checkpoint(m: &LsmMpi, a: &Args, _: &mut dyn Host) -> Ret {
     none()
 }
 
-fn create_particle(m: &LsmMpi, a: &Args, _: &mut dyn Host) -> Ret {
-    let Val::Obj(Obj::Particle(pd, rot)) = a.get("particle") else {
+fn create_particle(m: &LsmMpi, a: &Args, h: &mut dyn Host) -> Ret {
+    // a SimpleSphere (ESyS's tutorial adds a packer's spheres one by one): as createParticles
+    if let Val::Obj(Obj::Sphere(s)) = a.get("particle") {
+        let s = *s.borrow();
+        return add_spheres(m, a, &[s], h);
+    }
+    let Val::Obj(Obj::Particle(pd, kind)) = a.get("particle") else {
         return Err(fail(
             a,
             format!(
-                "expected a RotSphere or NRotSphere, found {}",
+                "expected a particle (RotSphere, NRotSphere, RotSphereVi, RotThermalSphere) or a SimpleSphere, found {}",
                 a.get("particle").type_name()
             ),
         ));
     };
-    let is_rot = m.sim.borrow().rotational();
-    if *rot != is_rot {
-        let kind = |r: bool| if r { "RotSphere" } else { "NRotSphere" };
+    let sim_kind = sim_kind(m);
+    if *kind != sim_kind {
         return Err(fail(
             a,
             format!(
                 "a {} cannot be added to a simulation of {} particles",
-                kind(*rot),
-                kind(is_rot)
+                kind.name(),
+                sim_kind.name()
             ),
         ));
     }
@@ -680,10 +694,19 @@ fn create_particle(m: &LsmMpi, a: &Args, _: &mut dyn Host) -> Ret {
     none()
 }
 
+/// The kind of particle the simulation holds (`initNeighbourSearch`'s type; RotSphere before).
+fn sim_kind(m: &LsmMpi) -> super::particle::Kind {
+    let s = m.sim.borrow();
+    s.particle_type
+        .as_deref()
+        .and_then(super::particle::Kind::of)
+        .unwrap_or(super::particle::Kind::Rot)
+}
+
 /// `createParticles(iterable)`: every sphere of a collection (a block, a packer's
 /// `getSimpleSphereCollection()`) or of a list of spheres becomes a particle with its id, tag,
 /// position, radius and mass unchanged (measured: the mass is not taken from a density).
-fn create_particles(m: &LsmMpi, a: &Args, _: &mut dyn Host) -> Ret {
+fn create_particles(m: &LsmMpi, a: &Args, h: &mut dyn Host) -> Ret {
     let listed = match a.get("iterable") {
         Val::Obj(o @ Obj::Native(_)) => super::items_of(o).map(Val::List),
         _ => None,
@@ -713,6 +736,11 @@ fn create_particles(m: &LsmMpi, a: &Args, _: &mut dyn Host) -> Ret {
             }
         },
     };
+    add_spheres(m, a, &spheres, h)
+}
+
+/// Add SimpleSpheres as particles: id, tag, position, radius and mass as they are.
+fn add_spheres(m: &LsmMpi, a: &Args, spheres: &[super::geometry::Sphere], _: &mut dyn Host) -> Ret {
     let mut s = m.sim.borrow_mut();
     for x in spheres {
         let mut d = crate::model::particles::ParticleData::new(x.id, x.pos, x.radius, x.mass);
@@ -726,8 +754,8 @@ fn create_particles(m: &LsmMpi, a: &Args, _: &mut dyn Host) -> Ret {
 }
 
 fn get_particle_list(m: &LsmMpi, a: &Args, _: &mut dyn Host) -> Ret {
+    let kind = sim_kind(m);
     let s = m.sim.borrow();
-    let rot = s.rotational();
     // a set: a long idList against many particles stays linear
     let ids: Option<std::collections::HashSet<i64>> = a
         .seq("idList")
@@ -736,7 +764,7 @@ fn get_particle_list(m: &LsmMpi, a: &Args, _: &mut dyn Host) -> Ret {
         .storage_order()
         .into_iter()
         .filter(|&i| ids.as_ref().is_none_or(|l| l.contains(&s.p.id[i])))
-        .map(|i| Val::Obj(Obj::Particle(Rc::new(RefCell::new(s.p.get(i))), rot)))
+        .map(|i| Val::Obj(Obj::Particle(Rc::new(RefCell::new(s.p.get(i))), kind)))
         .collect();
     Ok(Val::List(out))
 }
@@ -759,6 +787,7 @@ fn visit_particles(m: &LsmMpi, a: &Args, host: &mut dyn Host) -> Ret {
         .iter()
         .filter_map(|v| v.as_i64())
         .collect();
+    let kind = sim_kind(m);
     let (rot, copies) = {
         let s = m.sim.borrow();
         let copies: Vec<_> = s
@@ -776,7 +805,7 @@ fn visit_particles(m: &LsmMpi, a: &Args, host: &mut dyn Host) -> Ret {
     };
     let visitor = a.get("particleVisitor");
     for d in copies {
-        let p = Val::Obj(Obj::Particle(Rc::new(RefCell::new(d)), rot));
+        let p = Val::Obj(Obj::Particle(Rc::new(RefCell::new(d)), kind));
         host.call_method(visitor, method, vec![p])?;
     }
     none()

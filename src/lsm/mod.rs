@@ -84,9 +84,8 @@ pub struct Foreign {
 #[derive(Clone)]
 pub enum Obj {
     Sim(Rc<LsmMpi>),
-    /// A particle object (a copy, as ESyS's `getParticleList` returns): data, and whether it is
-    /// a `RotSphere`.
-    Particle(Rc<RefCell<ParticleData>>, bool),
+    /// A particle object (a copy, as ESyS's `getParticleList` returns): data, and its kind.
+    Particle(Rc<RefCell<ParticleData>>, particle::Kind),
     /// A constructed `*Prms`: its class and bound arguments.
     Prms(Rc<Prms>),
     /// A `Quaternion` (q0 the scalar part), changed in place by `normalise()`.
@@ -238,8 +237,7 @@ impl Obj {
     pub fn type_name(&self) -> &'static str {
         match self {
             Obj::Sim(_) => "LsmMpi",
-            Obj::Particle(_, true) => "RotSphere",
-            Obj::Particle(_, false) => "NRotSphere",
+            Obj::Particle(_, k) => k.name(),
             Obj::Prms(p) => p.class,
             Obj::Quat(_) => "Quaternion",
             Obj::Sphere(_) => "SimpleSphere",
@@ -472,7 +470,7 @@ fn dispatch(
     }
     match recv {
         Val::Obj(Obj::Sim(s)) => run!(lsmmpi::METHODS, &**s),
-        Val::Obj(Obj::Particle(p, rot)) => run!(particle::methods(*rot), &**p),
+        Val::Obj(Obj::Particle(p, kind)) => run!(particle::methods(*kind), &**p),
         Val::Obj(Obj::Prms(p)) => {
             let v = p.getter(name).ok_or_else(missing)?;
             if host.is_some() && (!pos.is_empty() || !kw.is_empty()) {

@@ -1,5 +1,9 @@
-//! `RotSphere` and `NRotSphere`: the particle objects a deck makes (`RotSphere(id, posn, radius,
-//! mass)`, then `sim.createParticle(p)`) or gets back as copies (`sim.getParticleList()`).
+//! `RotSphere`, `NRotSphere`, `RotSphereVi` and `RotThermalSphere`: the particle objects a deck
+//! makes (`RotSphere(id, posn, radius, mass)`, then `sim.createParticle(p)`) or gets back as
+//! copies (`sim.getParticleList()`). The last two are RotSpheres with the inertia `0.5 m r^2`
+//! (measured: reference_data/esys/findings/thermal.md §1, §3); a RotThermalSphere also carries a
+//! temperature, a heat capacity, an equilibrium temperature and radius and expansion
+//! coefficients, which ESyS 2.3.5 keeps and never uses.
 
 use super::sig::{req, Ty::*, P};
 use super::{Class, Method, Obj, Val};
@@ -16,11 +20,48 @@ const PARTICLE: &[P] = &[
     req("mass", Float),
 ];
 
+/// The particle types of ESyS 2.3.5 (`initNeighbourSearch(particleType=...)`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Kind {
+    NRot,
+    Rot,
+    RotVi,
+    RotThermal,
+}
+
+impl Kind {
+    pub const ALL: [(Kind, &'static str); 4] = [
+        (Kind::NRot, "NRotSphere"),
+        (Kind::Rot, "RotSphere"),
+        (Kind::RotVi, "RotSphereVi"),
+        (Kind::RotThermal, "RotThermalSphere"),
+    ];
+    pub fn name(self) -> &'static str {
+        Kind::ALL
+            .iter()
+            .find(|k| k.0 == self)
+            .map_or("RotSphere", |k| k.1)
+    }
+    pub fn of(name: &str) -> Option<Kind> {
+        Kind::ALL.iter().find(|k| k.1 == name).map(|k| k.0)
+    }
+    pub fn rotational(self) -> bool {
+        self != Kind::NRot
+    }
+    /// The moment of inertia factor: `I = f m r^2`.
+    pub fn inertia_factor(self) -> f64 {
+        match self {
+            Kind::RotVi | Kind::RotThermal => 0.5,
+            _ => 0.4,
+        }
+    }
+}
+
 /// A particle made in Python: ESyS gives it tag -1 (dossier §3.1, measured).
-fn sphere(a: &super::Args, rot: bool) -> Val {
+fn sphere(a: &super::Args, kind: Kind) -> Val {
     let mut d = ParticleData::new(a.i64("id"), a.vec3("posn"), a.f64("radius"), a.f64("mass"));
     d.tag = -1;
-    Val::Obj(Obj::Particle(Rc::new(RefCell::new(d)), rot))
+    Val::Obj(Obj::Particle(Rc::new(RefCell::new(d)), kind))
 }
 
 pub const CLASSES: &[Class] = &[
@@ -30,7 +71,7 @@ pub const CLASSES: &[Class] = &[
             name: "RotSphere",
             overloads: &[PARTICLE],
         },
-        new: |a, _| Ok(sphere(a, true)),
+        new: |a, _| Ok(sphere(a, Kind::Rot)),
     },
     Class {
         module: "esys.lsm",
@@ -38,7 +79,23 @@ pub const CLASSES: &[Class] = &[
             name: "NRotSphere",
             overloads: &[PARTICLE],
         },
-        new: |a, _| Ok(sphere(a, false)),
+        new: |a, _| Ok(sphere(a, Kind::NRot)),
+    },
+    Class {
+        module: "esys.lsm",
+        sig: super::Sig {
+            name: "RotSphereVi",
+            overloads: &[PARTICLE],
+        },
+        new: |a, _| Ok(sphere(a, Kind::RotVi)),
+    },
+    Class {
+        module: "esys.lsm",
+        sig: super::Sig {
+            name: "RotThermalSphere",
+            overloads: &[PARTICLE],
+        },
+        new: |a, _| Ok(sphere(a, Kind::RotThermal)),
     },
 ];
 
@@ -50,13 +107,15 @@ fn acceleration(d: &ParticleData) -> Val {
     Val::Vec3(d.force * (1.0 / d.mass))
 }
 
-/// The same for moments, with the sphere's `I = 0.4 m r r` (left to right).
-fn angular_acceleration(d: &ParticleData) -> Val {
-    Val::Vec3(d.moment * (1.0 / inertia(d)))
+/// The same for moments, with the sphere's `I = 0.4 m r r` (left to right), or `0.5 m r r` for
+/// `HALF` (RotSphereVi, RotThermalSphere).
+fn angular_acceleration<const HALF: bool>(d: &ParticleData) -> Val {
+    Val::Vec3(d.moment * (1.0 / inertia::<HALF>(d)))
 }
 
-fn inertia(d: &ParticleData) -> f64 {
-    0.4 * d.mass * d.radius * d.radius
+fn inertia<const HALF: bool>(d: &ParticleData) -> f64 {
+    let f = if HALF { 0.5 } else { 0.4 };
+    f * d.mass * d.radius * d.radius
 }
 
 /// Setting a position moves the particle but keeps its initial position, so ESyS's
@@ -99,13 +158,9 @@ const COMMON: &[Method<Particle>] = &[
     get!(ParticleData, "getInitialPosition", |d: &ParticleData| {
         Val::Vec3(d.init_pos)
     }),
-    get!(ParticleData, "getVelocity", |d: &ParticleData| Val::Vec3(
-        d.vel
-    )),
     get!(ParticleData, "getLinearVelocity", |d: &ParticleData| {
         Val::Vec3(d.vel)
     }),
-    get!(ParticleData, "getAcceleration", acceleration),
     get!(ParticleData, "getLinearAcceleration", acceleration),
     get!(ParticleData, "getMass", |d: &ParticleData| Val::Float(
         d.mass
@@ -141,11 +196,43 @@ const COMMON: &[Method<Particle>] = &[
     ),
 ];
 
+/// What every kind but RotThermalSphere has (measured: it lacks these two).
+const PLAIN: &[Method<Particle>] = &[
+    get!(ParticleData, "getVelocity", |d: &ParticleData| Val::Vec3(
+        d.vel
+    )),
+    get!(ParticleData, "getAcceleration", acceleration),
+];
+
+/// The rotational methods, for the inertia `0.4 m r^2` or (`HALF`) `0.5 m r^2`.
+macro_rules! rot_methods {
+    ($half:expr) => {
+        &[
+            get!(ParticleData, "getAngularVelocity", |d: &ParticleData| {
+                Val::Vec3(d.angvel)
+            }),
+            get!(
+                ParticleData,
+                "getAngularAcceleration",
+                angular_acceleration::<$half>
+            ),
+            set!(
+                ParticleData,
+                "setAngularAcceleration",
+                "angularAcceleration",
+                Vec3,
+                |d: &mut ParticleData, a: &super::Args| {
+                    d.moment = a.vec3("angularAcceleration") * inertia::<$half>(d)
+                }
+            ),
+        ]
+    };
+}
+
+const ROT_04: &[Method<Particle>] = rot_methods!(false);
+const ROT_05: &[Method<Particle>] = rot_methods!(true);
+
 const ROT_ONLY: &[Method<Particle>] = &[
-    get!(ParticleData, "getAngularVelocity", |d: &ParticleData| {
-        Val::Vec3(d.angvel)
-    }),
-    get!(ParticleData, "getAngularAcceleration", angular_acceleration),
     get!(ParticleData, "getOrientation", |d: &ParticleData| {
         super::util::quaternion([d.quat.w, d.quat.i, d.quat.j, d.quat.k])
     }),
@@ -155,15 +242,6 @@ const ROT_ONLY: &[Method<Particle>] = &[
         "angularVelocity",
         Vec3,
         |d: &mut ParticleData, a: &super::Args| { d.angvel = a.vec3("angularVelocity") }
-    ),
-    set!(
-        ParticleData,
-        "setAngularAcceleration",
-        "angularAcceleration",
-        Vec3,
-        |d: &mut ParticleData, a: &super::Args| {
-            d.moment = a.vec3("angularAcceleration") * inertia(d)
-        }
     ),
     // stored as given, not normalised (measured)
     Method {
@@ -207,16 +285,117 @@ const NROT_ONLY: &[Method<Particle>] = &[
     set!(ParticleData, "setLinearForce", "force", Vec3, set_force),
 ];
 
-static ROT: LazyLock<Vec<Method<Particle>>> =
-    LazyLock::new(|| COMMON.iter().chain(ROT_ONLY).copied().collect());
-static NROT: LazyLock<Vec<Method<Particle>>> =
-    LazyLock::new(|| COMMON.iter().chain(NROT_ONLY).copied().collect());
+/// `getAngularVelocityT` / `setAngularVelocityT` of a RotSphereVi: ESyS's half-step angular
+/// velocity, used by nothing observed (thermal.md §3); esys-rs returns the angular velocity.
+const VI_ONLY: &[Method<Particle>] = &[
+    get!(ParticleData, "getAngularVelocityT", |d: &ParticleData| {
+        Val::Vec3(d.angvel)
+    }),
+    set!(
+        ParticleData,
+        "setAngularVelocityT",
+        "angularVelocity",
+        Vec3,
+        |_: &mut ParticleData, _: &super::Args| {}
+    ),
+];
 
-/// The methods of a `RotSphere` (`rot`) or an `NRotSphere`.
-pub fn methods(rot: bool) -> &'static [Method<Particle>] {
-    if rot {
-        &ROT
-    } else {
-        &NROT
+/// A RotThermalSphere's thermal getters and setters (`setTemperature` also sets the equilibrium
+/// temperature, measured).
+macro_rules! thermal_field {
+    ($get:literal, $set:literal, $f:ident) => {
+        [
+            get!(ParticleData, $get, |d: &ParticleData| Val::Float(
+                d.thermal.$f
+            )),
+            set!(
+                ParticleData,
+                $set,
+                "value",
+                Float,
+                |d: &mut ParticleData, a: &super::Args| { d.thermal.$f = a.f64("value") }
+            ),
+        ]
+    };
+}
+
+const THERMAL_FIELDS: [[Method<Particle>; 2]; 3] = [
+    thermal_field!("getCp", "setCp", cp),
+    thermal_field!("getEquilibRadius", "setEquilibRadius", eq_radius),
+    thermal_field!(
+        "getEquilibTemperature",
+        "setEquilibTemperature",
+        eq_temperature
+    ),
+];
+
+const THERMAL_ONLY: &[Method<Particle>] = &[
+    get!(ParticleData, "getTemperature", |d: &ParticleData| {
+        Val::Float(d.thermal.temperature)
+    }),
+    set!(
+        ParticleData,
+        "setTemperature",
+        "value",
+        Float,
+        |d: &mut ParticleData, a: &super::Args| {
+            d.thermal.temperature = a.f64("value");
+            d.thermal.eq_temperature = a.f64("value");
+        }
+    ),
+    get!(ParticleData, "getExpansionCoeff0", |d: &ParticleData| {
+        Val::Float(d.thermal.expansion[0])
+    }),
+    get!(ParticleData, "getExpansionCoeff1", |d: &ParticleData| {
+        Val::Float(d.thermal.expansion[1])
+    }),
+    get!(ParticleData, "getExpansionCoeff2", |d: &ParticleData| {
+        Val::Float(d.thermal.expansion[2])
+    }),
+    set!(
+        ParticleData,
+        "setExpansionCoeff0",
+        "value",
+        Float,
+        |d: &mut ParticleData, a: &super::Args| d.thermal.expansion[0] = a.f64("value")
+    ),
+    set!(
+        ParticleData,
+        "setExpansionCoeff1",
+        "value",
+        Float,
+        |d: &mut ParticleData, a: &super::Args| d.thermal.expansion[1] = a.f64("value")
+    ),
+    set!(
+        ParticleData,
+        "setExpansionCoeff2",
+        "value",
+        Float,
+        |d: &mut ParticleData, a: &super::Args| d.thermal.expansion[2] = a.f64("value")
+    ),
+];
+
+fn table(parts: &[&[Method<Particle>]]) -> Vec<Method<Particle>> {
+    parts.iter().flat_map(|p| p.iter().copied()).collect()
+}
+
+static ROT: LazyLock<Vec<Method<Particle>>> =
+    LazyLock::new(|| table(&[COMMON, PLAIN, ROT_04, ROT_ONLY]));
+static NROT: LazyLock<Vec<Method<Particle>>> = LazyLock::new(|| table(&[COMMON, PLAIN, NROT_ONLY]));
+static VI: LazyLock<Vec<Method<Particle>>> =
+    LazyLock::new(|| table(&[COMMON, PLAIN, ROT_05, ROT_ONLY, VI_ONLY]));
+static THERMAL: LazyLock<Vec<Method<Particle>>> = LazyLock::new(|| {
+    let mut t = table(&[COMMON, ROT_05, ROT_ONLY, THERMAL_ONLY]);
+    t.extend(THERMAL_FIELDS.iter().flatten().copied());
+    t
+});
+
+/// The methods of a particle of kind `kind`.
+pub fn methods(kind: Kind) -> &'static [Method<Particle>] {
+    match kind {
+        Kind::Rot => &ROT,
+        Kind::NRot => &NROT,
+        Kind::RotVi => &VI,
+        Kind::RotThermal => &THERMAL,
     }
 }

@@ -24,6 +24,20 @@ pub struct Particles {
     pub dynamic: Vec<bool>,
     pub rotational: Vec<bool>,
     pub translational: Vec<bool>,
+    /// `RotThermalSphere` state (zero for other particles).
+    pub thermal: Vec<Thermal>,
+}
+
+/// A thermal particle's state (`RotThermalSphere`). Debian's ESyS 2.3.5 keeps these values but
+/// uses none of them: temperatures never change and nothing expands (measured:
+/// reference_data/esys/findings/thermal.md), so esys-rs only stores and saves them.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Thermal {
+    pub temperature: f64,
+    pub eq_temperature: f64,
+    pub cp: f64,
+    pub eq_radius: f64,
+    pub expansion: [f64; 3],
 }
 
 /// One particle's values, used to add particles and to hand copies to the deck.
@@ -40,6 +54,7 @@ pub struct ParticleData {
     pub radius: f64,
     pub mass: f64,
     pub init_pos: Vec3,
+    pub thermal: Thermal,
 }
 
 impl ParticleData {
@@ -56,6 +71,11 @@ impl ParticleData {
             radius,
             mass,
             init_pos: pos,
+            // a new particle's equilibrium radius is its radius (measured)
+            thermal: Thermal {
+                eq_radius: radius,
+                ..Thermal::default()
+            },
         }
     }
 }
@@ -85,6 +105,7 @@ impl Particles {
         self.dynamic.push(true);
         self.rotational.push(true);
         self.translational.push(true);
+        self.thermal.push(p.thermal);
     }
 
     pub fn get(&self, i: usize) -> ParticleData {
@@ -100,6 +121,7 @@ impl Particles {
             radius: self.radius[i],
             mass: self.mass[i],
             init_pos: self.init_pos[i],
+            thermal: self.thermal[i],
         }
     }
 
@@ -124,6 +146,7 @@ impl Particles {
         p(&mut self.dynamic, order);
         p(&mut self.rotational, order);
         p(&mut self.translational, order);
+        p(&mut self.thermal, order);
     }
 }
 

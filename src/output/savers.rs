@@ -87,6 +87,7 @@ pub const PARTICLE_SCALARS: &[&str] = &[
     "radius",
     "v_abs",
     "mass",
+    "temperature",
 ];
 pub const PARTICLE_VECTORS: &[&str] = &[
     "displacement",
@@ -222,6 +223,8 @@ pub struct View<'a> {
     pub pairs: &'a [PairGroup],
     pub walls: &'a [Wall],
     pub rotational: bool,
+    /// RotThermalSpheres: the time step (their `e_kin` quirks, see [`particle_scalar`]).
+    pub thermal: Option<i64>,
 }
 
 impl Saver {
@@ -522,10 +525,13 @@ fn dx_header(s: &mut String, n: usize, field: &str, structure: &str) {
 pub fn particle_scalar(v: &View, field: &str, i: usize) -> f64 {
     let p = v.p;
     let lin = 0.5 * p.mass[i] * p.vel[i].norm_squared();
-    let rot = if v.rotational {
-        0.5 * p.inertia[i] * p.angvel[i].norm_squared()
-    } else {
-        0.0
+    let rot = match v.thermal {
+        // ESyS's RotThermalSphere saves `e_kin` with the sphere's 0.4 m r^2 although it turns
+        // with 0.5 m r^2, and without the rotation at t = 0 (measured: findings/thermal.md §1)
+        Some(0) => 0.0,
+        Some(_) => 0.5 * (0.4 * p.mass[i] * p.radius[i] * p.radius[i]) * p.angvel[i].norm_squared(),
+        None if v.rotational => 0.5 * p.inertia[i] * p.angvel[i].norm_squared(),
+        None => 0.0,
     };
     match field {
         "id" => p.id[i] as f64,
@@ -536,6 +542,7 @@ pub fn particle_scalar(v: &View, field: &str, i: usize) -> f64 {
         "radius" => p.radius[i],
         "v_abs" => p.vel[i].norm(),
         "mass" => p.mass[i],
+        "temperature" => p.thermal[i].temperature,
         _ => 0.0,
     }
 }
@@ -545,6 +552,8 @@ pub fn particle_vector(v: &View, field: &str, i: usize) -> Vec3 {
     match field {
         "displacement" => p.pos[i] - p.init_pos[i],
         "velocity" => p.vel[i],
+        // a RotThermalSphere's angular velocity reads 0 at t = 0 (measured: findings/thermal.md §1)
+        "ang_velocity" if v.thermal == Some(0) => Vec3::zeros(),
         "ang_velocity" => p.angvel[i],
         "position" => p.pos[i],
         "force" => p.force[i],
@@ -556,7 +565,7 @@ pub fn particle_vector(v: &View, field: &str, i: usize) -> Vec3 {
 pub fn interaction_scalar(g: &PairGroup, c: &Contact, field: &str) -> f64 {
     match field {
         "potential_energy" => g.law.potential_energy(c),
-        "count" => c.touching as i64 as f64,
+        "count" => g.law.count(c),
         "slipping" => (c.touching && c.slipping) as i64 as f64,
         "sticking" => (c.touching && !c.slipping) as i64 as f64,
         "dissipated_energy" => c.e_diss,
