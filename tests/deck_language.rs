@@ -185,7 +185,7 @@ fn check_neither_creates_nor_truncates_files_opened_for_writing() {
     assert!(!out.status.success());
     assert_eq!(
         String::from_utf8_lossy(&out.stderr),
-        "error: cannot open 'no/such/folder/x.txt': no such file or directory\n"
+        "deck.py:1:1: error: cannot open 'no/such/folder/x.txt': no such file or directory\n  |\n1 | open('no/such/folder/x.txt', 'w')\n  | ^^^^^^^^^^^^^^^^^^^^^^^^^^^^^^^^^\n"
     );
 }
 

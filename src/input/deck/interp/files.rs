@@ -10,18 +10,22 @@ impl Interp {
     /// at most [`MAX_STR_BYTES`].
     #[inline(never)] // keeps its large frame off the recursion path (see limits.rs)
     pub(super) fn open_file(&mut self, full: PathBuf, mode: &str, sp: Sp) -> R<Value> {
-        let io = |e: std::io::Error| Ctl::Err(Error::io(&full, &e));
+        // located at the open() call: "cannot open 'x': no such file or directory"
+        let io = |e: std::io::Error| -> String {
+            let msg = Error::io(&full, &e).to_string();
+            msg.strip_prefix("error: ").unwrap_or(&msg).to_string()
+        };
         if !(mode.starts_with('w') || mode.starts_with('a')) {
             if let Some(text) = self.dry.read(&full) {
                 return Ok(self.file_obj(full, None, Some(text)));
             }
-            let f = std::fs::File::open(&full).map_err(io)?;
+            let f = std::fs::File::open(&full).map_err(|e| self.err(sp, io(e)))?;
             let mut text = String::new();
             std::io::Read::read_to_string(
                 &mut std::io::Read::take(f, MAX_STR_BYTES as u64 + 1),
                 &mut text,
             )
-            .map_err(io)?;
+            .map_err(|e| self.err(sp, io(e)))?;
             self.check_str_len(text.len(), sp)?;
             return Ok(self.file_obj(full, None, Some(text)));
         }
@@ -29,7 +33,7 @@ impl Interp {
         let out: Box<dyn std::io::Write> = if self.check_only {
             self.dry
                 .open_write(&full, mode.starts_with('a'))
-                .map_err(io)?
+                .map_err(|e| self.err(sp, io(e)))?
         } else {
             let f = std::fs::OpenOptions::new()
                 .create(true)
@@ -37,7 +41,7 @@ impl Interp {
                 .append(mode.starts_with('a'))
                 .truncate(mode.starts_with('w'))
                 .open(&full)
-                .map_err(io)?;
+                .map_err(|e| self.err(sp, io(e)))?;
             if !existed || mode.starts_with('w') {
                 match self.sims.last() {
                     Some(m) => m.sim.borrow_mut().created.push(full.clone()),
