@@ -614,7 +614,11 @@ fn set_spatial_domain(m: &LsmMpi, a: &Args, _: &mut dyn Host) -> Ret {
     // a 2D deck may give its domain no thickness in z (ESyS's tutorial shear cell does), unless
     // z is periodic
     if (0..3).any(|k| hi[k] < lo[k] || (hi[k] == lo[k] && (k < 2 || periodic[k]))) {
-        let flat = if periodic[2] { "" } else { " (z may be flat, for a 2D deck)" };
+        let flat = if periodic[2] {
+            ""
+        } else {
+            " (z may be flat, for a 2D deck)"
+        };
         return Err(fail(
             a,
             format!("the box's maximum corner must exceed its minimum corner on every axis{flat}"),

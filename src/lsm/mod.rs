@@ -53,6 +53,7 @@ pub mod pyutil;
 pub mod savers;
 pub mod sig;
 pub mod util;
+pub mod vis;
 
 use crate::error::Error;
 use crate::math::Vec3;
@@ -335,9 +336,10 @@ pub struct Class {
 }
 
 /// Every class with a constructor, in every module.
-fn class_tables() -> [&'static [Class]; 9] {
+fn class_tables() -> [&'static [Class]; 10] {
     [
         lsmmpi::CLASSES,
+        vis::CLASSES,
         pyutil::CLASSES,
         collections::CLASSES,
         packers::CLASSES,
@@ -523,6 +525,7 @@ pub fn items_of(o: &Obj) -> Option<Vec<Val>> {
 pub fn class_attr(class: &str, name: &str) -> Option<Val> {
     match class {
         "Orientation" => geometry::orientation(name).map(Val::Int),
+        "Colors" => vis::color(name),
         _ => None,
     }
 }

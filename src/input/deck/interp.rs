@@ -727,7 +727,14 @@ impl Interp {
         let dict: Dict = Rc::new(RefCell::new(HashMap::new()));
         let known = match name {
             "esys" => true,
-            "esys.lsm" | "esys.lsm.util" | "esys.lsm.geometry" => {
+            "esys.lsm.vis" => {
+                dict.borrow_mut().insert(
+                    "povray".into(),
+                    Value::Module(self.import("esys.lsm.vis.povray", sp)?),
+                );
+                true
+            }
+            "esys.lsm" | "esys.lsm.util" | "esys.lsm.geometry" | "esys.lsm.vis.povray" => {
                 for c in lsm::module_names(name) {
                     dict.borrow_mut().insert(c.into(), Value::ApiClass(c));
                 }
