@@ -339,7 +339,7 @@ pub const CLASSES: &[Class] = &[
         sig: sig!("Sphere" [req("centre", Vec3), req("radius", Float)]),
         new: |a, _| {
             let r = a.f64("radius");
-            if !(r > 0.0 && r.is_finite()) || !a.vec3("centre").iter().all(|x| x.is_finite()) {
+            if !(r > 0.0 && r.is_finite() && a.vec3("centre").iter().all(|x| x.is_finite())) {
                 return Err(LsmError::call(
                     "Sphere(): the centre must be finite and the radius positive",
                 ));
