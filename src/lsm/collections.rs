@@ -13,7 +13,7 @@
 use super::geometry::{sphere_of, Sphere};
 use super::pairs::{connection, IdPairVector};
 use super::sig::{opt, req, Args, Def, Ty::*};
-use super::{items_of, table_call, Class, Host, LsmError, Method, Native, Obj, Ret, Val};
+use super::{items_of, Class, Host, LsmError, Method, Native, Obj, Ret, Val};
 use crate::math::Vec3;
 use crate::sig;
 use std::cell::{Cell, RefCell};
@@ -168,32 +168,18 @@ fn grain_only(c: &Collection) -> Result<(), LsmError> {
     }
 }
 
-impl Native for Collection {
-    fn class(&self) -> &'static str {
-        self.class
-    }
-    fn call(
-        &self,
-        name: &str,
-        pos: &[Val],
-        kw: &[(String, Val)],
-        host: Option<&mut dyn Host>,
-    ) -> Option<Ret> {
-        table_call(COLLECTION_METHODS, self, name, pos, kw, host)
-    }
-    fn items(&self) -> Option<Vec<Val>> {
-        Some(
-            self.spheres
-                .borrow()
-                .iter()
-                .map(|s| Val::Obj(Obj::Sphere(s.clone())))
-                .collect(),
-        )
-    }
-    fn as_any(&self) -> &dyn std::any::Any {
-        self
-    }
-}
+native!(
+    Collection,
+    |s| s.class,
+    COLLECTION_METHODS,
+    Some(
+        s.spheres
+            .borrow()
+            .iter()
+            .map(|s| Val::Obj(Obj::Sphere(s.clone())))
+            .collect(),
+    )
+);
 
 /// A `GrainCollection`: grains in creation order.
 pub struct Grains(RefCell<Vec<Rc<Collection>>>);
@@ -235,26 +221,12 @@ const GRAINS_METHODS: &[Method<Grains>] = &[
     },
 ];
 
-impl Native for Grains {
-    fn class(&self) -> &'static str {
-        "GrainCollection"
-    }
-    fn call(
-        &self,
-        name: &str,
-        pos: &[Val],
-        kw: &[(String, Val)],
-        host: Option<&mut dyn Host>,
-    ) -> Option<Ret> {
-        table_call(GRAINS_METHODS, self, name, pos, kw, host)
-    }
-    fn items(&self) -> Option<Vec<Val>> {
-        Some(grain_vals(self))
-    }
-    fn as_any(&self) -> &dyn std::any::Any {
-        self
-    }
-}
+native!(
+    Grains,
+    |s| "GrainCollection",
+    GRAINS_METHODS,
+    Some(grain_vals(s))
+);
 
 /// ESyS's connection test (helpers.md §3): `(dx^2 + dy^2) + dz^2 <= ((maxDist + r_a) + r_b)^2`
 /// with r_a the lower id's radius.
@@ -368,26 +340,7 @@ const FINDER_METHODS: &[Method<Finder>] = &[
     },
 ];
 
-impl Native for Finder {
-    fn class(&self) -> &'static str {
-        self.class
-    }
-    fn call(
-        &self,
-        name: &str,
-        pos: &[Val],
-        kw: &[(String, Val)],
-        host: Option<&mut dyn Host>,
-    ) -> Option<Ret> {
-        table_call(FINDER_METHODS, self, name, pos, kw, host)
-    }
-    fn items(&self) -> Option<Vec<Val>> {
-        Some(finder_vals(self))
-    }
-    fn as_any(&self) -> &dyn std::any::Any {
-        self
-    }
-}
+native!(Finder, |s| s.class, FINDER_METHODS, Some(finder_vals(s)));
 
 fn new_finder(a: &Args, class: &'static str, tag_key: &str, list_key: &str) -> Ret {
     let f = Finder {
@@ -468,27 +421,12 @@ const NEIGHBOUR_METHODS: &[Method<Neighbours>] = &[
     },
 ];
 
-impl Native for Neighbours {
-    fn class(&self) -> &'static str {
-        "SimpleSphereNeighbours"
-    }
-    fn call(
-        &self,
-        name: &str,
-        pos: &[Val],
-        kw: &[(String, Val)],
-        host: Option<&mut dyn Host>,
-    ) -> Option<Ret> {
-        table_call(NEIGHBOUR_METHODS, self, name, pos, kw, host)
-    }
-    fn items(&self) -> Option<Vec<Val>> {
-        let v = IdPairVector(RefCell::new(self.pairs.borrow().iter().copied().collect()));
-        v.items()
-    }
-    fn as_any(&self) -> &dyn std::any::Any {
-        self
-    }
-}
+native!(
+    Neighbours,
+    |s| "SimpleSphereNeighbours",
+    NEIGHBOUR_METHODS,
+    IdPairVector(RefCell::new(s.pairs.borrow().iter().copied().collect())).items()
+);
 
 fn new_neighbours(a: &Args, _: &mut dyn Host) -> Ret {
     let (lo, hi) = match a.get("bBox") {
@@ -603,27 +541,11 @@ const BOX_METHODS: &[Method<SurfaceBox>] = &[
     },
 ];
 
-impl Native for SurfaceBox {
-    fn class(&self) -> &'static str {
-        if self.hollow {
-            "HollowBox"
-        } else {
-            "SolidBox"
-        }
-    }
-    fn call(
-        &self,
-        name: &str,
-        pos: &[Val],
-        kw: &[(String, Val)],
-        host: Option<&mut dyn Host>,
-    ) -> Option<Ret> {
-        table_call(BOX_METHODS, self, name, pos, kw, host)
-    }
-    fn as_any(&self) -> &dyn std::any::Any {
-        self
-    }
-}
+native!(
+    SurfaceBox,
+    |s| if s.hollow { "HollowBox" } else { "SolidBox" },
+    BOX_METHODS
+);
 
 fn new_box(a: &Args, hollow: bool) -> Ret {
     let (lo, hi) = match (a.get("minPt"), a.get("maxPt")) {

@@ -40,6 +40,40 @@ macro_rules! set {
     };
 }
 
+/// `impl Native` for a type whose methods are the table `$table`: its class name (`$class`, an
+/// expression of `self`) and, optionally, its items (`$items`, likewise).
+macro_rules! native {
+    ($ty:ty, |$s:ident| $class:expr, $table:expr) => {
+        native!($ty, |$s| $class, $table, None);
+    };
+    ($ty:ty, |$s:ident| $class:expr, $table:expr, $items:expr) => {
+        impl $crate::lsm::Native for $ty {
+            fn class(&self) -> &'static str {
+                #[allow(unused_variables)]
+                let $s = self;
+                $class
+            }
+            fn call(
+                &self,
+                name: &str,
+                pos: &[$crate::lsm::Val],
+                kw: &[(String, $crate::lsm::Val)],
+                host: Option<&mut dyn $crate::lsm::Host>,
+            ) -> Option<$crate::lsm::Ret> {
+                $crate::lsm::table_call($table, self, name, pos, kw, host)
+            }
+            fn items(&self) -> Option<Vec<$crate::lsm::Val>> {
+                #[allow(unused_variables)]
+                let $s = self;
+                $items
+            }
+            fn as_any(&self) -> &dyn std::any::Any {
+                self
+            }
+        }
+    };
+}
+
 pub mod collections;
 pub mod geometry;
 pub mod interactions;

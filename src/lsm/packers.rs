@@ -10,7 +10,7 @@
 
 use super::geometry::{Sphere, Spheres};
 use super::sig::{opt, req, Args, Def, Ty::*};
-use super::{table_call, util, Class, Host, LsmError, Method, Native, Obj, Ret, Val};
+use super::{util, Class, Host, LsmError, Method, Obj, Ret, Val};
 use crate::math::Vec3;
 use crate::model::packing::{self, PackSpec, Packed, Region};
 use crate::rng::Mt19937;
@@ -107,26 +107,7 @@ const METHODS: &[Method<Packer>] = &[
     },
 ];
 
-impl Native for Packer {
-    fn class(&self) -> &'static str {
-        self.class
-    }
-    fn call(
-        &self,
-        name: &str,
-        pos: &[Val],
-        kw: &[(String, Val)],
-        host: Option<&mut dyn Host>,
-    ) -> Option<Ret> {
-        table_call(METHODS, self, name, pos, kw, host)
-    }
-    fn items(&self) -> Option<Vec<Val>> {
-        Some(self.sphere_vals())
-    }
-    fn as_any(&self) -> &dyn std::any::Any {
-        self
-    }
-}
+native!(Packer, |s| s.class, METHODS, Some(s.sphere_vals()));
 
 fn packer(class: &'static str, kind: Kind) -> Ret {
     Ok(Val::Obj(Obj::Native(Rc::new(Packer {

@@ -8,7 +8,7 @@
 //! converts a tuple into a pair. A connection keeps its ids as given, with tag 0 by default.
 
 use super::sig::{opt, req, Args, Def, Ty::*};
-use super::{native, table_call, Class, Host, LsmError, Method, Native, Obj, Ret, Val};
+use super::{native, Class, Host, LsmError, Method, Native, Obj, Ret, Val};
 use crate::sig;
 use std::cell::RefCell;
 use std::collections::BTreeSet;
@@ -117,26 +117,12 @@ const SET_METHODS: &[Method<IdPairSet>] = &[
     },
 ];
 
-impl Native for IdPairSet {
-    fn class(&self) -> &'static str {
-        "ParticleIdPairSet"
-    }
-    fn call(
-        &self,
-        name: &str,
-        pos: &[Val],
-        kw: &[(String, Val)],
-        host: Option<&mut dyn Host>,
-    ) -> Option<Ret> {
-        table_call(SET_METHODS, self, name, pos, kw, host)
-    }
-    fn items(&self) -> Option<Vec<Val>> {
-        Some(self.0.iter().map(|&p| pair_val(p)).collect())
-    }
-    fn as_any(&self) -> &dyn std::any::Any {
-        self
-    }
-}
+native!(
+    IdPairSet,
+    |s| "ParticleIdPairSet",
+    SET_METHODS,
+    Some(s.0.iter().map(|&p| pair_val(p)).collect())
+);
 
 /// A `ParticleIdPairVector`.
 pub struct IdPairVector(pub RefCell<Vec<(i64, i64)>>);
@@ -167,26 +153,12 @@ const VECTOR_METHODS: &[Method<IdPairVector>] = &[
     },
 ];
 
-impl Native for IdPairVector {
-    fn class(&self) -> &'static str {
-        "ParticleIdPairVector"
-    }
-    fn call(
-        &self,
-        name: &str,
-        pos: &[Val],
-        kw: &[(String, Val)],
-        host: Option<&mut dyn Host>,
-    ) -> Option<Ret> {
-        table_call(VECTOR_METHODS, self, name, pos, kw, host)
-    }
-    fn items(&self) -> Option<Vec<Val>> {
-        Some(self.0.borrow().iter().map(|&p| pair_val(p)).collect())
-    }
-    fn as_any(&self) -> &dyn std::any::Any {
-        self
-    }
-}
+native!(
+    IdPairVector,
+    |s| "ParticleIdPairVector",
+    VECTOR_METHODS,
+    Some(s.0.borrow().iter().map(|&p| pair_val(p)).collect())
+);
 
 /// A `TaggedIdConnection(id1, id2, tag=0)`: ids as given.
 pub struct Connection {
@@ -210,23 +182,7 @@ const CONNECTION_METHODS: &[Method<Connection>] = &[
     },
 ];
 
-impl Native for Connection {
-    fn class(&self) -> &'static str {
-        "TaggedIdConnection"
-    }
-    fn call(
-        &self,
-        name: &str,
-        pos: &[Val],
-        kw: &[(String, Val)],
-        host: Option<&mut dyn Host>,
-    ) -> Option<Ret> {
-        table_call(CONNECTION_METHODS, self, name, pos, kw, host)
-    }
-    fn as_any(&self) -> &dyn std::any::Any {
-        self
-    }
-}
+native!(Connection, |s| "TaggedIdConnection", CONNECTION_METHODS);
 
 /// A new `TaggedIdConnection` value.
 pub fn connection(id1: i64, id2: i64, tag: i64) -> Val {

@@ -8,7 +8,7 @@
 //! from a deck, as it refuses `os.system`.)
 
 use super::sig::{opt, req, Def, Ty::*};
-use super::{table_call, Class, Host, LsmError, Method, Native, Obj, Ret, Val};
+use super::{Class, Host, LsmError, Method, Obj, Ret, Val};
 use crate::sig;
 use std::cell::Cell;
 use std::rc::Rc;
@@ -86,23 +86,7 @@ const LOGGER_METHODS: &[Method<Logger>] = &[
     },
 ];
 
-impl Native for Logger {
-    fn class(&self) -> &'static str {
-        "Logger"
-    }
-    fn call(
-        &self,
-        name: &str,
-        pos: &[Val],
-        kw: &[(String, Val)],
-        host: Option<&mut dyn Host>,
-    ) -> Option<Ret> {
-        table_call(LOGGER_METHODS, self, name, pos, kw, host)
-    }
-    fn as_any(&self) -> &dyn std::any::Any {
-        self
-    }
-}
+native!(Logger, |s| "Logger", LOGGER_METHODS);
 
 thread_local! {
     /// Python's loggers are one per name: every `getLogger()` is the same object.
@@ -141,23 +125,7 @@ const SEARCH_METHODS: &[Method<PathSearcher>] = &[
     },
 ];
 
-impl Native for PathSearcher {
-    fn class(&self) -> &'static str {
-        "PathSearcher"
-    }
-    fn call(
-        &self,
-        name: &str,
-        pos: &[Val],
-        kw: &[(String, Val)],
-        host: Option<&mut dyn Host>,
-    ) -> Option<Ret> {
-        table_call(SEARCH_METHODS, self, name, pos, kw, host)
-    }
-    fn as_any(&self) -> &dyn std::any::Any {
-        self
-    }
-}
+native!(PathSearcher, |s| "PathSearcher", SEARCH_METHODS);
 
 fn path_searcher(a: &super::Args, _: &mut dyn Host) -> Ret {
     let path = match a.get("pathString") {

@@ -3,7 +3,7 @@
 //! by the front end's language; the named methods are here.)
 
 use super::sig::{opt, req, Def, Ty::*};
-use super::{table_call, Class, Host, Method, Native, Obj, Ret, Val};
+use super::{Class, Method, Obj, Val};
 use crate::math::{v3, Vec3};
 use crate::sig;
 use std::cell::RefCell;
@@ -210,23 +210,7 @@ const SPHERE_METHODS: &[Method<BoundingSphere>] = &[
     },
 ];
 
-impl Native for BoundingSphere {
-    fn class(&self) -> &'static str {
-        "BoundingSphere"
-    }
-    fn call(
-        &self,
-        name: &str,
-        pos: &[Val],
-        kw: &[(String, Val)],
-        host: Option<&mut dyn Host>,
-    ) -> Option<Ret> {
-        table_call(SPHERE_METHODS, self, name, pos, kw, host)
-    }
-    fn as_any(&self) -> &dyn std::any::Any {
-        self
-    }
-}
+native!(BoundingSphere, |s| "BoundingSphere", SPHERE_METHODS);
 
 /// The centre and radius of a `BoundingSphere` value.
 pub fn bounding_sphere(v: &Val) -> Option<(Vec3, f64)> {

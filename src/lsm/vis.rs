@@ -10,7 +10,7 @@
 //! away; a smaller zoom shows more). Spheres are white until `apply(Colors.X)`.
 
 use super::sig::{opt, req, Args, Def, Ty::*};
-use super::{native, table_call, Class, Host, LsmError, Method, Native, Obj, Ret, Val};
+use super::{native, Class, Host, LsmError, Method, Obj, Ret, Val};
 use crate::math::{v3, Vec3};
 use crate::sig;
 use std::cell::{Cell, RefCell};
@@ -45,23 +45,9 @@ pub fn color(name: &str) -> Option<Val> {
         .map(|c| Val::Obj(Obj::Native(Rc::new(Color(c.1)))))
 }
 
-impl Native for Color {
-    fn class(&self) -> &'static str {
-        "Color"
-    }
-    fn call(
-        &self,
-        _: &str,
-        _: &[Val],
-        _: &[(String, Val)],
-        _: Option<&mut dyn Host>,
-    ) -> Option<Ret> {
-        None
-    }
-    fn as_any(&self) -> &dyn std::any::Any {
-        self
-    }
-}
+/// (a colour has no methods: `no_methods` is an empty table)
+const NO_METHODS: &[Method<Color>] = &[];
+native!(Color, |s| "Color", NO_METHODS);
 
 /// A `Sphere(centre, radius)` of the scene, white until `apply(colour)`.
 pub struct Sphere {
@@ -87,23 +73,7 @@ const SPHERE_METHODS: &[Method<Sphere>] = &[Method {
     },
 }];
 
-impl Native for Sphere {
-    fn class(&self) -> &'static str {
-        "Sphere"
-    }
-    fn call(
-        &self,
-        name: &str,
-        pos: &[Val],
-        kw: &[(String, Val)],
-        host: Option<&mut dyn Host>,
-    ) -> Option<Ret> {
-        table_call(SPHERE_METHODS, self, name, pos, kw, host)
-    }
-    fn as_any(&self) -> &dyn std::any::Any {
-        self
-    }
-}
+native!(Sphere, |s| "Sphere", SPHERE_METHODS);
 
 /// The scene's camera.
 pub struct Camera {
@@ -143,23 +113,7 @@ const CAMERA_METHODS: &[Method<Camera>] = &[
     },
 ];
 
-impl Native for Camera {
-    fn class(&self) -> &'static str {
-        "Camera"
-    }
-    fn call(
-        &self,
-        name: &str,
-        pos: &[Val],
-        kw: &[(String, Val)],
-        host: Option<&mut dyn Host>,
-    ) -> Option<Ret> {
-        table_call(CAMERA_METHODS, self, name, pos, kw, host)
-    }
-    fn as_any(&self) -> &dyn std::any::Any {
-        self
-    }
-}
+native!(Camera, |s| "Camera", CAMERA_METHODS);
 
 /// A `Scene()`: spheres and a camera.
 pub struct Scene {
@@ -300,23 +254,7 @@ const SCENE_METHODS: &[Method<Scene>] = &[
     },
 ];
 
-impl Native for Scene {
-    fn class(&self) -> &'static str {
-        "Scene"
-    }
-    fn call(
-        &self,
-        name: &str,
-        pos: &[Val],
-        kw: &[(String, Val)],
-        host: Option<&mut dyn Host>,
-    ) -> Option<Ret> {
-        table_call(SCENE_METHODS, self, name, pos, kw, host)
-    }
-    fn as_any(&self) -> &dyn std::any::Any {
-        self
-    }
-}
+native!(Scene, |s| "Scene", SCENE_METHODS);
 
 pub const CLASSES: &[Class] = &[
     Class {
