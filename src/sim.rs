@@ -190,11 +190,6 @@ impl Simulation {
         }
     }
 
-    /// RotThermalSpheres: their savers' quirks (thermal.md §1).
-    pub fn thermal(&self) -> bool {
-        self.particle_type.as_deref() == Some("RotThermalSphere")
-    }
-
     pub fn warn(&mut self, msg: String) {
         eprintln!("esys-rs: warning: {msg}");
         self.warnings.push(msg);
@@ -1222,7 +1217,7 @@ impl Simulation {
             pairs: &self.pairs,
             walls: &self.walls,
             rotational: self.rotational(),
-            thermal: self.thermal().then_some(t),
+            thermal: (self.inertia_factor() != 0.4).then_some(t),
         };
         for s in self.savers.iter_mut() {
             if s.due(t) {

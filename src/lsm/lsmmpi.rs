@@ -542,6 +542,12 @@ pub const METHODS: &[M] = &[
 
 fn init_neighbour_search(m: &LsmMpi, a: &Args, _: &mut dyn Host) -> Ret {
     let pt = a.string("particleType");
+    if pt == "RotSphereVi" {
+        return Err(LsmError::arg(
+            0,
+            crate::census::missing("particleType \"RotSphereVi\"", true),
+        ));
+    }
     if super::particle::Kind::of(&pt).is_none() {
         return Err(LsmError::arg(
             0,

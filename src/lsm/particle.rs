@@ -81,14 +81,7 @@ pub const CLASSES: &[Class] = &[
         },
         new: |a, _| Ok(sphere(a, Kind::NRot)),
     },
-    Class {
-        module: "esys.lsm",
-        sig: super::Sig {
-            name: "RotSphereVi",
-            overloads: &[PARTICLE],
-        },
-        new: |a, _| Ok(sphere(a, Kind::RotVi)),
-    },
+    // RotSphereVi: not yet (its spin update is not ESyS's: census.rs, REASONS)
     Class {
         module: "esys.lsm",
         sig: super::Sig {

@@ -223,7 +223,8 @@ pub struct View<'a> {
     pub pairs: &'a [PairGroup],
     pub walls: &'a [Wall],
     pub rotational: bool,
-    /// RotThermalSpheres: the time step (their `e_kin` quirks, see [`particle_scalar`]).
+    /// RotThermalSpheres and RotSphereVis: the time step (their savers' quirks, see
+    /// [`particle_scalar`]).
     pub thermal: Option<i64>,
 }
 
@@ -526,8 +527,9 @@ pub fn particle_scalar(v: &View, field: &str, i: usize) -> f64 {
     let p = v.p;
     let lin = 0.5 * p.mass[i] * p.vel[i].norm_squared();
     let rot = match v.thermal {
-        // ESyS's RotThermalSphere saves `e_kin` with the sphere's 0.4 m r^2 although it turns
-        // with 0.5 m r^2, and without the rotation at t = 0 (measured: findings/thermal.md §1)
+        // ESyS's RotThermalSphere and RotSphereVi save `e_kin` with the sphere's 0.4 m r^2
+        // although they turn with 0.5 m r^2, and without the rotation at t = 0 (measured:
+        // findings/thermal.md §1, the vi_friction case)
         Some(0) => 0.0,
         Some(_) => 0.5 * (0.4 * p.mass[i] * p.radius[i] * p.radius[i]) * p.angvel[i].norm_squared(),
         None if v.rotational => 0.5 * p.inertia[i] * p.angvel[i].norm_squared(),
@@ -552,7 +554,7 @@ pub fn particle_vector(v: &View, field: &str, i: usize) -> Vec3 {
     match field {
         "displacement" => p.pos[i] - p.init_pos[i],
         "velocity" => p.vel[i],
-        // a RotThermalSphere's angular velocity reads 0 at t = 0 (measured: findings/thermal.md §1)
+        // their angular velocity reads 0 at t = 0 (measured: findings/thermal.md §1, vi_friction)
         "ang_velocity" if v.thermal == Some(0) => Vec3::zeros(),
         "ang_velocity" => p.angvel[i],
         "position" => p.pos[i],
