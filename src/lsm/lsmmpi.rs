@@ -221,6 +221,12 @@ pub const METHODS: &[M] = &[
         set_particle_density
     ),
     row!(sig!("setParticleNonDynamic"[req("tag", Int)]), |m, a, _| {
+        // ESyS 2.3.5 ignores it for RotThermalSpheres: they go on moving (measured:
+        // findings/thermal.md §1); esys-rs does the same, and says so
+        if sim_kind(m) == super::particle::Kind::RotThermal {
+            m.sim.borrow_mut().warn(format!("setParticleNonDynamic({}): ESyS-Particle 2.3.5 has no effect on RotThermalSpheres (measured) and esys-rs does the same: the particles keep moving", a.i64("tag")));
+            return none();
+        }
         m.sim.borrow_mut().for_tag(a.i64("tag"), |p, i| {
             p.dynamic[i] = false;
             p.rotational[i] = false;
