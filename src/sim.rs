@@ -324,9 +324,6 @@ impl Simulation {
             .iter()
             .find(|g| g.name == group)
             .ok_or_else(|| format!("no wall interaction group named '{group}'"))?;
-        if !matches!(g.law, crate::interactions::wall::WallLaw::Elastic) {
-            return Err(format!("'{group}' is a {}: applyForceToWall on a bonded wall is part of ESyS-Particle 2.3.5 but not implemented in esys-rs yet", g.prms));
-        }
         g.servo(&self.p, &mut self.walls, force);
         Ok(())
     }

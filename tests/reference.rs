@@ -248,7 +248,8 @@ cases!(
     tagged_saver,
     trigger,
     thermal,
-    thermal_elastic
+    thermal_elastic,
+    bonded_servo
 );
 
 // vi_friction (RotSphereVi, reference_data/esys/vi_friction) is not in this list: ESyS turns its

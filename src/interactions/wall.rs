@@ -96,14 +96,15 @@ impl WallGroup {
         self.tied = self.candidates.iter().map(|&i| tied(i as usize)).collect();
     }
 
-    /// ESyS's `applyForceToWall(group, force)` for an elastic wall: move the wall along
+    /// ESyS's `applyForceToWall(group, force)`; for an elastic wall: move the wall along
     /// `u = force/|force|` until the force it exerts on its particles matches `force`
     /// (measured bit for bit, reference_data/esys/findings/particle_api.md §3). Each iteration takes the
     /// reaction `R = -sum k (r - dist) n` and the stiffness `K = sum k`, `k = pi r normalK`, of the
     /// candidates in contact, the signed error `s = (force + R).u`, and moves the wall by `s/K`
     /// (by 1e-5 when nothing touches it); it stops once `s/|force|`, taken before the move, is at
     /// most 1e-3, or after 50 moves. So an overshoot stops it, and a wall touching nothing moves
-    /// 5e-4 per call, as in ESyS. A zero force makes the position NaN, as in ESyS.
+    /// 5e-4 per call, as in ESyS. A zero force makes the position NaN, as in ESyS. A bonded wall
+    /// takes the same steps with the reaction and stiffness of its tied particles' springs.
     pub fn servo(&self, p: &Particles, walls: &mut [Wall], force: Vec3) {
         const TOLERANCE: f64 = 1e-3;
         const MAX_MOVES: usize = 50;
@@ -111,11 +112,23 @@ impl WallGroup {
         let w = &mut walls[self.wall];
         let nf = force.norm();
         let u = force / nf;
+        let bonded = matches!(self.law, WallLaw::Bonded { .. });
         for moves in 1..=MAX_MOVES {
             let (mut reaction, mut k_sum) = (Vec3::zeros(), 0.0);
-            for &i in &self.candidates {
+            let dw = w.pos - w.init_pos;
+            for (&i, &tied) in self.candidates.iter().zip(&self.tied) {
                 let i = i as usize;
                 let r = p.radius[i];
+                if bonded {
+                    // a bonded wall: its tied particles' springs, k = pi R normalK with the bonded
+                    // wall's pi (measured: three fixed particles, the wall moves F / sum k)
+                    if tied {
+                        let k = ESYS_PI_BONDED_WALL * r * self.normal_k;
+                        reaction += ((p.pos[i] - p.init_pos[i]) - dw) * k;
+                        k_sum += k;
+                    }
+                    continue;
+                }
                 let dist = (p.pos[i] - w.pos).dot(&w.normal);
                 if dist < r {
                     let k = ESYS_PI * r * self.normal_k;
