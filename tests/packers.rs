@@ -355,3 +355,29 @@ fn packings_match_esys_statistics_over_seeds() {
         );
     }
 }
+
+#[test]
+fn a_sparse_seed_lattice_fills_like_esys() {
+    // the tutorial's slope packing: seeds 4.4 apart, so most trials find no neighbour in reach
+    // and keep the drawn sphere where it was drawn; ESyS packs 5167 spheres. Its count varies by
+    // several per cent from seed to seed in the dense cases (box4: 7 %), so 2 % is well inside
+    // its own spread; the first insertions are ESyS's sphere for sphere
+    let f = geometry().join("randomboxpacker_sparse_slope_seed5489.txt");
+    let (ctor, seed, rows) = read_list(&f);
+    let got = spheres(&pack_all(&[(ctor_of(&ctor), seed)])[0]);
+    let want = spheres(&rows);
+    let rel = (got.len() as f64 - want.len() as f64).abs() / want.len() as f64;
+    println!("sparse lattice: {} spheres, ESyS {}", got.len(), want.len());
+    assert!(
+        rel < 0.02,
+        "{} spheres against ESyS's {}",
+        got.len(),
+        want.len()
+    );
+    for (k, (a, b)) in got.iter().zip(&want).take(100).enumerate() {
+        let d = (0..3)
+            .map(|i| (a.p[i] - b.p[i]).abs())
+            .fold((a.r - b.r).abs(), f64::max);
+        assert!(d < 1e-6, "sphere {k} differs from ESyS's by {d:e}");
+    }
+}

@@ -363,7 +363,11 @@ impl<'a> Packer<'a> {
     fn trial(&mut self, bounds: &[Bound], p: Vec3, r: f64) -> Option<(Vec3, f64)> {
         let many = if self.two_d { 3 } else { 4 };
         let nb = self.closest(p, many);
-        let first = *nb.first()?;
+        // no neighbour in reach: the drawn sphere where it was drawn, if it fits (measured: a
+        // sparse seed lattice, cubicPackRadius 2.2 against maxRadius 0.5, fills this way)
+        let Some(&first) = nb.first() else {
+            return self.valid(p, r).then_some((p, r));
+        };
         // move to the surface of the nearest sphere if the point lies inside reach of it
         let d = p - first.0;
         let n = norm(d);
