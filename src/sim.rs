@@ -274,7 +274,7 @@ impl Simulation {
     }
 
     /// `setParticleDensity(tag, mask, rho)`: `m = 4/3 rho pi r^3` with ESyS's pi = 3.141592654,
-    /// `I = 0.4 m r^2` (Model/RotParticle.cpp `setDensity`).
+    /// `I = 0.4 m r^2` (Model/RotParticle.cpp `setDensity`; 0.5 m r^2 for the thermal spheres).
     pub fn set_density(&mut self, tag: i64, mask: i64, rho: f64) {
         let f = self.inertia_factor();
         for i in 0..self.p.len() {

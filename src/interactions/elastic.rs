@@ -46,16 +46,13 @@ impl PairLaw for Elastic {
         (k, 0.0)
     }
     fn eval(&self, c: &mut Contact, k: &PairKin, _dt: f64) {
-        // ESyS's NRotElastic computes its force only while the spheres overlap and keeps the
-        // last one after they part, until the pair leaves the neighbour list: its savers'
-        // `force` and `potential_energy` then report that stale value, while the force is no
-        // longer applied (`touching` is false). RotElastic resets to zero (measured:
-        // reference_data/esys/findings/laws_stale.md; the api_mix case for RotElastic).
-        let last = c.fn1;
-        if linear_contact(c, k).is_none() && self.keeps_last_force() {
-            c.fn1 = last;
-        }
+        linear_contact(c, k);
     }
+    /// ESyS's NRotElastic computes its force only while the spheres overlap and keeps the last
+    /// one after they part, until the pair leaves the neighbour list: its savers' `force` and
+    /// `potential_energy` then report that stale value, while the force is no longer applied
+    /// (`touching` is false). RotElastic resets to zero (measured:
+    /// reference_data/esys/findings/laws_stale.md; the api_mix case for RotElastic).
     fn keeps_last_force(&self) -> bool {
         !self.rotational
     }

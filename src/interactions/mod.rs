@@ -148,6 +148,20 @@ impl Contact {
         self.fn1 + self.ft
     }
 
+    /// The spheres have parted: [`Contact::clear`], but with `keep_force` the last normal force
+    /// stays for the savers (ESyS's NRotElastic, [`PairLaw::keeps_last_force`]). A pair apart
+    /// already is left untouched, so apart pairs stay write-free.
+    pub fn part(&mut self, keep_force: bool) {
+        if !self.touching {
+            return;
+        }
+        let last = self.fn1;
+        self.clear();
+        if keep_force {
+            self.fn1 = last;
+        }
+    }
+
     pub fn clear(&mut self) {
         if !self.touching {
             // already cleared: apart pairs are the common case, keep them write-free
@@ -449,11 +463,7 @@ fn eval_contact(law: &Law, c: &mut Contact, pp: &Particles, x1: Vec3, x2: Vec3, 
     // own, `dist^2 < r0^2`, so no pair is treated differently)
     let r0 = r1 + r2;
     if (x1 - x2).norm_squared() >= r0 * r0 && !law.reaches_apart() {
-        let last = c.fn1;
-        c.clear();
-        if law.keeps_last_force() {
-            c.fn1 = last;
-        }
+        c.part(law.keeps_last_force());
         return;
     }
     let inv_mass = |k: usize| {

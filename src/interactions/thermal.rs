@@ -10,7 +10,7 @@
 //! `force` is the force on p2; the elastic law's `potential_energy` is always 0 in ESyS, the
 //! friction law's `0.5 |F|^2 / k`.
 
-use super::{spring_energy, Contact, PairKin, PairLaw};
+use super::{linear_normal, spring_energy, Contact, PairKin, PairLaw};
 
 #[derive(Debug, Clone)]
 pub struct Thermal {
@@ -25,21 +25,18 @@ impl PairLaw for Thermal {
         (self.normal_k * (2.0 * m * m / (r1 + r2)), 0.0)
     }
     fn eval(&self, c: &mut Contact, k: &PairKin, _dt: f64) {
-        let d = k.x1 - k.x2;
-        let dist2 = d.norm_squared();
-        let r0 = k.r1 + k.r2;
-        if dist2 >= r0 * r0 {
+        let Some((f_on_2, pos, d, dist2)) = linear_normal(k, c.k) else {
             c.clear();
             return;
-        }
-        let dist = dist2.sqrt();
-        let f_on_2 = if self.elastic {
-            (d / dist) * c.k * (dist - r0)
-        } else {
-            d * (c.k * (dist - r0) / dist)
         };
-        c.fn1 = -f_on_2;
-        c.pos = k.x2 + d * (k.r2 / r0);
+        // the elastic law groups its force per component: ((D/|D|) k)(|D| - r0)
+        c.fn1 = if self.elastic {
+            let dist = dist2.sqrt();
+            -((d / dist) * c.k * (dist - (k.r1 + k.r2)))
+        } else {
+            -f_on_2
+        };
+        c.pos = pos;
         c.touching = true;
     }
     fn potential_energy(&self, c: &Contact) -> f64 {

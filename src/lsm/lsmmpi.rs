@@ -676,11 +676,11 @@ fn load_checkpoint(m: &LsmMpi, a: &Args, _: &mut dyn Host) -> Ret {
     none()
 }
 
-fn create_particle(m: &LsmMpi, a: &Args, h: &mut dyn Host) -> Ret {
+fn create_particle(m: &LsmMpi, a: &Args, _: &mut dyn Host) -> Ret {
     // a SimpleSphere (ESyS's tutorial adds a packer's spheres one by one): as createParticles
     if let Val::Obj(Obj::Sphere(s)) = a.get("particle") {
         let s = *s.borrow();
-        return add_spheres(m, a, &[s], h);
+        return add_spheres(m, a, &[s]);
     }
     let Val::Obj(Obj::Particle(pd, kind)) = a.get("particle") else {
         return Err(fail(
@@ -722,7 +722,7 @@ fn sim_kind(m: &LsmMpi) -> super::particle::Kind {
 /// `createParticles(iterable)`: every sphere of a collection (a block, a packer's
 /// `getSimpleSphereCollection()`) or of a list of spheres becomes a particle with its id, tag,
 /// position, radius and mass unchanged (measured: the mass is not taken from a density).
-fn create_particles(m: &LsmMpi, a: &Args, h: &mut dyn Host) -> Ret {
+fn create_particles(m: &LsmMpi, a: &Args, _: &mut dyn Host) -> Ret {
     let listed = match a.get("iterable") {
         Val::Obj(o @ Obj::Native(_)) => super::items_of(o).map(Val::List),
         _ => None,
@@ -752,11 +752,11 @@ fn create_particles(m: &LsmMpi, a: &Args, h: &mut dyn Host) -> Ret {
             }
         },
     };
-    add_spheres(m, a, &spheres, h)
+    add_spheres(m, a, &spheres)
 }
 
 /// Add SimpleSpheres as particles: id, tag, position, radius and mass as they are.
-fn add_spheres(m: &LsmMpi, a: &Args, spheres: &[super::geometry::Sphere], _: &mut dyn Host) -> Ret {
+fn add_spheres(m: &LsmMpi, a: &Args, spheres: &[super::geometry::Sphere]) -> Ret {
     let mut s = m.sim.borrow_mut();
     for x in spheres {
         let mut d = crate::model::particles::ParticleData::new(x.id, x.pos, x.radius, x.mass);

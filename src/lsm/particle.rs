@@ -1,9 +1,9 @@
-//! `RotSphere`, `NRotSphere`, `RotSphereVi` and `RotThermalSphere`: the particle objects a deck
-//! makes (`RotSphere(id, posn, radius, mass)`, then `sim.createParticle(p)`) or gets back as
-//! copies (`sim.getParticleList()`). The last two are RotSpheres with the inertia `0.5 m r^2`
-//! (measured: reference_data/esys/findings/thermal.md §1, §3); a RotThermalSphere also carries a
-//! temperature, a heat capacity, an equilibrium temperature and radius and expansion
-//! coefficients, which ESyS 2.3.5 keeps and never uses.
+//! `RotSphere`, `NRotSphere` and `RotThermalSphere`: the particle objects a deck makes
+//! (`RotSphere(id, posn, radius, mass)`, then `sim.createParticle(p)`) or gets back as copies
+//! (`sim.getParticleList()`). A RotThermalSphere is a RotSphere with the inertia `0.5 m r^2`
+//! (measured: reference_data/esys/findings/thermal.md §1) that also carries a temperature, a heat
+//! capacity, an equilibrium temperature and radius and expansion coefficients, which ESyS 2.3.5
+//! keeps and never uses. (`RotSphereVi` is not implemented yet: census.rs.)
 
 use super::sig::{req, Ty::*, P};
 use super::{Class, Method, Obj, Val};
@@ -25,15 +25,13 @@ const PARTICLE: &[P] = &[
 pub enum Kind {
     NRot,
     Rot,
-    RotVi,
     RotThermal,
 }
 
 impl Kind {
-    pub const ALL: [(Kind, &'static str); 4] = [
+    pub const ALL: [(Kind, &'static str); 3] = [
         (Kind::NRot, "NRotSphere"),
         (Kind::Rot, "RotSphere"),
-        (Kind::RotVi, "RotSphereVi"),
         (Kind::RotThermal, "RotThermalSphere"),
     ];
     pub fn name(self) -> &'static str {
@@ -44,16 +42,6 @@ impl Kind {
     }
     pub fn of(name: &str) -> Option<Kind> {
         Kind::ALL.iter().find(|k| k.1 == name).map(|k| k.0)
-    }
-    pub fn rotational(self) -> bool {
-        self != Kind::NRot
-    }
-    /// The moment of inertia factor: `I = f m r^2`.
-    pub fn inertia_factor(self) -> f64 {
-        match self {
-            Kind::RotVi | Kind::RotThermal => 0.5,
-            _ => 0.4,
-        }
     }
 }
 
@@ -101,7 +89,7 @@ fn acceleration(d: &ParticleData) -> Val {
 }
 
 /// The same for moments, with the sphere's `I = 0.4 m r r` (left to right), or `0.5 m r r` for
-/// `HALF` (RotSphereVi, RotThermalSphere).
+/// `HALF` (RotThermalSphere).
 fn angular_acceleration<const HALF: bool>(d: &ParticleData) -> Val {
     Val::Vec3(d.moment * (1.0 / inertia::<HALF>(d)))
 }
@@ -278,21 +266,6 @@ const NROT_ONLY: &[Method<Particle>] = &[
     set!(ParticleData, "setLinearForce", "force", Vec3, set_force),
 ];
 
-/// `getAngularVelocityT` / `setAngularVelocityT` of a RotSphereVi: ESyS's half-step angular
-/// velocity, used by nothing observed (thermal.md §3); esys-rs returns the angular velocity.
-const VI_ONLY: &[Method<Particle>] = &[
-    get!(ParticleData, "getAngularVelocityT", |d: &ParticleData| {
-        Val::Vec3(d.angvel)
-    }),
-    set!(
-        ParticleData,
-        "setAngularVelocityT",
-        "angularVelocity",
-        Vec3,
-        |_: &mut ParticleData, _: &super::Args| {}
-    ),
-];
-
 /// A RotThermalSphere's thermal getters and setters (`setTemperature` also sets the equilibrium
 /// temperature, measured).
 macro_rules! thermal_field {
@@ -375,8 +348,6 @@ fn table(parts: &[&[Method<Particle>]]) -> Vec<Method<Particle>> {
 static ROT: LazyLock<Vec<Method<Particle>>> =
     LazyLock::new(|| table(&[COMMON, PLAIN, ROT_04, ROT_ONLY]));
 static NROT: LazyLock<Vec<Method<Particle>>> = LazyLock::new(|| table(&[COMMON, PLAIN, NROT_ONLY]));
-static VI: LazyLock<Vec<Method<Particle>>> =
-    LazyLock::new(|| table(&[COMMON, PLAIN, ROT_05, ROT_ONLY, VI_ONLY]));
 static THERMAL: LazyLock<Vec<Method<Particle>>> = LazyLock::new(|| {
     let mut t = table(&[COMMON, ROT_05, ROT_ONLY, THERMAL_ONLY]);
     t.extend(THERMAL_FIELDS.iter().flatten().copied());
@@ -388,7 +359,6 @@ pub fn methods(kind: Kind) -> &'static [Method<Particle>] {
     match kind {
         Kind::Rot => &ROT,
         Kind::NRot => &NROT,
-        Kind::RotVi => &VI,
         Kind::RotThermal => &THERMAL,
     }
 }
