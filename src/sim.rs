@@ -32,6 +32,9 @@ use std::path::PathBuf;
 /// `createInteractionGroupTagged` arguments: (tag1, mask1, and for pair groups (tag2, mask2)).
 pub type GroupFilter = (i64, i64, Option<(i64, i64)>);
 
+/// How many particle removals are warned one by one (the rest are summed at the end of run()).
+const REMOVALS_WARNED: u64 = 10;
+
 pub struct Simulation {
     /// `RotSphere` (true) or `NRotSphere` (false), from `initNeighbourSearch`.
     pub particle_type: Option<String>,
@@ -107,6 +110,9 @@ pub struct Simulation {
     /// ESyS's per-cell particle order, for its summation order.
     cell_order: CellOrder,
     pub deleted: u64,
+    /// Neighbour rebuilds that removed particles; only the first [`REMOVALS_WARNED`] are warned
+    /// one by one (a slope deck removes at hundreds of rebuilds), the rest at the run's end.
+    removal_steps: u64,
     /// Particles that left ESyS's neighbour table in a deck with linear damping. ESyS drops them
     /// from every list, contact and saver, but goes on moving them under gravity and damping,
     /// and their displacement still triggers neighbour rebuilds ([`Simulation::keeps_lost`]).
@@ -176,6 +182,7 @@ impl Simulation {
             wrapped: Vec::new(),
             cell_order: CellOrder::default(),
             deleted: 0,
+            removal_steps: 0,
             lost: Particles::default(),
             ledger: None,
             flux: Vec::new(),
@@ -860,10 +867,14 @@ impl Simulation {
                 self.mpi_dims[0]
             ));
         }
+        // a pair within 2 r_max + verletDist can then sit two cells apart, outside ESyS's search
+        // stencil (dossier §5.3); whether a deck meets such a pair is its own matter: the
+        // tutorial's bingle decks, warned here, collide in ESyS as in esys-rs
+        // (findings/tutorial_rerun.md), hence "can"
         let rmax = self.p.radius.iter().cloned().fold(0.0, f64::max);
         if self.grid_spacing < 2.0 * rmax + self.skin {
             self.warn(format!(
-                "gridSpacing {} is below 2*r_max + verletDist = {}: real ESyS would silently miss contacts (esys-rs enlarges its cells)",
+                "gridSpacing {} is below 2*r_max + verletDist = {}: real ESyS can miss a contact between particles in cells that are not neighbours, which esys-rs, enlarging its cells, does not",
                 self.grid_spacing,
                 2.0 * rmax + self.skin
             ));
@@ -979,18 +990,26 @@ impl Simulation {
             .filter(|&i| !table.in_table(&self.p.pos[i], dom.periodic))
             .collect();
         if !outside.is_empty() {
-            let ids: Vec<String> = outside
-                .iter()
-                .take(5)
-                .map(|&i| self.p.id[i].to_string())
-                .collect();
-            self.warn(format!(
-                "at time step {}: {} particle(s) left the spatial domain (widened to whole grid cells, as ESyS's grid is) and were removed, as ESyS does (ids {}{})",
-                self.t,
-                outside.len(),
-                ids.join(", "),
-                if outside.len() > 5 { ", ..." } else { "" }
-            ));
+            self.removal_steps += 1;
+            if self.removal_steps <= REMOVALS_WARNED {
+                let ids: Vec<String> = outside
+                    .iter()
+                    .take(5)
+                    .map(|&i| self.p.id[i].to_string())
+                    .collect();
+                let more = if self.removal_steps == REMOVALS_WARNED {
+                    "; later removals are counted and reported once, at the end of run()"
+                } else {
+                    ""
+                };
+                self.warn(format!(
+                    "at time step {}: {} particle(s) left the spatial domain (widened to whole grid cells, as ESyS's grid is) and were removed, as ESyS does (ids {}{}){more}",
+                    self.t,
+                    outside.len(),
+                    ids.join(", "),
+                    if outside.len() > 5 { ", ..." } else { "" }
+                ));
+            }
             self.deleted += outside.len() as u64;
             let g = self.gravity_vector();
             if let Some(l) = self.ledger.as_mut() {
@@ -1076,23 +1095,21 @@ impl Simulation {
         self.rebuilds += 1;
     }
 
-    /// Move particles that crossed a periodic boundary to the other side. ESyS shifts a wrapped
-    /// particle's initial position with it ("initpos - circshift" in its snapshots), so the
-    /// `displacement` field stays the unwrapped total (measured in periodic runs).
+    /// Move particles that crossed a periodic boundary to the other side. The `displacement`
+    /// field stays the unwrapped total (measured in periodic runs), so the initial position
+    /// moves with the particle; ESyS keeps that move apart as the circular shift, which its
+    /// checkpoints write beside the unmoved initial position (tutorial_rerun.md).
     fn wrap_positions(&mut self) {
         let dom = self.domain.clone().expect("checked in start");
         self.wrapped.resize(self.p.len(), false);
-        for ((x, x0), w) in self
-            .p
-            .pos
-            .iter_mut()
-            .zip(self.p.init_pos.iter_mut())
-            .zip(self.wrapped.iter_mut())
-        {
-            let before = *x;
-            dom.wrap(x);
-            if *x != before {
-                *x0 += *x - before;
+        let p = &mut self.p;
+        for (i, w) in self.wrapped.iter_mut().enumerate() {
+            let before = p.pos[i];
+            dom.wrap(&mut p.pos[i]);
+            if p.pos[i] != before {
+                let moved = p.pos[i] - before;
+                p.init_pos[i] += moved;
+                p.circ_shift[i] += moved;
                 *w = true;
             }
         }
@@ -1451,6 +1468,12 @@ impl Simulation {
     pub fn finish(&mut self) -> Result<()> {
         if self.dry_run {
             return Ok(());
+        }
+        if self.removal_steps > REMOVALS_WARNED {
+            self.warn(format!(
+                "{} particle(s) left the spatial domain and were removed so far, at {} time steps ({REMOVALS_WARNED} of them warned above)",
+                self.deleted, self.removal_steps
+            ));
         }
         for s in self.savers.iter_mut() {
             s.flush()?;

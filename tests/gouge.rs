@@ -4,9 +4,10 @@
 //! deck (`reference_data/esys/geometry/gouge.txt`, provenance beside it) and write the same
 //! `.geo` files: to the bit in the three lattice-only cases (maxInsertFails 0: layout, pads,
 //! block and gouge lattices, tags, connections, the file). With random fill the list is ESyS's
-//! up to its first insertion (ESyS's neighbour table in that phase is not measured), and over
-//! eight seeds (`gouge_stats.py`, `gouge_stats.txt`) the means of the counts, volumes and
-//! connections lie within three of ESyS's seed-to-seed deviations of ESyS's.
+//! particle for particle, to the tangent solver's round-off (the table's geometry and the fill's
+//! end were traced: reference_data/esys/findings/gouge_table.md), and over eight seeds
+//! (`gouge_stats.py`, `gouge_stats.txt`) every seed prints ESyS's line and the means of the
+//! counts, volumes and connections lie within three of ESyS's seed-to-seed deviations.
 
 mod common;
 
@@ -56,14 +57,52 @@ fn lattice_gouges_are_esys_s_to_the_bit() {
         let b = std::fs::read_to_string(geometry.join(&file)).unwrap();
         assert!(a == b, "{file} differs from ESyS's");
     }
-    // with random fill: the pads and the first block's lattice (the first 144 particles) equal
-    let p = |t: &Vec<String>| -> Vec<String> {
-        t.iter().filter(|l| l.starts_with("p ")).cloned().collect()
-    };
-    let (g, w) = (p(&got["case packed"]), p(&want["case packed"]));
-    for k in 0..144 {
-        assert_eq!(g[k], w[k], "packed: particle {k}");
+    // with random fill: every line ESyS's; a particle's id and tag exactly, its numbers to the
+    // tangent solver's round-off (worst 2.9e-10, after the first fit at particle 144)
+    let (g, w) = (&got["case packed"], &want["case packed"]);
+    assert_eq!(g.len(), w.len(), "packed: lines");
+    for (k, (a, b)) in g.iter().zip(w).enumerate() {
+        if a.starts_with("p ") && b.starts_with("p ") {
+            assert!(
+                same_particle(a, b),
+                "packed: line {k}: {a} against ESyS's {b}"
+            );
+        } else {
+            assert_eq!(a, b, "packed: line {k}");
+        }
     }
+    // and its .geo file: the same words, numbers within 1e-8 (2 of 1181 lines differ, by 1e-11)
+    let a = std::fs::read_to_string(work.path().join("gouge_packed.geo")).unwrap();
+    let b = std::fs::read_to_string(geometry.join("gouge_packed.geo")).unwrap();
+    assert_eq!(
+        a.lines().count(),
+        b.lines().count(),
+        "gouge_packed.geo: lines"
+    );
+    for (k, (x, y)) in a.lines().zip(b.lines()).enumerate() {
+        assert!(
+            same_words(x, y),
+            "gouge_packed.geo line {k}: {x} against ESyS's {y}"
+        );
+    }
+}
+
+/// Two lines with the same words, numbers equal to within 1e-8.
+fn same_words(a: &str, b: &str) -> bool {
+    let (a, b): (Vec<&str>, Vec<&str>) = (a.split(' ').collect(), b.split(' ').collect());
+    a.len() == b.len() && a.iter().zip(&b).all(|(x, y)| close_words(x, y))
+}
+
+fn close_words(x: &str, y: &str) -> bool {
+    match (x.parse::<f64>(), y.parse::<f64>()) {
+        (Ok(x), Ok(y)) => (x - y).abs() <= 1e-8,
+        _ => x == y,
+    }
+}
+
+/// A `p id tag x y z r mass` line: id and tag equal, the numbers within 1e-8.
+fn same_particle(a: &str, b: &str) -> bool {
+    a.split(' ').take(3).eq(b.split(' ').take(3)) && same_words(a, b)
 }
 
 #[test]
@@ -100,6 +139,19 @@ fn packed_gouges_match_esys_statistics_over_seeds() {
             z.abs() <= 3.0,
             "{name}: {mo} is {z:.1} of ESyS's deviations from {we}"
         );
+    }
+    // every seed ends with ESyS's counts, volumes and connections (seed 8 since the four-sphere
+    // fit follows ESyS's arithmetic: its ill-conditioned root, findings/gouge_table.md §4)
+    let lines = |t: &str| -> Vec<String> {
+        t.lines()
+            .filter(|l| l.starts_with("seed"))
+            .map(String::from)
+            .collect()
+    };
+    let (g, w) = (lines(&text), lines(&want));
+    assert_eq!(g.len(), 8, "seeds");
+    for k in 0..8 {
+        assert_eq!(g[k], w[k], "seed {}", k + 1);
     }
     let pads = stat(&text, 3);
     assert!(

@@ -5,15 +5,16 @@
 //! lattice is ESyS's to the bit, and its trials fit against the grains' particles with
 //! esys-rs's own tangent-sphere arithmetic, so a whole list is ESyS's to round-off while the
 //! trial decisions agree (the one-particle and the gappy grains), and otherwise the lattice is
-//! exact and the count within ESyS's own seed-to-seed spread (7 % for this box, packer_stats).
+//! exact and the count within ESyS's own seed-to-seed spread (7 % for the 4x4x4 box,
+//! packer_stats; the 3x3x3 box over 20 seeds below).
 
 mod common;
 
 use std::collections::BTreeMap;
 
 /// The deck's output: per case header, its counts line, and its grain rows (split).
-fn cases(text: &str) -> BTreeMap<String, (String, Vec<Vec<String>>)> {
-    let mut out: BTreeMap<String, (String, Vec<Vec<String>>)> = BTreeMap::new();
+fn cases(text: &str) -> Cases {
+    let mut out = Cases::new();
     let mut cur = String::new();
     for l in text.lines() {
         if l.starts_with("case ") {
@@ -49,8 +50,11 @@ fn counts(line: &str) -> Vec<f64> {
     line.split(' ').filter_map(|t| t.parse().ok()).collect()
 }
 
-#[test]
-fn grain_packings_are_esys_s() {
+type Cases = BTreeMap<String, (String, Vec<Vec<String>>)>;
+
+/// Run `grain_packing.py args` in esys-rs: its cases, and ESyS's from `reference` (in
+/// reference_data/esys/geometry).
+fn run_against(args: &[&str], reference: &str) -> (Cases, Cases) {
     let root = common::root();
     let work = tempfile::tempdir().unwrap();
     std::fs::copy(
@@ -58,12 +62,16 @@ fn grain_packings_are_esys_s() {
         work.path().join("deck.py"),
     )
     .unwrap();
-    let out = common::run(work.path(), "deck.py", &[], 1);
-    common::check_ok(&out, "grain_packing.py");
-    let want = cases(
-        &std::fs::read_to_string(root.join("reference_data/esys/geometry/grains.txt")).unwrap(),
-    );
-    let got = cases(&String::from_utf8_lossy(&out.stdout));
+    let out = common::run(work.path(), "deck.py", args, 1);
+    common::check_ok(&out, &format!("grain_packing.py {}", args.join(" ")));
+    let path = root.join("reference_data/esys/geometry").join(reference);
+    let want = cases(&std::fs::read_to_string(path).unwrap());
+    (cases(&String::from_utf8_lossy(&out.stdout)), want)
+}
+
+#[test]
+fn grain_packings_are_esys_s() {
+    let (got, want) = run_against(&[], "grains.txt");
     assert_eq!(got.len(), 4, "cases: {:?}", got.keys());
     for (name, (n_want, rows_want)) in &want {
         let (n_got, rows_got) = got.get(name).unwrap_or_else(|| panic!("no {name}"));
@@ -82,10 +90,55 @@ fn grain_packings_are_esys_s() {
             }
         } else {
             let (g, w) = (counts(n_got), counts(n_want));
-            let rel = (g[0] - w[0]).abs() / w[0];
             println!("{name}: {n_got} against ESyS's {n_want}");
-            assert!(rel < 0.07, "{name}: {n_got} against ESyS's {n_want}");
             assert_eq!(g[1], 2.0 * g[0], "{name}: two particles a grain");
+            // the 3x3x3 box with 50 failures allowed is one of the seeds below, whose count
+            // spreads 9 % over seeds in ESyS itself; the 4x4x4 box with 1000 spreads 7 %
+            if name.contains("seed 1:") {
+                let rel = (g[0] - w[0]).abs() / w[0];
+                assert!(rel < 0.07, "{name}: {n_got} against ESyS's {n_want}");
+            }
         }
     }
+}
+
+/// Two-particle grains over seeds 1-20 (`grain_packing.py seeds`, ESyS's output in
+/// `grains_seeds.txt`). A list parts from ESyS's at the first fit whose outcome ESyS's rounding
+/// decides: a radius within 1e-15 of maxRadius (ESyS's r = 0.5 -+ 1e-15 where the exact one is
+/// 0.5) or two centres that ESyS makes differ in the 16th digit and esys-rs makes equal, which
+/// switches the four-sphere solver's exact-zero failure (reference_data/esys/findings/
+/// grain_fits.md). So: every seed lattice is ESyS's, 9 of the 20 lists are ESyS's whole at this
+/// writing (0 before the singular plane fits were traced), and the mean count is ESyS's within
+/// two standard errors of ESyS's own seed-to-seed spread.
+#[test]
+fn two_particle_grains_over_seeds() {
+    let (got, want) = run_against(&["seeds"], "grains_seeds.txt");
+    assert_eq!(got.len(), 20, "cases: {:?}", got.keys());
+    let (mut whole, mut n_got, mut n_want) = (0, Vec::new(), Vec::new());
+    for (name, (c_want, rows_want)) in &want {
+        let (c_got, rows_got) = got.get(name).unwrap_or_else(|| panic!("no {name}"));
+        // 16 lattice grains of two particles each
+        for (k, (a, b)) in rows_got.iter().zip(rows_want).take(32).enumerate() {
+            assert_eq!(a, b, "{name}: lattice row {k}");
+        }
+        let same = rows_got.len() == rows_want.len()
+            && rows_got
+                .iter()
+                .zip(rows_want)
+                .all(|(a, b)| diff(a, b) < 1e-6);
+        whole += usize::from(same);
+        n_got.push(counts(c_got)[0]);
+        n_want.push(counts(c_want)[0]);
+    }
+    let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len() as f64;
+    let (m_got, m_want) = (mean(&n_got), mean(&n_want));
+    let var = n_want.iter().map(|x| (x - m_want).powi(2)).sum::<f64>() / 19.0;
+    // the standard error of a difference of two 20-seed means with ESyS's spread
+    let se = (2.0 * var / 20.0).sqrt();
+    println!("whole lists {whole} of 20; mean grains {m_got} against ESyS's {m_want} (se {se:.1})");
+    assert!(whole >= 9, "{whole} of 20 lists are ESyS's whole");
+    assert!(
+        (m_got - m_want).abs() < 2.0 * se,
+        "mean {m_got} against {m_want}, se {se}"
+    );
 }

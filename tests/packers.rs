@@ -223,8 +223,13 @@ fn insertions_track_esys_sphere_for_sphere() {
             worst < 1e-5,
             "{name}: a sphere differs from ESyS's by {worst:e}"
         );
+        let same = g
+            .iter()
+            .zip(w)
+            .filter(|(a, b)| a.p == b.p && a.r == b.r)
+            .count();
         println!(
-            "{name}: {} spheres, largest difference from ESyS {worst:.1e}",
+            "{name}: {} spheres, largest difference from ESyS {worst:.1e}, {same} bit-identical",
             g.len()
         );
     }

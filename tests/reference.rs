@@ -35,10 +35,12 @@ fn is_checkpoint(name: &str) -> bool {
 fn canonical(file: &str, text: &str) -> String {
     let lines: Vec<&str> = text.lines().collect();
     if file.ends_with("_0.txt") {
+        // and without the list of data files: ESyS writes one per worker
+        let files_line = |l: &str| l.split_whitespace().all(|w| w.ends_with(".txt"));
         return lines
             .iter()
             .enumerate()
-            .filter(|(k, _)| *k != 4)
+            .filter(|(k, l)| *k != 4 && !files_line(l))
             .map(|(_, l)| *l)
             .collect::<Vec<_>>()
             .join("\n");
@@ -73,6 +75,40 @@ fn canonical(file: &str, text: &str) -> String {
     out.join("\n")
 }
 
+/// ESyS's checkpoint file `f`, as esys-rs writes it: ESyS writes a snapshot's particles into
+/// one data file per worker (`_1`, `_2`, ...) and esys-rs into `_1` alone, so `_1` is the
+/// workers' lines under one count and the other data files are none (restart dumps, with their
+/// per-worker grid and interactions, are compared from one-worker layouts only).
+fn esys_checkpoint(dir: &std::path::Path, f: &str) -> Option<String> {
+    let text = std::fs::read_to_string(dir.join(f)).unwrap();
+    let (stem, rank) = f.strip_suffix(".txt")?.rsplit_once('_')?;
+    let first = text.lines().next().unwrap_or("");
+    let snapshot = first.trim().parse::<usize>().is_ok();
+    match rank {
+        "0" => Some(text),
+        _ if !snapshot => Some(text),
+        "1" => {
+            // each worker's file: its count, its particles, then the (empty) bond and mesh
+            // sections, which are kept once
+            let (mut n, mut body, mut tail) = (0, Vec::new(), Vec::new());
+            for k in 1.. {
+                let Ok(t) = std::fs::read_to_string(dir.join(format!("{stem}_{k}.txt"))) else {
+                    break;
+                };
+                let lines: Vec<&str> = t.lines().collect();
+                let m: usize = lines[0].trim().parse().unwrap();
+                n += m;
+                body.extend(lines[1..=m].iter().map(|l| l.to_string()));
+                if k == 1 {
+                    tail.extend(lines[m + 1..].iter().map(|l| l.to_string()));
+                }
+            }
+            Some(format!("{n}\n{}\n{}", body.join("\n"), tail.join("\n")))
+        }
+        _ => None,
+    }
+}
+
 /// Checkpoints (`CheckPointPrms` snapshots and `RestartCheckPointPrms` dumps), compared in
 /// [`canonical`] form: every number must agree to 9 digits (a snapshot's printed precision).
 fn check_snapshots(
@@ -89,7 +125,9 @@ fn check_snapshots(
         .collect();
     files.sort();
     for f in files {
-        let theirs = std::fs::read_to_string(a.join(&f)).unwrap();
+        let Some(theirs) = esys_checkpoint(a, &f) else {
+            continue;
+        };
         let Ok(mine) = std::fs::read_to_string(ours.join(&f)) else {
             failures.push(format!("{name}: esys-rs wrote no {f}"));
             continue;

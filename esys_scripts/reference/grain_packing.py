@@ -2,7 +2,9 @@
 # unchanged by real ESyS (Debian's /usr/bin/python3, no MPI) and by esys-rs; tests/grains.rs
 # compares esys-rs's output with ESyS's, stored in reference_data/esys/geometry/grains.txt:
 #   /usr/bin/python3 esys_scripts/reference/grain_packing.py > reference_data/esys/geometry/grains.txt
+#   /usr/bin/python3 esys_scripts/reference/grain_packing.py seeds > reference_data/esys/geometry/grains_seeds.txt
 # The deck keeps every grain it returns alive (ESyS crashes reading a grain Python has freed).
+import sys
 from esys.lsm.util import Vec3, BoundingBox, seedDefaultRng
 from esys.lsm.geometry import RndGrainGen, Grain, SimpleSphere, GrainRandomBoxPacker
 
@@ -38,6 +40,10 @@ CASES = [
     ("pair", 0.2, 0.5, 0.5, 50, 3.0, 2),
     ("gaps", 0.2, 0.5, 0.5, 50, 3.0, 3),
 ]
+# `grain_packing.py seeds`: the two-particle grains over seeds 1-20 (grains_seeds.txt), where
+# the lists part from ESyS's at round-off-decided fits and are compared as a whole
+if sys.argv[1:] == ["seeds"]:
+    CASES = [("pair", 0.2, 0.5, 0.5, 50, 3.0, seed) for seed in range(1, 21)]
 
 for shape, minR, maxR, cpr, fails, size, seed in CASES:
     gen = Grains(minR, maxR, shape)

@@ -36,4 +36,7 @@ sim.createFieldSaver(ParticleVectorFieldSaverPrms(fieldName="velocity", fileName
 sim.createFieldSaver(InteractionScalarFieldSaverPrms(interactionName="friction", fieldName="count", fileName="contacts.dat", fileFormat="SUM", beginTimeStep=0, endTimeStep=N, timeStepIncr=every))
 sim.createFieldSaver(ParticleVectorFieldSaverPrms(fieldName="position", fileName="pos", fileFormat="RAW_WITH_ID", beginTimeStep=0, endTimeStep=N, timeStepIncr=2500))
 sim.createFieldSaver(ParticleVectorFieldSaverPrms(fieldName="displacement", fileName="disp_sum.dat", fileFormat="SUM", beginTimeStep=0, endTimeStep=N, timeStepIncr=every))
+# snapshots after particles have wrapped: ESyS writes the initial position as it was and the
+# wraps apart as the circular shift (columns 20-22)
+sim.createCheckPointer(CheckPointPrms(fileNamePrefix="snap", beginTimeStep=0, endTimeStep=N, timeStepIncr=2500))
 sim.run()

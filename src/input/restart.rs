@@ -239,11 +239,13 @@ fn particle(d: &mut Tokens, rotational: bool) -> Result<RestartParticle> {
     let old_pos = d.vec3("an old position")?;
     let vel = d.vec3("a velocity")?;
     let force = d.vec3("a force")?;
-    d.vec3("a circular shift")?;
+    let shift = d.vec3("a circular shift")?;
     let dynamic = d.flag("the dynamic flag")?;
     let mut data = ParticleData::new(id, pos, radius, mass);
     data.tag = tag;
-    data.init_pos = init_pos;
+    // the file's initial position is before the periodic wraps, which the shift holds
+    data.init_pos = init_pos + shift;
+    data.circ_shift = shift;
     data.vel = vel;
     data.force = force;
     let (mut inertia, mut rot) = (None, true);

@@ -6,10 +6,10 @@
 //! read): the layout (the domain snapped to the lattice of the largest radius R, the layer
 //! boundaries rounded to its layers), the sub-packings and their arguments, the order of the
 //! draws, the tags, the connections, and `write()`'s file; the lattice phases are ESyS's to the
-//! bit. The random fill follows the packers' design in the shared table, which ESyS's list
-//! follows only for its first insertions (its neighbour table there is not measured), so a
-//! packed gouge matches ESyS statistically. Flat (2D) and periodic boxes are not measured and
-//! are refused.
+//! bit. The random fill runs the box packers' fitters in the shared table, whose geometry was
+//! traced (findings/gouge_table.md): the stored packed gouge is ESyS's particle for particle
+//! (to the wall fits' round-off), and 8 of 8 further seeds end with ESyS's counts. Flat (2D)
+//! and periodic boxes are not measured and are refused.
 
 use super::collections::grain_collection;
 use super::geometry::{Sphere, Spheres};
@@ -79,6 +79,8 @@ struct Plan {
     hi: Vec3,
     /// X' - R + tol, for `write()`'s box and its particle filter
     write_x: f64,
+    /// The neighbour table's top corner (its bottom is `lo`): the lattice's sphere extent
+    table_hi: Vec3,
     /// (kind, box) in packing order; kind 0 pad, 1 block, 2 gouge
     boxes: Vec<(u8, Vec3, Vec3)>,
 }
@@ -135,10 +137,16 @@ fn plan(p: &GougePrms, r: f64) -> Result<Plan, String> {
         let (a, z) = box_y(b(n2) - p.block.2, b(n3) + p.block.2);
         boxes.push((2, a, z));
     }
+    // the table's box, traced at CircularNeighbourTable's constructor (findings/gouge_table.md
+    // §2): x to X' - R (18 of 20 boxes to the bit, the others 1 ulp low), y to B(N), z to the
+    // top row's top in this grouping (20 of 20; `zm`'s grouping differs in the last bit)
+    let h = s3 * r;
+    let table_z = ((lo.z + r) + ((nk as f64 - 1.0) * h + h / 3.0)) + r;
     Ok(Plan {
         lo,
         hi: v3(xm, b(top), zm),
         write_x: xm - r + p.tol,
+        table_hi: v3(xm - r, b(top), table_z),
         boxes,
     })
 }
@@ -175,7 +183,7 @@ impl Gouge {
         if p.hi.z - p.lo.z == 0.0 || p.circ.iter().any(|&c| c) {
             return Err(err("a flat (2D) or periodic gouge is part of ESyS-Particle 2.3.5 but not implemented in esys-rs yet: its layout there is not measured".into()));
         }
-        let (_, r) = p.radii(host)?;
+        let (min_r, r) = p.radii(host)?;
         let min_g = gen_radius(&p.gouge.1, "getMinGrainRadius", host)?;
         let max_g = gen_radius(&p.gouge.1, "getMaxGrainRadius", host)?;
         let plan = plan(p, r).map_err(err)?;
@@ -209,9 +217,12 @@ impl Gouge {
                 },
             })
             .collect();
-        let grid_r = p.block.1.min(min_g);
+        // one table for all layers over the lattice's extent, its cells 4 min_r wide, indices
+        // clamped to its box (traced: 594 of 594 inserts, 2763 of 2763 queries of the "packed"
+        // deck; findings/gouge_table.md §1)
+        let table = (plan.lo, plan.table_hi);
         let (packed, grains) = pack_with_grains(&p.gouge.1, host, |g, hook, work| {
-            packing::pack_layers((plan.lo, plan.hi), grid_r, &layers, g, hook, work)
+            packing::pack_layers(table, min_r, &layers, g, hook, work)
         })?;
         let packed = packed.map_err(err)?;
         let mut m = Made {

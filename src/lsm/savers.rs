@@ -230,10 +230,20 @@ fn pair_group(s: &Simulation, g: &str) -> Result<String, String> {
     ))
 }
 
-/// `createCheckPointer` (snapshots), `createRestartCheckPointer` and
-/// `createCheckPointerWriteThroughMaster` (restartable, `Precision` digits, default 12).
+/// `createCheckPointer` and `createCheckPointerWriteThroughMaster` (snapshots), and
+/// `createRestartCheckPointer` (restartable, `Precision` digits, default 12).
 pub fn create_checkpointer(m: &LsmMpi, a: &Args, _: &mut dyn Host) -> Ret {
-    let p = prms_arg(a, "CheckPointPrms")?;
+    // ESyS takes a RestartCheckPointPrms wherever a CheckPointPrms goes (its subclass), and
+    // only a RestartCheckPointPrms in createRestartCheckPointer and the write-through-master
+    // one (measured: Boost.Python's ArgumentError for a CheckPointPrms in either)
+    let expected = match a.name() {
+        "createCheckPointer" => "CheckPointPrms",
+        _ => "RestartCheckPointPrms",
+    };
+    let p = prms_arg(a, expected)?;
+    if !(p.class == "RestartCheckPointPrms" || p.class == expected) {
+        return Err(fail(a, format!("expected {expected}, found {}", p.class)));
+    }
     let pa = &p.args;
     let (prefix, begin, end, incr) = (
         pa.string("fileNamePrefix"),
@@ -245,7 +255,12 @@ pub fn create_checkpointer(m: &LsmMpi, a: &Args, _: &mut dyn Host) -> Ret {
         return Err(fail(a, format!("timeStepIncr must be > 0, found {incr}")));
     }
     if a.name() != "createRestartCheckPointer" {
-        m.sim.borrow_mut().checkpoints.push(Checkpointer {
+        // one snapshot checkpointer: the last one created replaces the others (measured: of
+        // createCheckPointerWriteThroughMaster, createCheckPointer, createCheckPointer only the
+        // last one's files appear; restart checkpointers add up; findings/restart.md §8)
+        let mut sim = m.sim.borrow_mut();
+        sim.checkpoints.clear();
+        sim.checkpoints.push(Checkpointer {
             prefix,
             when: Schedule::new(begin, end, incr),
         });

@@ -1,6 +1,6 @@
 //! ESyS-Particle's random packers (`RandomBoxPacker`, `RandomSpherePacker`, `CubicBoxPacker`):
 //! a close-packed seed lattice of random radii, then random insertion, each trial fitted to its
-//! neighbours, until `maxInsertFails` trials in a row fail.
+//! neighbours, until `maxInsertFails` trials have run since the last insertion.
 //!
 //! Everything here was measured on the installed ESyS 2.3.5 (no source read):
 //! reference_data/esys/findings/packers.md §5 and §7. Exact to the bit: the generator (one
@@ -40,7 +40,8 @@ pub struct PackSpec {
     pub max_r: f64,
     /// Radius of the seed lattice's spacing (`cubicPackRadius`).
     pub cpr: f64,
-    /// Consecutive failed trials that end the insertion (0: the lattice only).
+    /// Trials since the last insertion that end the insertion, the last one's own insertion
+    /// included (0: the lattice only).
     pub max_fails: u64,
     pub region: Region,
     /// Periodic axes (`circDimList`).
@@ -429,8 +430,13 @@ impl Packer<'_, '_> {
     fn insert(&mut self) -> Result<(), String> {
         let bounds = self.bounds();
         let (lo, l) = (self.lo, self.hi - self.lo);
+        // trials since the last insertion, this one included: the fill ends when it reaches
+        // maxInsertFails, even on an insertion (traced: GougeConfig's lower block ended on its
+        // insertion after 49 failed trials; 20 of 20 standalone counts with maxInsertFails 3,
+        // 12 of 20 with a reset on every insertion; findings/gouge_table.md §3)
         let mut fails = 0;
         while fails < self.s.max_fails && self.out.len() < MAX_SPHERES {
+            fails += 1;
             self.work.step()?;
             // the point's components are drawn z, y, x (packers.md §5.3)
             let uz = u01(self.g);
@@ -440,12 +446,11 @@ impl Packer<'_, '_> {
             let r = self.radius();
             // RandomSpherePacker tries points outside the ball too (traced: 5199 of 11038
             // MoveToSurfaceFitter calls of sphere seed 1 had the drawn point outside)
-            match self.trial(&bounds, p, r) {
-                Some((c, rc)) => {
-                    self.add(c, rc)?;
+            if let Some((c, rc)) = self.trial(&bounds, p, r) {
+                self.add(c, rc)?;
+                if fails < self.s.max_fails {
                     fails = 0;
                 }
-                None => fails += 1,
             }
         }
         Ok(())
@@ -558,6 +563,7 @@ impl Packer<'_, '_> {
 
     fn fit_bound(&self, nb: &[(Vec3, f64, f64)], b: Bound) -> Option<(Vec3, f64)> {
         match b {
+            Bound::Plane(_, n) if !self.two_d && plane_fit_fails(nb, n) => None,
             Bound::Plane(q, n) => self.solve(nb, Some((q, n))),
             // the ball first, as the sphere (centre, -R), then the neighbours, through the
             // four-sphere solver with its exact-zero failure (traced: ThreeDSphereSphereFitter
@@ -583,6 +589,30 @@ impl Packer<'_, '_> {
             let (c, r) = fit::<3>(&s, plane.map(|(q, n)| (q.into(), n.into())))?;
             Some((v3(c[0], c[1], c[2]), r))
         }
+    }
+}
+
+/// ESyS's Sphere3D::FillInWP fails, where a tangent sphere exists, when the neighbours' offsets
+/// `d_j = p_j - p_1` have exact zeros in these places (oracle probes over every one- and
+/// two-zero pattern, 120 cases each, either sign of the normal; grain_fits.md §2): with the
+/// wall normal along x when d2.y = d3.y = 0, along y when d2.x = d3.x = 0, along z when
+/// d2.x = d3.x = 0, d2.y = d3.y = 0, d2.x = d2.y = 0 or d3.x = d3.y = 0. Every other pattern
+/// fits as the geometry says. Walls not along an axis: not measured, no rule.
+fn plane_fit_fails(nb: &[(Vec3, f64, f64)], n: Vec3) -> bool {
+    let [Some(d2), Some(d3)] = [1, 2].map(|j| nb.get(j).map(|q| q.0 - nb[0].0)) else {
+        return false;
+    };
+    let zero = |d: Vec3, k: usize| d[k] == 0.0;
+    let along = |k: usize| (0..3).all(|i| (i == k) == (n[i] != 0.0));
+    let both = |k: usize| zero(d2, k) && zero(d3, k);
+    if along(0) {
+        both(1)
+    } else if along(1) {
+        both(0)
+    } else if along(2) {
+        both(0) || both(1) || (zero(d2, 0) && zero(d2, 1)) || (zero(d3, 0) && zero(d3, 1))
+    } else {
+        false
     }
 }
 
@@ -622,7 +652,7 @@ fn check(s: &PackSpec) -> Result<(Vec3, Vec3, bool), String> {
     Ok((lo, hi, two_d))
 }
 
-/// Pack: the seed lattice, then insertion until `max_fails` trials in a row fail. The
+/// Pack: the seed lattice, then insertion until `max_fails` trials ran since the last. The
 /// generator is ESyS's global one, which the packing advances.
 pub fn pack(s: &PackSpec, g: &mut Mt19937, work: &Work) -> Result<Vec<Packed>, String> {
     pack_grains(s, g, &mut |_, c, r| Ok(vec![(c, r)]), work)
@@ -671,19 +701,20 @@ pub struct Layer {
 
 /// Several sub-packings in one neighbour table (GougeConfig, measured: reference_data/esys/
 /// findings/gouge.md): each one's lattice sites and trials are tested against every sphere of
-/// the earlier ones; the grid spans `domain` with spacing `8 grid_r`; no y face is a fitting
-/// plane. Returns each layer's fitted spheres.
+/// the earlier ones; the grid spans `table` (the caller's GougeConfig geometry) with cells
+/// 4 `min_r` wide, `min_r` being getMinParticleRadius() (traced: findings/gouge_table.md §1);
+/// no y face is a fitting plane. Returns each layer's fitted spheres.
 pub fn pack_layers(
-    domain: (Vec3, Vec3),
-    grid_r: f64,
+    table: (Vec3, Vec3),
+    min_r: f64,
     layers: &[Layer],
     g: &mut Mt19937,
     grain: &mut GrainHook,
     work: &Work,
 ) -> Result<Vec<Vec<Packed>>, String> {
-    if !(grid_r > 0.0 && grid_r.is_finite()) {
+    if !(min_r > 0.0 && min_r.is_finite()) {
         return Err(format!(
-            "the smallest radius must be positive, found {grid_r}"
+            "the smallest radius must be positive, found {min_r}"
         ));
     }
     let use_grain = std::cell::Cell::new(false);
@@ -702,11 +733,11 @@ pub fn pack_layers(
         grain: &mut hook,
         fixed: false,
         y_planes: false,
-        lo: domain.0,
-        hi: domain.1,
+        lo: table.0,
+        hi: table.1,
         two_d: false,
         g,
-        grid: Grid::new(domain.0, domain.1, 8.0 * grid_r, work)?,
+        grid: Grid::new(table.0, table.1, 4.0 * min_r, work)?,
         entries: Vec::new(),
         seen: Vec::new(),
         out: Vec::new(),

@@ -17,7 +17,13 @@ pub struct Particles {
     pub mass: Vec<f64>,
     /// Scalar moment of inertia, 0.4 m r^2 for spheres (Model/RotParticle.cpp, dossier §5.2).
     pub inertia: Vec<f64>,
+    /// The initial position, moved with the particle across periodic boundaries (so that the
+    /// `displacement` is the unwrapped total).
     pub init_pos: Vec<Vec3>,
+    /// What the periodic wraps added to `init_pos` (ESyS's circular shift: its checkpoints write
+    /// the initial position without it, and it beside; measured in the tutorial's shear cell,
+    /// reference_data/esys/findings/tutorial_rerun.md).
+    pub circ_shift: Vec<Vec3>,
     /// Position at the last neighbour rebuild, for the Verlet skin test.
     pub rebuild_pos: Vec<Vec3>,
     /// Integrated at all (ESyS `setParticleNonDynamic` clears it).
@@ -59,6 +65,7 @@ pub struct ParticleData {
     pub radius: f64,
     pub mass: f64,
     pub init_pos: Vec3,
+    pub circ_shift: Vec3,
     pub thermal: Thermal,
     /// `RotSphereVi`'s half-step spin.
     pub spin_t: Vec3,
@@ -78,6 +85,7 @@ impl ParticleData {
             radius,
             mass,
             init_pos: pos,
+            circ_shift: Vec3::zeros(),
             // a new particle's equilibrium radius is its radius (measured)
             thermal: Thermal {
                 eq_radius: radius,
@@ -109,6 +117,7 @@ impl Particles {
         self.mass.push(p.mass);
         self.inertia.push(0.4 * p.mass * p.radius * p.radius);
         self.init_pos.push(p.init_pos);
+        self.circ_shift.push(p.circ_shift);
         self.rebuild_pos.push(p.pos);
         self.dynamic.push(true);
         self.rotational.push(true);
@@ -131,6 +140,7 @@ impl Particles {
             radius: self.radius[i],
             mass: self.mass[i],
             init_pos: self.init_pos[i],
+            circ_shift: self.circ_shift[i],
             thermal: self.thermal[i],
             spin_t: self.spin_t[i],
         }
@@ -153,6 +163,7 @@ impl Particles {
         p(&mut self.mass, order);
         p(&mut self.inertia, order);
         p(&mut self.init_pos, order);
+        p(&mut self.circ_shift, order);
         p(&mut self.rebuild_pos, order);
         p(&mut self.dynamic, order);
         p(&mut self.rotational, order);

@@ -13,8 +13,13 @@
 //! does this solver. A bounding sphere (C, R) touched from inside, `|x - C| = R - r`, squares to the
 //! sphere equation with radius `-R`.
 //!
-//! The arithmetic is esys-rs's own: ESyS's exact recipe is not known (packers.md §7.4 OPEN 2), so
-//! fitted spheres agree with ESyS's to about 1e-15, not to the bit.
+//! The disc touching three discs (2D) and the sphere touching four spheres (3D) follow ESyS's
+//! `Sphere2D::FillIn` and `Sphere3D::FillIn` operation for operation and are bit-identical to
+//! them (`fill_in_2d`, `fill_in_3d`; reference_data/esys/findings/fillin3.md, fillin5.md). The
+//! fits against a plane use the arithmetic above, esys-rs's own: ESyS's FillInWP recipe is not
+//! known (fillin4.md), so those spheres agree with ESyS's to about 1e-15, not to the bit.
+
+use std::cmp::Ordering;
 
 /// One linear equation `row . y = e + r w` of the system.
 #[derive(Clone, Copy)]
@@ -96,11 +101,18 @@ fn finish<const N: usize>(
     p1: [f64; N],
     r1: f64,
     eqs: [Eq<N>; N],
-    degenerate_fails: bool,
+    with_plane: bool,
 ) -> Option<([f64; N], f64)> {
+    let degenerate_fails = !with_plane && N == 3;
     let a = eqs.map(|q| q.row);
     let b = eqs.map(|q| [q.e, q.w]);
-    let x = solve(a, b)?;
+    let Some(x) = solve(a, b) else {
+        return if with_plane {
+            joint(p1, r1, &eqs)
+        } else {
+            None
+        };
+    };
     let u: [f64; N] = std::array::from_fn(|k| x[k][0]);
     let v: [f64; N] = std::array::from_fn(|k| x[k][1]);
     let a = dot(&v, &v) - 1.0;
@@ -114,6 +126,88 @@ fn finish<const N: usize>(
     }
     let r = smallest_positive_root(a, dot(&u, &v) - r1, dot(&u, &u) - r1 * r1)?;
     Some((std::array::from_fn(|k| p1[k] + u[k] + r * v[k]), r))
+}
+
+/// The fit when the centre's matrix is singular but the system in centre and radius together is
+/// not: two spheres of one radius mirrored about a point of the plane's normal line (a grain's two
+/// halves beside a box wall), where `d_2 = (a, 0, 0)` and the wall's normal `(1, 0, 0)` make
+/// two rows parallel and fix `r` instead of a direction. ESyS fits this one (r = 0.5 - 1e-15,
+/// traced in GrainRandomBoxPacker: reference_data/esys/findings/grain_fits.md). The `N` equations
+/// `row.y - w r = e` in the `N + 1` unknowns `z = (y, r)` leave the line `z0 + t k`, with `k` the
+/// generalised cross product of the rows (signed `N x N` minors) and `z0` the solution with the
+/// unknown of the largest minor set to 0; the first sphere's equation `|y|^2 = (r + r_1)^2`
+/// becomes a quadratic in `t`, whose two roots give two fits of one radius; ESyS's choice
+/// between them is kept (below).
+fn joint<const N: usize>(p1: [f64; N], r1: f64, eqs: &[Eq<N>; N]) -> Option<([f64; N], f64)> {
+    // column j of the N x (N + 1) matrix: the centre's coordinates, then -w for r
+    let col = |i: usize, j: usize| if j < N { eqs[i].row[j] } else { -eqs[i].w };
+    let minor = |skip: usize| -> f64 {
+        let cols: Vec<usize> = (0..=N).filter(|&j| j != skip).collect();
+        det(&std::array::from_fn::<[f64; N], N, _>(|i| {
+            std::array::from_fn(|c| col(i, cols[c]))
+        }))
+    };
+    let minors: Vec<f64> = (0..=N).map(minor).collect();
+    let k: Vec<f64> = minors
+        .iter()
+        .enumerate()
+        .map(|(j, m)| if j % 2 == 0 { *m } else { -m })
+        .collect();
+    let skip = (0..=N).max_by(|&i, &j| minors[i].abs().total_cmp(&minors[j].abs()))?;
+    let scale = k.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    if scale == 0.0 || !scale.is_finite() {
+        return None;
+    }
+    let cols: Vec<usize> = (0..=N).filter(|&j| j != skip).collect();
+    let a: [[f64; N]; N] = std::array::from_fn(|i| std::array::from_fn(|c| col(i, cols[c])));
+    let b: [[f64; 2]; N] = std::array::from_fn(|i| [eqs[i].e, 0.0]);
+    let x = solve(a, b)?;
+    let mut z0 = vec![0.0; N + 1];
+    for (c, &j) in cols.iter().enumerate() {
+        z0[j] = x[c][0];
+    }
+    // |y0 + t ky|^2 = (r0 + t kr + r_1)^2
+    let (y0, ky): ([f64; N], [f64; N]) = (
+        std::array::from_fn(|c| z0[c]),
+        std::array::from_fn(|c| k[c]),
+    );
+    let (s0, kr) = (z0[N] + r1, k[N]);
+    let qa = dot(&ky, &ky) - kr * kr;
+    let qh = dot(&y0, &ky) - s0 * kr;
+    let qc = dot(&y0, &y0) - s0 * s0;
+    let disc = qh * qh - qa * qc;
+    if qa.abs() < 1e-12 * scale * scale || disc < 0.0 {
+        return None;
+    }
+    let root = disc.sqrt();
+    let fits = [(-qh - root) / qa, (-qh + root) / qa].map(|t| {
+        let c: [f64; N] = std::array::from_fn(|c| p1[c] + y0[c] + t * ky[c]);
+        (c, z0[N] + t * kr)
+    });
+    // the singular matrix makes `kr` zero: both fits have one radius, and ESyS keeps the one
+    // with the smaller z, then the smaller y (traced: 1023 of 1024 ties by z, the last, of equal
+    // z, by y; oracle: 548 of 548 in 3D, 600 of 600 in 2D by y then x; grain_fits.md §3)
+    fits.into_iter()
+        .filter(|(_, r)| *r > 0.0 && r.is_finite())
+        .min_by(|a, b| {
+            let (x, y) = (a.0.iter().rev(), b.0.iter().rev());
+            x.partial_cmp(y).unwrap_or(Ordering::Equal)
+        })
+}
+
+/// The determinant of a 2 x 2 or 3 x 3 matrix (the only sizes the packers use).
+fn det<const N: usize>(m: &[[f64; N]; N]) -> f64 {
+    let e = |i: usize, j: usize| m[i][j];
+    match N {
+        2 => e(0, 0) * e(1, 1) - e(0, 1) * e(1, 0),
+        3 => {
+            e(0, 0) * (e(1, 1) * e(2, 2) - e(1, 2) * e(2, 1))
+                - e(0, 1) * (e(1, 0) * e(2, 2) - e(1, 2) * e(2, 0))
+                + e(0, 2) * (e(1, 0) * e(2, 1) - e(1, 1) * e(2, 0))
+        }
+        // the packers fit in 2D and 3D only; NaN makes any other size no fit
+        _ => f64::NAN,
+    }
 }
 
 /// The equation of sphere `(p, r)` relative to the first sphere `(p1, r1)`.
@@ -136,6 +230,115 @@ fn plane_eq<const N: usize>(p1: [f64; N], q: [f64; N], n: [f64; N]) -> Eq<N> {
     }
 }
 
+/// The disc touching the discs `s` (centres in the plane), computed as ESyS's
+/// `Sphere2D::FillIn(p1, p2, p3, r1, r2, r3)` computes it, so that its packings keep ESyS's
+/// bits (the order of every operation was fitted to the library's outputs, black box:
+/// 1064 of 1064 oracle vectors and 4500 probes bit-identical, fillin3.md §1, §3). Circles 2
+/// and 3 minus circle 1 give the rows `d_j.x = e_j + w_j r` (d_j = p_j - p_1); Cramer's rule
+/// with undivided numerators gives `x = (N0 + N1 r)/D`; the radius is the smallest positive
+/// root of circle 3's equation `|x|^2 + (|p3|^2 - 2 p3.x) = (r + r3)^2`, written in N0, N1, D.
+/// None where the discriminant is negative or NaN (collinear centres: D = 0) or no root is
+/// positive, as in the library (fillin.md §3: its success agrees on 1200 of 1200 vectors).
+fn fill_in_2d(s: [([f64; 2], f64); 3]) -> Option<([f64; 2], f64)> {
+    let [(p1, r1), (p2, r2), (p3, r3)] = s;
+    let norm2 = |p: [f64; 2]| p[0] * p[0] + p[1] * p[1];
+    let dot2 = |a: [f64; 2], b: [f64; 2]| a[0] * b[0] + a[1] * b[1];
+    let (n1, n2, n3) = (norm2(p1), norm2(p2), norm2(p3));
+    let (a, c) = (
+        [p2[0] - p1[0], p2[1] - p1[1]],
+        [p3[0] - p1[0], p3[1] - p1[1]],
+    );
+    // the radius terms are taken from |p_j|^2 before |p_1|^2 is: for equal radii the rhs is
+    // exactly (|p_j|^2 - |p_1|^2)/2 (fillin3.md §3: 200 of 200 against 153 for the next order)
+    let e0 = 0.5 * ((n2 - (r2 * r2 - r1 * r1)) - n1);
+    let f0 = 0.5 * ((n3 - (r3 * r3 - r1 * r1)) - n1);
+    let (e1, f1) = (r1 - r2, r1 - r3);
+    let d = a[0] * c[1] - a[1] * c[0];
+    let dd = d * d;
+    let n0 = [e0 * c[1] - a[1] * f0, a[0] * f0 - e0 * c[0]];
+    let nr = [e1 * c[1] - a[1] * f1, a[0] * f1 - e1 * c[0]];
+    // the library divides |N1|^2 by D^2 per component but |N0|^2 as a sum (fillin3.md §3:
+    // 600 of 600 on exact-input probes, against 578 for a summed |N1|^2)
+    let qa = nr[0] * nr[0] / dd + nr[1] * nr[1] / dd - 1.0;
+    let qb = 2.0 * dot2(n0, nr) / dd - 2.0 * dot2(p3, nr) / d - 2.0 * r3;
+    let qc = dot2(n0, n0) / dd + (n3 - 2.0 * dot2(p3, n0) / d) - r3 * r3;
+    let r = esys_root(qa, qb, qc)?;
+    Some(([n0[0] / d + nr[0] * r / d, n0[1] / d + nr[1] * r / d], r))
+}
+
+/// The smallest positive root of `qa r^2 + qb r + qc = 0` as both of ESyS's FillIn solvers take
+/// it, `(-qb -+ sqrt(qb^2 - 4 qa qc)) / (2 qa)` (fillin2.md: 400 of 400 against 242 for the
+/// stable variant); none where the discriminant is negative or NaN or no root is positive
+/// (finite too: qa = 0 exactly would give an infinite radius, no sphere for a packer).
+fn esys_root(qa: f64, qb: f64, qc: f64) -> Option<f64> {
+    let disc = qb * qb - 4.0 * qa * qc;
+    if disc.is_nan() || disc < 0.0 {
+        return None;
+    }
+    let root = disc.sqrt();
+    [(-qb - root) / (2.0 * qa), (-qb + root) / (2.0 * qa)]
+        .into_iter()
+        .filter(|r| *r > 0.0 && r.is_finite())
+        .min_by(f64::total_cmp)
+}
+
+/// The sphere touching four spheres, computed as ESyS's `Sphere3D::FillIn(p1..p4, r1..r4)`
+/// computes it, operation for operation (fitted black box to the library: 977 of 977 fits and
+/// 1200 of 1200 fit/no-fit decisions of the oracle vectors bit-identical; findings/fillin5.md).
+/// Circles 2-4 minus circle 1 give rows `a_j . x = e0_j + e1_j r` (a_j = p_j - p_1,
+/// `e0_j = ((r1^2 - r_j^2) - |p1|^2 + |p_j|^2)/2`, `e1_j = r1 - r_j`); each centre coordinate k
+/// is solved on its own by eliminating the next axis u = k+1 (rows scaled to the common factor
+/// c2 c3 c4 of their u-coefficients) and then the axis w = k+2 by cross-multiplying, which
+/// gives `x_k = N0/D + (N1/D) r`; the radius is the smallest positive root of the fourth
+/// sphere's equation. A zero D (any coordinate of some a_j exactly 0 makes one: the library's
+/// exact-zero failure, fillin.md §3) gives no sphere.
+fn fill_in_3d(s: [([f64; 3], f64); 4]) -> Option<([f64; 3], f64)> {
+    let n2 = |p: [f64; 3]| p[0] * p[0] + p[1] * p[1] + p[2] * p[2];
+    let (p1, r1) = s[0];
+    let n1 = n2(p1);
+    let a: [[f64; 3]; 3] = std::array::from_fn(|j| std::array::from_fn(|i| s[j + 1].0[i] - p1[i]));
+    let e0: [f64; 3] = std::array::from_fn(|j| {
+        let (pj, rj) = s[j + 1];
+        0.5 * (((r1 * r1 - rj * rj) - n1) + n2(pj))
+    });
+    let e1: [f64; 3] = std::array::from_fn(|j| r1 - s[j + 1].1);
+    let (mut x0, mut x1) = ([0.0; 3], [0.0; 3]);
+    for k in 0..3 {
+        let (u, w) = ((k + 1) % 3, (k + 2) % 3);
+        let (c2, c3, c4) = (a[0][u], a[1][u], a[2][u]);
+        let (f2, f3, f4) = (c3 * c4, c2 * c4, c2 * c3);
+        let e3w = a[1][w] * f3 - a[0][w] * f2;
+        let e4w = a[2][w] * f4 - a[0][w] * f2;
+        let e3k = a[1][k] * f3 - a[0][k] * f2;
+        let e4k = a[2][k] * f4 - a[0][k] * f2;
+        let d = e3k * e4w - e4k * e3w;
+        if d == 0.0 || !d.is_finite() {
+            return None;
+        }
+        // the right-hand side joins last: each b_j times the second stage's factor, then its
+        // row's scale (fillin5.md: 600 of 600 against 18 of 300 for scaling b_j first)
+        let num = |b: [f64; 3]| {
+            (((b[1] * e4w) * f3 - (b[0] * e4w) * f2) - (b[2] * e3w) * f4) + (b[0] * e3w) * f2
+        };
+        x0[k] = num(e0) / d;
+        x1[k] = num(e1) / d;
+    }
+    let (p4, r4) = s[3];
+    let dot = |a: [f64; 3], b: [f64; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+    let qa = dot(x1, x1) - 1.0;
+    let qb = 2.0 * dot(x0, x1) - 2.0 * dot(p4, x1) - 2.0 * r4;
+    let qc = ((dot(x0, x0) + n2(p4)) - 2.0 * dot(p4, x0)) - r4 * r4;
+    // four spheres with a common tangent plane: qa is zero up to rounding and the radius is
+    // rounding noise, which ESyS's particleIsValid refused in 8 of 8 traced calls (packer_
+    // fitters2.md §2); on inputs a rounding away from ESyS's, the noise is another one, so no
+    // sphere (the 5167-sphere slope list parts at sphere 4597 without this)
+    if qa.abs() < 1e-12 {
+        return None;
+    }
+    let r = esys_root(qa, qb, qc)?;
+    Some((std::array::from_fn(|k| x0[k] + x1[k] * r), r))
+}
+
 /// The sphere touching the spheres `s[0..N]` and, with `plane` some, the plane (then only
 /// `s[0..N-1]` are used). `N` is 3 in 3D and 2 in 2D (discs in the plane z = const).
 pub fn fit<const N: usize>(
@@ -147,6 +350,16 @@ pub fn fit<const N: usize>(
     if s.len() < n_spheres {
         return None;
     }
+    if N == 2 && plane.is_none() {
+        let disc = |i: usize| ([s[i].0[0], s[i].0[1]], s[i].1);
+        let (c, r) = fill_in_2d([disc(0), disc(1), disc(2)])?;
+        return Some((std::array::from_fn(|k| c[k]), r));
+    }
+    if N == 3 && plane.is_none() {
+        let ball = |i: usize| ([s[i].0[0], s[i].0[1], s[i].0[2]], s[i].1);
+        let (c, r) = fill_in_3d([ball(0), ball(1), ball(2), ball(3)])?;
+        return Some((std::array::from_fn(|k| c[k]), r));
+    }
     let mut eqs = Vec::with_capacity(N);
     for &(p, r) in &s[1..n_spheres] {
         eqs.push(sphere_eq(p1, r1, p, r));
@@ -154,7 +367,7 @@ pub fn fit<const N: usize>(
     if let Some((q, n)) = plane {
         eqs.push(plane_eq(p1, q, n));
     }
-    finish(p1, r1, eqs.try_into().ok()?, plane.is_none() && N == 3)
+    finish(p1, r1, eqs.try_into().ok()?, plane.is_some())
 }
 
 #[cfg(test)]
@@ -168,8 +381,8 @@ mod tests {
     #[test]
     fn four_spheres_touched_from_outside() {
         let s = [
-            ([0.0, 0.0, 0.0], 0.5),
-            ([1.1, 0.1, 0.0], 0.4),
+            ([0.05, 0.02, 0.03], 0.5),
+            ([1.1, 0.1, 0.01], 0.4),
             ([0.5, 1.0, 0.1], 0.45),
             ([0.4, 0.4, 0.9], 0.3),
         ];
@@ -177,6 +390,10 @@ mod tests {
         for (p, rp) in s {
             assert!((dist(c, p) - (r + rp)).abs() < 1e-12);
         }
+        // ESyS's solver has no sphere where a coordinate of some p_j - p_1 is exactly 0
+        let mut flat = s;
+        flat[1].0[2] = flat[0].0[2];
+        assert!(fit::<3>(&flat, None).is_none());
     }
 
     #[test]
@@ -191,6 +408,106 @@ mod tests {
         for (p, rp) in s {
             assert!((dist(c, p) - (r + rp)).abs() < 1e-12);
         }
+    }
+
+    #[test]
+    fn a_mirrored_pair_beside_a_wall() {
+        // two equal spheres mirrored about x = 0.5 and a wall x = 0: the centre matrix is
+        // singular (d_2 along the normal), the radius is (0.3 + 0.7) / 2 = 0.5 exactly, and of
+        // the two fits the one with the smaller z is kept
+        let s = [
+            ([0.3, 0.5, 2.0], 0.15),
+            ([0.7, 0.5, 2.0], 0.15),
+            ([0.8, 1.3, 2.3], 0.2),
+        ];
+        let (c, r) = fit::<3>(&s, Some(([0.0; 3], [1.0, 0.0, 0.0]))).unwrap();
+        assert!((r - 0.5).abs() < 1e-14 && (c[0] - r).abs() < 1e-14);
+        for (p, rp) in s {
+            assert!((dist(c, p) - (r + rp)).abs() < 1e-12);
+        }
+        // the same spheres mirrored in z (z -> 4 - z) keep their smaller z, which is the
+        // larger z of the original pair of fits
+        let flip = s.map(|(p, r)| ([p[0], p[1], 4.0 - p[2]], r));
+        let larger_z = 4.0
+            - fit::<3>(&flip, Some(([0.0; 3], [1.0, 0.0, 0.0])))
+                .unwrap()
+                .0[2];
+        assert!(c[2] < larger_z - 1e-3, "kept z {} against {larger_z}", c[2]);
+    }
+
+    /// A `float.hex` number as Python writes it (`-0x1.8p-3`, `0x0.0p+0`).
+    fn hex_f64(t: &str) -> f64 {
+        let (sign, t) = t.strip_prefix('-').map_or((1.0, t), |t| (-1.0, t));
+        let t = t.strip_prefix("0x").expect("0x");
+        let (mant, exp) = t.split_once('p').expect("p");
+        let (int, frac) = mant.split_once('.').unwrap_or((mant, ""));
+        let m = u64::from_str_radix(&format!("{int}{frac}"), 16).expect("hex digits");
+        let e: i32 = exp.parse().expect("exponent");
+        sign * m as f64 * 2f64.powi(e - 4 * frac.len() as i32)
+    }
+
+    /// Every line of an oracle vector file of ESyS's solver (fillin.md §6: `kind`, the inputs
+    /// as `float.hex`, `ok`, then `cx cy cz r`): `solve` of the inputs must give ESyS's
+    /// decision and, where it fits, its outputs `pick`ed from `cx cy cz r` bit for bit.
+    /// Returns the fits.
+    fn against_oracle(
+        file: &str,
+        inputs: usize,
+        solve: impl Fn(&[f64]) -> Option<Vec<f64>>,
+        pick: &[usize],
+    ) -> usize {
+        let path = format!(
+            "{}/reference_data/esys/findings/fillin/{file}",
+            env!("CARGO_MANIFEST_DIR")
+        );
+        let text = std::fs::read_to_string(path).expect(file);
+        let mut fits = 0;
+        for line in text.lines().filter(|l| !l.starts_with('#')) {
+            let f: Vec<&str> = line.split_whitespace().collect();
+            let v: Vec<f64> = f[1..=inputs].iter().map(|t| hex_f64(t)).collect();
+            let got = solve(&v);
+            assert_eq!(got.is_some(), f[inputs + 1] == "1", "{line}");
+            if let Some(out) = got {
+                let want: Vec<u64> = pick
+                    .iter()
+                    .map(|&k| hex_f64(f[inputs + 2 + k]).to_bits())
+                    .collect();
+                let out: Vec<u64> = out.iter().map(|x| x.to_bits()).collect();
+                assert_eq!(out, want, "{line}");
+                fits += 1;
+            }
+        }
+        fits
+    }
+
+    #[test]
+    fn sphere2d_fill_in_is_esys_bit_for_bit() {
+        // inputs p1 p2 p3 (x y z) r1 r2 r3; the library leaves cz alone
+        let fits = against_oracle(
+            "fillin2d_vectors.txt",
+            12,
+            |v| {
+                let s = [0, 3, 6].map(|i| ([v[i], v[i + 1]], v[9 + i / 3]));
+                fit::<2>(&s, None).map(|(c, r)| vec![c[0], c[1], r])
+            },
+            &[0, 1, 3],
+        );
+        assert_eq!(fits, 1064);
+    }
+
+    #[test]
+    fn sphere3d_fill_in_is_esys_bit_for_bit() {
+        // inputs p1..p4 (x y z) r1..r4
+        let fits = against_oracle(
+            "fillin3d_vectors.txt",
+            16,
+            |v| {
+                let s = [0, 3, 6, 9].map(|i| ([v[i], v[i + 1], v[i + 2]], v[12 + i / 3]));
+                fit::<3>(&s, None).map(|(c, r)| vec![c[0], c[1], c[2], r])
+            },
+            &[0, 1, 2, 3],
+        );
+        assert_eq!(fits, 977);
     }
 
     #[test]

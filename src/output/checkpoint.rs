@@ -74,16 +74,17 @@ impl Checkpointer {
         for i in 0..p.len() {
             let _ = write!(
                 d,
-                "{} {} {} {} {} {} {} {} {} 0 0 0",
+                "{} {} {} {} {} {} {} {} {} {}",
                 v9(&p.pos[i]),
                 n9(p.radius[i]),
                 p.id[i],
                 p.tag[i],
                 n9(p.mass[i]),
-                v9(&p.init_pos[i]),
+                v9(&(p.init_pos[i] - p.circ_shift[i])),
                 v9(&p.rebuild_pos[i]),
                 v9(&p.vel[i]),
-                v9(&p.force[i])
+                v9(&p.force[i]),
+                v9(&p.circ_shift[i])
             );
             if rotational {
                 let q = &p.quat[i];
@@ -307,16 +308,17 @@ impl RestartCheckpointer {
         for i in 0..p.len() {
             let _ = write!(
                 d,
-                "{} {} {} {} {} {} {} {} {} 0 0 0 {}",
+                "{} {} {} {} {} {} {} {} {} {} {}",
                 v3(&p.pos[i]),
                 n(p.radius[i]),
                 p.id[i],
                 p.tag[i],
                 n(p.mass[i]),
-                v3(&p.init_pos[i]),
+                v3(&(p.init_pos[i] - p.circ_shift[i])),
                 v3(&p.rebuild_pos[i]),
                 v3(&p.vel[i]),
                 v3(&p.force[i]),
+                v3(&p.circ_shift[i]),
                 p.dynamic[i] as i32,
             );
             if v.rotational {

@@ -1,0 +1,16 @@
+# coarse points (|p|^2 exact), generic radii: only the radius terms of the rhs round -> ucr.pkl
+import sys, random, pickle
+sys.path.insert(0,'/work/main/reference_data/esys/findings/fillin')
+from oracle import fillin2
+random.seed(41); out={}
+for which in (0,1,2,3):
+    cs=[]
+    while len(cs)<200:
+        P=[[random.randint(-2**10,2**10)/2**10,random.randint(-2**10,2**10)/2**10] for _ in range(3)]
+        r=random.randint(13,77)/2**8; rs=[r,r,r]
+        if which<3: rs[which]=random.uniform(0.05,0.3)
+        else: rs=[random.uniform(0.05,0.3) for _ in range(3)]
+        o=fillin2(P[0]+[0.0],P[1]+[0.0],P[2]+[0.0],*rs)
+        if o[0]: cs.append((P,rs,o))
+    out[which]=cs
+pickle.dump(out,open('ucr.pkl','wb'))
