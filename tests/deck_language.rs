@@ -277,3 +277,29 @@ fn a_deck_that_grows_forever_gets_a_memory_error() {
         "{err}"
     );
 }
+
+/// `esys.lsm.util.InstallInfo` against Debian's ESyS (its `esys.lsm` lives under Debian's
+/// `/usr/bin/python3`, no MPI needed for this module): the same package name, version and
+/// data-file lookup. (Its directories and `havePovray`/`haveVtk` describe each install and
+/// differ on purpose: README.)
+#[test]
+fn install_info_answers_as_esys_s_does() {
+    let dir = common::root().join("tests/decks");
+    let (theirs, ours) = (common::stage(&dir), common::stage(&dir));
+    let py = Command::new("/usr/bin/python3")
+        .arg("install_info.py")
+        .current_dir(theirs.path())
+        .output()
+        .expect("Debian's python3 (CI installs esys-particle)");
+    assert!(
+        py.status.success(),
+        "ESyS's python failed: {}",
+        String::from_utf8_lossy(&py.stderr)
+    );
+    let out = common::run(ours.path(), "install_info.py", &[], 1);
+    common::check_ok(&out, "esys-rs on install_info.py");
+    assert_eq!(
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&py.stdout)
+    );
+}

@@ -57,52 +57,16 @@ fn lattice_gouges_are_esys_s_to_the_bit() {
         let b = std::fs::read_to_string(geometry.join(&file)).unwrap();
         assert!(a == b, "{file} differs from ESyS's");
     }
-    // with random fill: every line ESyS's; a particle's id and tag exactly, its numbers to the
-    // tangent solver's round-off (worst 2.9e-10, after the first fit at particle 144)
+    // with random fill too: the fill's trials and tangent fits are ESyS's (gouge_table.md,
+    // fillin5.md, fillin6.md), so every line and the .geo file are ESyS's to the bit
     let (g, w) = (&got["case packed"], &want["case packed"]);
     assert_eq!(g.len(), w.len(), "packed: lines");
     for (k, (a, b)) in g.iter().zip(w).enumerate() {
-        if a.starts_with("p ") && b.starts_with("p ") {
-            assert!(
-                same_particle(a, b),
-                "packed: line {k}: {a} against ESyS's {b}"
-            );
-        } else {
-            assert_eq!(a, b, "packed: line {k}");
-        }
+        assert_eq!(a, b, "packed: line {k}");
     }
-    // and its .geo file: the same words, numbers within 1e-8 (2 of 1181 lines differ, by 1e-11)
     let a = std::fs::read_to_string(work.path().join("gouge_packed.geo")).unwrap();
     let b = std::fs::read_to_string(geometry.join("gouge_packed.geo")).unwrap();
-    assert_eq!(
-        a.lines().count(),
-        b.lines().count(),
-        "gouge_packed.geo: lines"
-    );
-    for (k, (x, y)) in a.lines().zip(b.lines()).enumerate() {
-        assert!(
-            same_words(x, y),
-            "gouge_packed.geo line {k}: {x} against ESyS's {y}"
-        );
-    }
-}
-
-/// Two lines with the same words, numbers equal to within 1e-8.
-fn same_words(a: &str, b: &str) -> bool {
-    let (a, b): (Vec<&str>, Vec<&str>) = (a.split(' ').collect(), b.split(' ').collect());
-    a.len() == b.len() && a.iter().zip(&b).all(|(x, y)| close_words(x, y))
-}
-
-fn close_words(x: &str, y: &str) -> bool {
-    match (x.parse::<f64>(), y.parse::<f64>()) {
-        (Ok(x), Ok(y)) => (x - y).abs() <= 1e-8,
-        _ => x == y,
-    }
-}
-
-/// A `p id tag x y z r mass` line: id and tag equal, the numbers within 1e-8.
-fn same_particle(a: &str, b: &str) -> bool {
-    a.split(' ').take(3).eq(b.split(' ').take(3)) && same_words(a, b)
+    assert!(a == b, "gouge_packed.geo differs from ESyS's");
 }
 
 #[test]

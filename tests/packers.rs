@@ -185,10 +185,12 @@ fn insertions_track_esys_sphere_for_sphere() {
     // every stored list of ESyS's random packers: boxes plain, periodic in x, flat (2D), offset
     // and sparse (the tutorial's slope), and the bounding sphere. The trial decisions are ESyS's
     // (the fitters' pre-checks and neighbour queries: findings/packer_fitters.md,
-    // packer_fitters2.md), so the lists agree in count and in every sphere to 1e-5. The
-    // difference left is the tangent solver's round-off (1e-15 per fit, packers.md §7.4),
-    // amplified by nearly degenerate fits: at most 6e-6 (box4 seed 5), 5e-8 (fine3, the slope),
-    // 1e-9 elsewhere.
+    // packer_fitters2.md) and so are the tangent solvers' operations in 3D (findings/
+    // fillin5.md, fillin6.md): every 3D list is ESyS's bit for bit. In 2D the disc on a wall
+    // line is esys-rs's own arithmetic (Sphere2D::FillInWP is not known: fillin7.md), so the
+    // 2D lists agree in count and in every disc to 1e-5 (at most 2.4e-14 today); before the
+    // 3D solvers were ESyS's the 3D lists differed by up to 6e-6, nearly degenerate fits
+    // amplifying the round-off.
     let mut files: Vec<_> = lists(&geometry(), "random")
         .into_iter()
         .filter(|f| !f.to_string_lossy().contains("lattice_only"))
@@ -230,6 +232,13 @@ fn insertions_track_esys_sphere_for_sphere() {
             .count();
         println!(
             "{name}: {} spheres, largest difference from ESyS {worst:.1e}, {same} bit-identical",
+            g.len()
+        );
+        let two_d = name.contains("2d");
+        assert!(
+            two_d || same == g.len(),
+            "{name}: {} of {} spheres are ESyS's to the bit",
+            same,
             g.len()
         );
     }

@@ -225,3 +225,38 @@ fn shearcell_follows_esys_for_its_first_2000_rows() {
         }
     }
 }
+
+/// The slope (5167 spheres from RandomBoxPacker, friction, gravity, 50 000 steps): its packing is
+/// ESyS's bit for bit (tests/packers.rs), and so is the run to the checkpoints' printed digits:
+/// every number of every particle at t = 19 000 equals ESyS's (the rows in id order; ESyS writes
+/// its storage order). At t = 20 000 two particles at the domain's x = -20 face, where particles
+/// have been leaving since step 18 781, part from ESyS's (tutorial_rerun.md, 2026-12-25 addendum).
+#[test]
+fn slope_fail_is_esys_s_to_every_printed_digit_until_t_19000() {
+    let all = listings();
+    let dir = stage(all.path(), "slope_fail.py", &[]);
+    let out = common::run(dir.path(), "slope_fail.py", &[], 1);
+    common::check_ok(&out, "slope_fail.py");
+    let f = "slope_data_t=19000_1.txt";
+    let rows = |t: &str| -> (String, Vec<String>) {
+        let mut lines = t.lines();
+        let count = lines.next().unwrap_or_default().to_string();
+        let mut v: Vec<String> = lines.map(String::from).collect();
+        // column 5 is the particle's id
+        let id = |l: &String| -> i64 {
+            l.split(' ')
+                .nth(4)
+                .and_then(|w| w.parse().ok())
+                .unwrap_or(-1)
+        };
+        v.sort_by_key(id);
+        (count, v)
+    };
+    let (n_want, want) = rows(&std::fs::read_to_string(reference("slope_fail").join(f)).unwrap());
+    let (n_got, got) = rows(&std::fs::read_to_string(dir.path().join(f)).unwrap());
+    assert_eq!(n_got, n_want, "{f}: particle count");
+    assert_eq!(got.len(), want.len(), "{f}: rows");
+    for (a, b) in got.iter().zip(&want) {
+        assert_eq!(a, b, "{f}");
+    }
+}

@@ -7,9 +7,9 @@
 //! boundaries rounded to its layers), the sub-packings and their arguments, the order of the
 //! draws, the tags, the connections, and `write()`'s file; the lattice phases are ESyS's to the
 //! bit. The random fill runs the box packers' fitters in the shared table, whose geometry was
-//! traced (findings/gouge_table.md): the stored packed gouge is ESyS's particle for particle
-//! (to the wall fits' round-off), and 8 of 8 further seeds end with ESyS's counts. Flat (2D)
-//! and periodic boxes are not measured and are refused.
+//! traced (findings/gouge_table.md): the stored packed gouge and its file are ESyS's to the
+//! bit, and 8 of 8 further seeds end with ESyS's counts. Flat (2D) and periodic boxes are not
+//! measured and are refused.
 
 use super::collections::grain_collection;
 use super::geometry::{Sphere, Spheres};

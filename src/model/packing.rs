@@ -11,10 +11,11 @@
 //! overlaps), the candidates (the grid cell of the point, sorted by surface distance), the
 //! nearest wall, and the move to the nearest neighbour's surface. The fitters' pre-checks, the
 //! neighbour queries (up to three in a box, one in a ball), the 2D and bounding-sphere fitters
-//! were traced (findings/packer_fitters.md, packer_fitters2.md). Not exact: the tangent-sphere
-//! solver ([`super::tangent`], own arithmetic, ~1e-15), so the decisions are ESyS's and the
-//! positions agree to round-off: every stored ESyS list (box, periodic, 2D, ball, the sparse
-//! tutorial slope) is tracked sphere for sphere; periodic clones in wide boxes are not traced.
+//! were traced (findings/packer_fitters.md, packer_fitters2.md), and the tangent-sphere solvers
+//! ([`super::tangent`]) are ESyS's in 3D: every stored 3D list of ESyS's (boxes, periodic, ball,
+//! the tutorial's sparse slope of 5167 spheres) is ESyS's bit for bit. Not exact: the 2D disc
+//! on a wall line (own arithmetic, ~1e-15), so the 2D lists are ESyS's sphere for sphere to
+//! round-off; periodic clones in wide boxes are not traced.
 
 use super::tangent::fit;
 use crate::math::{v3, Vec3};
@@ -563,7 +564,6 @@ impl Packer<'_, '_> {
 
     fn fit_bound(&self, nb: &[(Vec3, f64, f64)], b: Bound) -> Option<(Vec3, f64)> {
         match b {
-            Bound::Plane(_, n) if !self.two_d && plane_fit_fails(nb, n) => None,
             Bound::Plane(q, n) => self.solve(nb, Some((q, n))),
             // the ball first, as the sphere (centre, -R), then the neighbours, through the
             // four-sphere solver with its exact-zero failure (traced: ThreeDSphereSphereFitter
@@ -589,30 +589,6 @@ impl Packer<'_, '_> {
             let (c, r) = fit::<3>(&s, plane.map(|(q, n)| (q.into(), n.into())))?;
             Some((v3(c[0], c[1], c[2]), r))
         }
-    }
-}
-
-/// ESyS's Sphere3D::FillInWP fails, where a tangent sphere exists, when the neighbours' offsets
-/// `d_j = p_j - p_1` have exact zeros in these places (oracle probes over every one- and
-/// two-zero pattern, 120 cases each, either sign of the normal; grain_fits.md §2): with the
-/// wall normal along x when d2.y = d3.y = 0, along y when d2.x = d3.x = 0, along z when
-/// d2.x = d3.x = 0, d2.y = d3.y = 0, d2.x = d2.y = 0 or d3.x = d3.y = 0. Every other pattern
-/// fits as the geometry says. Walls not along an axis: not measured, no rule.
-fn plane_fit_fails(nb: &[(Vec3, f64, f64)], n: Vec3) -> bool {
-    let [Some(d2), Some(d3)] = [1, 2].map(|j| nb.get(j).map(|q| q.0 - nb[0].0)) else {
-        return false;
-    };
-    let zero = |d: Vec3, k: usize| d[k] == 0.0;
-    let along = |k: usize| (0..3).all(|i| (i == k) == (n[i] != 0.0));
-    let both = |k: usize| zero(d2, k) && zero(d3, k);
-    if along(0) {
-        both(1)
-    } else if along(1) {
-        both(0)
-    } else if along(2) {
-        both(0) || both(1) || (zero(d2, 0) && zero(d2, 1)) || (zero(d3, 0) && zero(d3, 1))
-    } else {
-        false
     }
 }
 

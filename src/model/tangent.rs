@@ -2,22 +2,24 @@
 //! objects, each a sphere (touched from outside), a plane (the sphere on the side its normal points
 //! to) or a bounding sphere (touched from inside).
 //!
-//! Every object gives one equation in the unknown centre `x` and radius `r`: a sphere (p_i, r_i)
-//! `|x - p_i| = r + r_i`, a plane (q, n) `n.(x - q) = r`. With `y = x - p_1`, subtracting the first
-//! sphere's squared equation `|y|^2 = (r + r_1)^2` from the others makes them linear,
-//!   sphere i:  d_i.y = (|d_i|^2 - r_i^2 + r_1^2)/2 - r (r_i - r_1),   d_i = p_i - p_1
-//!   plane:     n.y   = n.(q - p_1) + r,
-//! so `y = u + r v` (two linear solves with the same matrix), and the first equation becomes the
-//! quadratic `(v.v - 1) r^2 + 2 (u.v - r_1) r + (u.u - r_1^2) = 0`. ESyS returns the smaller
-//! radius where two are positive (measured: reference_data/esys/findings/packers.md §7.4), and so
-//! does this solver. A bounding sphere (C, R) touched from inside, `|x - C| = R - r`, squares to the
-//! sphere equation with radius `-R`.
+//! The sphere touching four spheres and the one touching three spheres and a plane (3D), and the
+//! disc touching three discs (2D), follow ESyS's `Sphere3D::FillIn`, `Sphere3D::FillInWP` and
+//! `Sphere2D::FillIn` operation for operation and are bit-identical to them (`fill_in_3d`,
+//! `fill_in_wp_3d`, `fill_in_2d`; reference_data/esys/findings/fillin3.md, fillin5.md,
+//! fillin6.md). A bounding sphere (C, R) touched from inside, `|x - C| = R - r`, squares to the
+//! sphere equation with radius `-R` (ESyS passes it so to FillIn).
 //!
-//! The disc touching three discs (2D) and the sphere touching four spheres (3D) follow ESyS's
-//! `Sphere2D::FillIn` and `Sphere3D::FillIn` operation for operation and are bit-identical to
-//! them (`fill_in_2d`, `fill_in_3d`; reference_data/esys/findings/fillin3.md, fillin5.md). The
-//! fits against a plane use the arithmetic above, esys-rs's own: ESyS's FillInWP recipe is not
-//! known (fillin4.md), so those spheres agree with ESyS's to about 1e-15, not to the bit.
+//! The disc touching two discs and a line (2D) is esys-rs's own arithmetic, as ESyS's
+//! `Sphere2D::FillInWP` is not known (fillin4.md, fillin7.md): each object gives one equation in
+//! the centre `x` and radius `r`, a disc `|x - p_i| = r + r_i`, the line (q, n) `n.(x - q) = r`.
+//! With `y = x - p_1`, subtracting the first disc's squared equation `|y|^2 = (r + r_1)^2` from
+//! the others makes them linear,
+//!   disc i:  d_i.y = (|d_i|^2 - r_i^2 + r_1^2)/2 - r (r_i - r_1),   d_i = p_i - p_1
+//!   line:    n.y   = n.(q - p_1) + r,
+//! so `y = u + r v` (two linear solves with the same matrix), and the first equation becomes the
+//! quadratic `(v.v - 1) r^2 + 2 (u.v - r_1) r + (u.u - r_1^2) = 0`, of which the smaller positive
+//! radius is kept as ESyS keeps it (packers.md §7.4). Those discs agree with ESyS's to about
+//! 1e-15, not to the bit.
 
 use std::cmp::Ordering;
 
@@ -96,48 +98,30 @@ fn smallest_positive_root(a: f64, h: f64, c: f64) -> Option<f64> {
         .min_by(f64::total_cmp)
 }
 
-/// Solve the system of `eqs` with the first sphere `(p1, r1)`: the centre `p1 + u + r v` and `r`.
-fn finish<const N: usize>(
-    p1: [f64; N],
-    r1: f64,
-    eqs: [Eq<N>; N],
-    with_plane: bool,
-) -> Option<([f64; N], f64)> {
-    let degenerate_fails = !with_plane && N == 3;
+/// Solve the system of `eqs` with the first disc `(p1, r1)`: the centre `p1 + u + r v` and `r`.
+fn finish<const N: usize>(p1: [f64; N], r1: f64, eqs: [Eq<N>; N]) -> Option<([f64; N], f64)> {
     let a = eqs.map(|q| q.row);
     let b = eqs.map(|q| [q.e, q.w]);
     let Some(x) = solve(a, b) else {
-        return if with_plane {
-            joint(p1, r1, &eqs)
-        } else {
-            None
-        };
+        return joint(p1, r1, &eqs);
     };
     let u: [f64; N] = std::array::from_fn(|k| x[k][0]);
     let v: [f64; N] = std::array::from_fn(|k| x[k][1]);
     let a = dot(&v, &v) - 1.0;
-    // four spheres with a common tangent plane (all on one box face, say): the quadratic's
-    // leading coefficient is zero up to rounding, and ESyS's radius is rounding noise (r = 1/4,
-    // 1/6, 2/3, 5/24, 2e14 where the true root is 0.183, 0.162, 0.563, 0.2069, none) that
-    // particleIsValid then refused in 8 of 8 traced calls (reference_data/esys/findings/
-    // packer_fitters2.md §2): no sphere
-    if degenerate_fails && a.abs() < 1e-12 {
-        return None;
-    }
     let r = smallest_positive_root(a, dot(&u, &v) - r1, dot(&u, &u) - r1 * r1)?;
     Some((std::array::from_fn(|k| p1[k] + u[k] + r * v[k]), r))
 }
 
 /// The fit when the centre's matrix is singular but the system in centre and radius together is
-/// not: two spheres of one radius mirrored about a point of the plane's normal line (a grain's two
-/// halves beside a box wall), where `d_2 = (a, 0, 0)` and the wall's normal `(1, 0, 0)` make
-/// two rows parallel and fix `r` instead of a direction. ESyS fits this one (r = 0.5 - 1e-15,
-/// traced in GrainRandomBoxPacker: reference_data/esys/findings/grain_fits.md). The `N` equations
-/// `row.y - w r = e` in the `N + 1` unknowns `z = (y, r)` leave the line `z0 + t k`, with `k` the
-/// generalised cross product of the rows (signed `N x N` minors) and `z0` the solution with the
-/// unknown of the largest minor set to 0; the first sphere's equation `|y|^2 = (r + r_1)^2`
-/// becomes a quadratic in `t`, whose two roots give two fits of one radius; ESyS's choice
-/// between them is kept (below).
+/// not: two discs of one radius mirrored about a point of the line's normal (a grain's two
+/// halves beside a box wall), where `d_2` along the wall's normal makes two rows parallel and
+/// fixes `r` instead of a direction. ESyS fits these (300 of 300 oracle cases,
+/// reference_data/esys/findings/grain_fits.md). The `N` equations `row.y - w r = e` in the
+/// `N + 1` unknowns `z = (y, r)` leave the line `z0 + t k`, with `k` the generalised cross
+/// product of the rows (signed `N x N` minors) and `z0` the solution with the unknown of the
+/// largest minor set to 0; the first disc's equation `|y|^2 = (r + r_1)^2` becomes a quadratic
+/// in `t`, whose two roots give two fits of one radius; ESyS's choice between them is kept
+/// (below).
 fn joint<const N: usize>(p1: [f64; N], r1: f64, eqs: &[Eq<N>; N]) -> Option<([f64; N], f64)> {
     // column j of the N x (N + 1) matrix: the centre's coordinates, then -w for r
     let col = |i: usize, j: usize| if j < N { eqs[i].row[j] } else { -eqs[i].w };
@@ -185,8 +169,7 @@ fn joint<const N: usize>(p1: [f64; N], r1: f64, eqs: &[Eq<N>; N]) -> Option<([f6
         (c, z0[N] + t * kr)
     });
     // the singular matrix makes `kr` zero: both fits have one radius, and ESyS keeps the one
-    // with the smaller z, then the smaller y (traced: 1023 of 1024 ties by z, the last, of equal
-    // z, by y; oracle: 548 of 548 in 3D, 600 of 600 in 2D by y then x; grain_fits.md §3)
+    // with the smaller y, then the smaller x (oracle: 600 of 600; grain_fits.md §3)
     fits.into_iter()
         .filter(|(_, r)| *r > 0.0 && r.is_finite())
         .min_by(|a, b| {
@@ -339,6 +322,95 @@ fn fill_in_3d(s: [([f64; 3], f64); 4]) -> Option<([f64; 3], f64)> {
     Some((std::array::from_fn(|k| x0[k] + x1[k] * r), r))
 }
 
+/// The sphere touching three spheres and a plane, computed as ESyS's
+/// `Sphere3D::FillInWP(p1, p2, p3, Q, N, r1, r2, r3)` computes it, operation for operation
+/// (fitted black box to the library: 1200 of 1200 decisions and 521 of 521 fits of the oracle
+/// vectors bit-identical, and every probe set, axis-aligned or not; findings/fillin6.md).
+/// Everything is relative to the plane's point Q, with the unit normal turned towards sphere 1;
+/// spheres 2 or 3 on the other side give no sphere (even where one exists). With r = n.x,
+/// spheres 2 and 3 minus sphere 1 give two rows `(a_j - e1_j n).x = e0_j` (a_j = p_j - p_1,
+/// `e0_j = ((|p_j|^2 - |p_1|^2) - r_j^2 + r_1^2)/2`, `e1_j = r1 - r_j`), solved by Cramer's
+/// rule for x and y with z as the parameter: `x = V0 + V1 z`; z is the root of sphere 3's
+/// equation that gives the smaller positive radius (the first on a tie: the smaller z), and the
+/// radius returned is n.x. A zero 2 x 2 determinant gives no sphere: that is the library's
+/// exact-zero failures (grain_fits.md §2) and its failure for equal spheres resting on an x or
+/// y wall.
+fn fill_in_wp_3d(
+    s: [([f64; 3], f64); 3],
+    q: [f64; 3],
+    normal: [f64; 3],
+) -> Option<([f64; 3], f64)> {
+    let n2 = |p: [f64; 3]| (p[0] * p[0] + p[1] * p[1]) + p[2] * p[2];
+    let dot = |a: [f64; 3], b: [f64; 3]| (a[0] * b[0] + a[1] * b[1]) + a[2] * b[2];
+    let len = n2(normal).sqrt();
+    let mut n = normal.map(|c| c / len);
+    let p: [[f64; 3]; 3] = s.map(|(c, _)| std::array::from_fn(|i| c[i] - q[i]));
+    if dot(n, p[0]) < 0.0 {
+        n = n.map(|c| -c);
+    }
+    if dot(n, p[1]) < 0.0 || dot(n, p[2]) < 0.0 {
+        return None;
+    }
+    let (p1, r1) = (p[0], s[0].1);
+    let n1 = n2(p1);
+    let row = |j: usize| {
+        let (pj, rj) = (p[j], s[j].1);
+        let a: [f64; 3] = std::array::from_fn(|i| pj[i] - p1[i]);
+        let e0 = 0.5 * (((n2(pj) - n1) - rj * rj) + r1 * r1);
+        let e1 = r1 - rj;
+        ([a[0] - e1 * n[0], a[1] - e1 * n[1]], e1 * n[2] - a[2], e0)
+    };
+    let ((a2, g2, e2), (a3, g3, e3)) = (row(1), row(2));
+    let det = a2[0] * a3[1] - a3[0] * a2[1];
+    if det == 0.0 || !det.is_finite() {
+        return None;
+    }
+    let v0 = [
+        (e2 * a3[1] - e3 * a2[1]) / det,
+        (a2[0] * e3 - a3[0] * e2) / det,
+        0.0,
+    ];
+    let v1 = [
+        (g2 * a3[1] - g3 * a2[1]) / det,
+        (a2[0] * g3 - a3[0] * g2) / det,
+        1.0,
+    ];
+    let (rad0, rad1) = (dot(n, v0), dot(n, v1));
+    // sphere 3: |x - p3|^2 = (r + r3)^2 as a quadratic in z
+    let (p3, r3) = (p[2], s[2].1);
+    let w: [f64; 3] = std::array::from_fn(|i| v0[i] - p3[i]);
+    let sr = rad0 + r3;
+    let qa = dot(v1, v1) - rad1 * rad1;
+    let qb = 2.0 * dot(w, v1) - 2.0 * sr * rad1;
+    let qc = (dot(v0, v0) + (n2(p3) - 2.0 * dot(p3, v0))) - sr * sr;
+    let zs: Vec<f64> = if qa == 0.0 {
+        // spheres of one radius on a z wall: the quadratic is linear (fillin6.md; qb = 0 too
+        // was not measured and gives no sphere)
+        if qb == 0.0 {
+            return None;
+        }
+        vec![-qc / qb]
+    } else {
+        let d = qb * qb - 4.0 * qa * qc;
+        if d.is_nan() || d < 0.0 {
+            return None;
+        }
+        let root = d.sqrt();
+        vec![(-qb - root) / (2.0 * qa), (-qb + root) / (2.0 * qa)]
+    };
+    let mut best: Option<(f64, f64)> = None;
+    for z in zs {
+        let r = rad0 + rad1 * z;
+        if r > 0.0 && best.is_none_or(|(_, rb)| r < rb) {
+            best = Some((z, r));
+        }
+    }
+    let (z, _) = best?;
+    let local: [f64; 3] = std::array::from_fn(|i| v0[i] + v1[i] * z);
+    let r = dot(n, local);
+    Some((std::array::from_fn(|i| q[i] + local[i]), r))
+}
+
 /// The sphere touching the spheres `s[0..N]` and, with `plane` some, the plane (then only
 /// `s[0..N-1]` are used). `N` is 3 in 3D and 2 in 2D (discs in the plane z = const).
 pub fn fit<const N: usize>(
@@ -355,9 +427,13 @@ pub fn fit<const N: usize>(
         let (c, r) = fill_in_2d([disc(0), disc(1), disc(2)])?;
         return Some((std::array::from_fn(|k| c[k]), r));
     }
-    if N == 3 && plane.is_none() {
+    if N == 3 {
         let ball = |i: usize| ([s[i].0[0], s[i].0[1], s[i].0[2]], s[i].1);
-        let (c, r) = fill_in_3d([ball(0), ball(1), ball(2), ball(3)])?;
+        let v3 = |v: [f64; N]| [v[0], v[1], v[2]];
+        let (c, r) = match plane {
+            None => fill_in_3d([ball(0), ball(1), ball(2), ball(3)])?,
+            Some((q, n)) => fill_in_wp_3d([ball(0), ball(1), ball(2)], v3(q), v3(n))?,
+        };
         return Some((std::array::from_fn(|k| c[k]), r));
     }
     let mut eqs = Vec::with_capacity(N);
@@ -367,7 +443,7 @@ pub fn fit<const N: usize>(
     if let Some((q, n)) = plane {
         eqs.push(plane_eq(p1, q, n));
     }
-    finish(p1, r1, eqs.try_into().ok()?, plane.is_some())
+    finish(p1, r1, eqs.try_into().ok()?)
 }
 
 #[cfg(test)]
@@ -412,9 +488,9 @@ mod tests {
 
     #[test]
     fn a_mirrored_pair_beside_a_wall() {
-        // two equal spheres mirrored about x = 0.5 and a wall x = 0: the centre matrix is
-        // singular (d_2 along the normal), the radius is (0.3 + 0.7) / 2 = 0.5 exactly, and of
-        // the two fits the one with the smaller z is kept
+        // two equal spheres mirrored about x = 0.5 and a wall x = 0 (d_2 along the normal: the
+        // grain packer's two halves): the radius is (0.3 + 0.7) / 2 = 0.5, and of the two fits
+        // of that radius ESyS keeps the one with the smaller z (its first root)
         let s = [
             ([0.3, 0.5, 2.0], 0.15),
             ([0.7, 0.5, 2.0], 0.15),
@@ -508,6 +584,22 @@ mod tests {
             &[0, 1, 2, 3],
         );
         assert_eq!(fits, 977);
+    }
+
+    #[test]
+    fn sphere3d_fill_in_wp_is_esys_bit_for_bit() {
+        // inputs p1 p2 p3 (x y z), the plane's point and normal, r1 r2 r3
+        let fits = against_oracle(
+            "fillinwp3d_vectors.txt",
+            18,
+            |v| {
+                let s = [0, 3, 6].map(|i| ([v[i], v[i + 1], v[i + 2]], v[15 + i / 3]));
+                let plane = ([v[9], v[10], v[11]], [v[12], v[13], v[14]]);
+                fit::<3>(&s, Some(plane)).map(|(c, r)| vec![c[0], c[1], c[2], r])
+            },
+            &[0, 1, 2, 3],
+        );
+        assert_eq!(fits, 521);
     }
 
     #[test]

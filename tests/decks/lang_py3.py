@@ -129,3 +129,13 @@ print(round(2.5, 65536), round(1e300, -400), round(-1e300, -400), round(123.456,
 print(list(map(float, "1 2.5 3".split())), list(map(lambda a, b: a * b, [1, 2, 3], (4, 5))))
 print(list(filter(lambda v: v % 2, range(7))), list(filter(None, [0, 1, "", "a", [], [0]])))
 print(any([]), all([]), any([0, 0.0, 1]), all([1, "x", 0]), any(v > 2 for v in [1, 3]))
+# globals(): a deck names its Runnables at run time (globals()[varname] = Loading(...))
+for k in range(2):
+    globals()["made_%d" % k] = k * 10
+
+
+def read_global(name):
+    return globals()[name], "made_1" in globals(), globals().get("absent", "none")
+
+
+print(made_0, made_1, read_global("made_1"), "nothere" in globals())

@@ -733,6 +733,13 @@ impl Interp {
                         }
                         Ok(())
                     }
+                    Value::Namespace(d) => {
+                        let Value::Str(name) = i else {
+                            return Err(self.err(*sp, "a global's name must be a string"));
+                        };
+                        d.borrow_mut().insert(name.to_string(), v);
+                        Ok(())
+                    }
                     other => Err(self.err(
                         *sp,
                         format!("a {} does not support item assignment", other.type_name()),
@@ -767,6 +774,11 @@ impl Interp {
             | "esys.lsm.geometry.SingleParticleGrainGen" => {
                 for c in lsm::module_names(name) {
                     dict.borrow_mut().insert(c.into(), Value::ApiClass(c));
+                }
+                if name == "esys.lsm.util" {
+                    let info = self.import(stdlib::INSTALL_INFO, sp)?;
+                    dict.borrow_mut()
+                        .insert("InstallInfo".into(), Value::Module(info));
                 }
                 if name == "esys.lsm" {
                     dict.borrow_mut().insert(
@@ -1143,6 +1155,14 @@ impl Interp {
                     Ok(k) => self.err(sp, format!("KeyError: {k}")),
                     Err(e) => e,
                 }),
+            Value::Namespace(d) => match &i {
+                Value::Str(k) => d.borrow().get(&**k).cloned(),
+                _ => None,
+            }
+            .ok_or_else(|| match self.repr(&i, sp) {
+                Ok(k) => self.err(sp, format!("KeyError: {k}")),
+                Err(e) => e,
+            }),
             Value::Obj(x) if lsm::items_of(x).is_some() => {
                 let items = lsm::items_of(x).unwrap_or_default();
                 let k = self.index(&i, items.len(), sp)?;
@@ -1223,6 +1243,7 @@ impl Interp {
             Value::Tuple(t) => t.len(),
             Value::Str(s) => s.len(),
             Value::Dict(d) => d.borrow().len(),
+            Value::Namespace(d) => d.borrow().len(),
             _ => 0,
         };
         self.charge(copied.saturating_mul(limits::CHECK_ITEM_COST), sp)?;
@@ -1231,6 +1252,7 @@ impl Interp {
             Value::Tuple(t) => Ok(t.as_ref().clone()),
             Value::Str(s) => Ok(s.chars().map(|c| Value::str(&c.to_string())).collect()),
             Value::Dict(d) => Ok(d.borrow().iter().map(|(k, _)| k.clone()).collect()),
+            Value::Namespace(d) => Ok(namespace_pairs(d).into_iter().map(|(k, _)| k).collect()),
             Value::Range(a, b, st) => {
                 let n = range_len(*a, *b, *st);
                 self.check_built(
@@ -1269,6 +1291,10 @@ impl Interp {
                         _ => false,
                     },
                     Value::Dict(d) => d.borrow().iter().any(|(k, _)| values_eq(k, a)),
+                    Value::Namespace(d) => match a {
+                        Value::Str(k) => d.borrow().contains_key(&**k),
+                        _ => false,
+                    },
                     Value::Range(lo, hi, st) => {
                         let x = match a {
                             Value::Float(f) => {
@@ -1438,6 +1464,7 @@ impl Interp {
             Value::Str(_)
             | Value::List(_)
             | Value::Dict(_)
+            | Value::Namespace(_)
             | Value::Vec3(_)
             | Value::BBox(..)
             | Value::Obj(_)

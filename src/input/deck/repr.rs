@@ -60,6 +60,11 @@ impl Repr {
                     Ok(())
                 })
             }
+            Value::Namespace(d) => {
+                let pairs = super::value::namespace_pairs(d);
+                let pairs = Value::Dict(std::rc::Rc::new(std::cell::RefCell::new(pairs)));
+                self.value(&pairs)
+            }
             Value::Dict(d) => {
                 let items = d.borrow();
                 self.container(d.as_ptr() as *const (), "{", "}", |r| {

@@ -26,6 +26,9 @@ pub enum Value {
     Range(i64, i64, i64),
     /// Insertion-ordered, like Python 3.7+ dicts.
     Dict(Rc<RefCell<Vec<(Value, Value)>>>),
+    /// A module's namespace seen as a dict (`globals()`): items read and written through it are
+    /// the module's global names (decks build Runnables by name: `globals()[name] = ...`).
+    Namespace(Dict),
     Func(Rc<Function>),
     /// A builtin function by qualified name (`len`, `math.sqrt`).
     Builtin(&'static str),
@@ -147,7 +150,7 @@ impl Value {
             Value::List(_) => "list",
             Value::Tuple(_) => "tuple",
             Value::Range(..) => "range",
-            Value::Dict(_) => "dict",
+            Value::Dict(_) | Value::Namespace(_) => "dict",
             Value::Func(_) | Value::Builtin(_) => "function",
             Value::NativeMethod(..) | Value::Method(..) => "method",
             Value::Class(_) | Value::ApiClass(_) => "class",
@@ -257,4 +260,19 @@ pub fn range_item(a: i64, s: i64, k: u128) -> i64 {
 pub fn range_contains(a: i64, b: i64, s: i64, x: i64) -> bool {
     let d = x as i128 - a as i128;
     d % s as i128 == 0 && d / s as i128 >= 0 && ((d / s as i128) as u128) < range_len(a, b, s)
+}
+
+/// A namespace's items as dict pairs, by name (a `HashMap` keeps no insertion order; Python
+/// would list them in definition order).
+pub fn namespace_pairs(d: &Dict) -> Vec<(Value, Value)> {
+    let mut v: Vec<(Value, Value)> = d
+        .borrow()
+        .iter()
+        .map(|(k, v)| (Value::str(k), v.clone()))
+        .collect();
+    v.sort_by(|a, b| match (&a.0, &b.0) {
+        (Value::Str(x), Value::Str(y)) => x.cmp(y),
+        _ => std::cmp::Ordering::Equal,
+    });
+    v
 }

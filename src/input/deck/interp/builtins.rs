@@ -113,6 +113,7 @@ impl Interp {
                 Ok(Value::Int(match &v {
                     Value::Str(s) => s.chars().count(),
                     Value::Dict(d) => d.borrow().len(),
+                    Value::Namespace(d) => d.borrow().len(),
                     Value::Vec3(_) => 3,
                     Value::List(l) => l.borrow().len(),
                     Value::Tuple(t) => t.len(),
@@ -307,6 +308,7 @@ impl Interp {
                 num(self, &y)?;
                 self.binop("**", x, y, sp)
             }
+            "globals" => Ok(Value::Namespace(self.frame().globals.clone())),
             "divmod" => {
                 let a = one(self)?;
                 let b = pos.get(1).cloned().unwrap_or(Value::Int(1));
@@ -362,6 +364,7 @@ pub(super) const BUILTINS: &[&str] = &[
     "hasattr",
     "pow",
     "divmod",
+    "globals",
     "open",
 ];
 

@@ -176,6 +176,17 @@ impl Interp {
                     format!("list has no method '{name}' in the deck language"),
                 )),
             },
+            Value::Namespace(d) => match name {
+                "get" => Ok(match pos.first() {
+                    Some(Value::Str(k)) => d.borrow().get(&**k).cloned(),
+                    _ => None,
+                }
+                .unwrap_or(pos.get(1).cloned().unwrap_or(Value::None))),
+                _ => {
+                    let pairs = Value::Dict(Rc::new(RefCell::new(namespace_pairs(d))));
+                    self.native_method(pairs, name, pos, kw, sp, arg_sp, call_args)
+                }
+            },
             Value::Dict(d) => match name {
                 "keys" => Ok(Value::list(
                     d.borrow().iter().map(|(k, _)| k.clone()).collect(),

@@ -1,5 +1,5 @@
 //! The parts of Python's standard library that decks use (`os`, `os.path`, `shutil`, `time`,
-//! `random`), as the deck language's builtins. Under `esys-rs check` nothing is written, moved or
+//! `random`), and `esys.lsm.util.InstallInfo`, as the deck language's builtins. Under `esys-rs check` nothing is written, moved or
 //! deleted (the call is checked and skipped); a deck never runs a shell command (`os.system` is
 //! refused: strings from input files never become code). `random` is CPython's generator to
 //! the bit (MT19937 with `init_by_array` seeding, [`crate::rng`]); an unseeded deck starts from
@@ -51,6 +51,15 @@ pub(super) const MODULES: &[(&str, &[&str])] = &[
         &["time.time", "time.clock", "time.sleep", "time.ctime"],
     ),
     (
+        INSTALL_INFO,
+        &[
+            "esys.lsm.util.InstallInfo.getDataFilePath",
+            "esys.lsm.util.InstallInfo.getPovrayExePath",
+            "esys.lsm.util.InstallInfo.havePovray",
+            "esys.lsm.util.InstallInfo.haveVtk",
+        ],
+    ),
+    (
         "random",
         &[
             "random.seed",
@@ -64,6 +73,50 @@ pub(super) const MODULES: &[(&str, &[&str])] = &[
     ),
 ];
 
+/// ESyS's module of installation facts (measured in Debian's ESyS 2.3.5: constants of its
+/// install, `havePovray()`, `haveVtk()`, `getPovrayExePath()`, `getDataFilePath(f)`).
+pub(super) const INSTALL_INFO: &str = "esys.lsm.util.InstallInfo";
+
+/// The `povray` executable on PATH, which `esys.lsm.vis.povray` renders with.
+fn povray_on_path() -> Option<std::path::PathBuf> {
+    let path = std::env::var_os("PATH")?;
+    std::env::split_paths(&path)
+        .map(|d| d.join("povray"))
+        .find(|p| p.is_file())
+}
+
+/// InstallInfo's constants for esys-rs: ESyS's package name and the version of ESyS it
+/// reproduces (Debian's 2.3.5 reports 2.3.4, as its checkpoints do), and directories laid out
+/// as ESyS's are, under the folder above the one holding the esys-rs executable.
+fn install_info_constants(d: &mut HashMap<String, Value>) {
+    let exe = std::env::current_exe().unwrap_or_default();
+    let bin = exe.parent().map(Path::to_path_buf).unwrap_or_default();
+    let install = bin.parent().map(Path::to_path_buf).unwrap_or_default();
+    let s = |p: &Path| Value::str(&p.to_string_lossy());
+    let python = install.join("lib/python3/dist-packages");
+    for (k, v) in [
+        ("pkgName", Value::str("ESyS-Particle")),
+        ("version", Value::str("2.3.4")),
+        (
+            "pkgHomePageUrl",
+            Value::str("https://launchpad.net/esys-particle/"),
+        ),
+        ("installDir", s(&install)),
+        ("binDir", s(&bin)),
+        ("libDir", s(&install.join("lib"))),
+        ("pkgDataDir", s(&install.join("share/esys-particle"))),
+        ("pythonPkgDir", s(&python)),
+        ("esysPkgDir", s(&python.join("esys"))),
+        ("lsmPkgDir", s(&python.join("esys/lsm"))),
+        (
+            "povrayExe",
+            Value::str(&povray_on_path().map_or("no".into(), |p| p.to_string_lossy().into_owned())),
+        ),
+    ] {
+        d.insert(k.into(), v);
+    }
+}
+
 pub(super) fn is_stdlib(module: &str) -> bool {
     MODULES.iter().any(|(m, _)| *m == module)
 }
@@ -75,6 +128,9 @@ pub(super) fn fill(module: &str, dict: &Dict) {
         for f in *fs {
             d.insert(f[module.len() + 1..].into(), Value::Builtin(f));
         }
+    }
+    if module == INSTALL_INFO {
+        install_info_constants(&mut d);
     }
     if module == "os" {
         d.insert("sep".into(), Value::str("/"));
@@ -126,6 +182,12 @@ impl Interp {
         kw: &[(String, Value)],
         sp: Sp,
     ) -> Option<R<Value>> {
+        if let Some(f) = name
+            .strip_prefix(INSTALL_INFO)
+            .and_then(|f| f.strip_prefix('.'))
+        {
+            return Some(self.install_info(f, pos, sp));
+        }
         let m = name.split('.').next()?;
         if !matches!(m, "os" | "shutil" | "time" | "random") {
             return None;
@@ -134,6 +196,37 @@ impl Interp {
             "random" => self.random(name, pos, sp),
             "time" => self.time(name, pos, sp),
             _ => self.files_call(name, pos, kw, sp),
+        })
+    }
+
+    /// InstallInfo's functions. `havePovray()` says whether esys-rs can render (POV-Ray on PATH;
+    /// Debian's ESyS says False, its POV-Ray module not being built); `haveVtk()` is False (no
+    /// VTK renderer in esys-rs); `getDataFilePath(f)` is `./f` where that exists, else `f`
+    /// unchanged (measured: 'y.txt' -> './y.txt' when it exists, 'x.txt' -> 'x.txt', '' -> './').
+    fn install_info(&mut self, f: &str, pos: &[Value], sp: Sp) -> R<Value> {
+        Ok(match f {
+            "havePovray" => Value::Bool(povray_on_path().is_some()),
+            "haveVtk" => Value::Bool(false),
+            "getPovrayExePath" => {
+                match povray_on_path() {
+                    Some(p) => Value::str(&p.to_string_lossy()),
+                    None => return Err(self.err(
+                        sp,
+                        "getPovrayExePath(): no povray on PATH (Debian: apt-get install povray)",
+                    )),
+                }
+            }
+            "getDataFilePath" => {
+                let p = self.path_arg("getDataFilePath", pos, sp)?;
+                // os.path.join('.', f): '' gives './'
+                let here = format!("./{p}");
+                if !p.starts_with('/') && self.dry.exists(Path::new(&here)) {
+                    Value::str(&here)
+                } else {
+                    Value::str(&p)
+                }
+            }
+            _ => return Err(self.err(sp, format!("InstallInfo has no function '{f}'"))),
         })
     }
 

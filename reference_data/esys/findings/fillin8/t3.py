@@ -1,0 +1,23 @@
+"""fillin7 exact-answer cases mapped onto the Y line (x = v, y = u, D = e_y); classify by the Y-line
+quotients e0/du and kk/du; library exactness per class. Saves /tmp/f8/yex.pkl."""
+import sys, pickle, collections; sys.path.insert(0,'../fillin')
+from oracle import fillinwp2
+from fractions import Fraction as F
+def isdy(q): d = q.denominator; return d & (d-1) == 0
+allc = pickle.load(open('/tmp/f7/ex2.pkl','rb'))
+out = collections.defaultdict(list); st = collections.Counter()
+for cl, cs in allc.items():
+    for c in cs:
+        u1, v1, u2, v2, r1, r2, X, R, o = c
+        du = F(u2)-F(u1); kk = (F(v2)+F(r2))-(F(v1)+F(r1))
+        e0 = ((F(u2)**2+F(v2)**2) - (F(u1)**2+F(v1)**2) - F(r2)**2 + F(r1)**2)/2
+        if du == 0: continue
+        yc = ('p' if isdy(e0/du) else '') + ('q' if isdy(kk/du) else '') or 'n'
+        ol = fillinwp2([v1,u1,0.0],[v2,u2,0.0],[0.0,0.0,0.0],[0.0,1.0,0.0],r1,r2)
+        key = cl+'/'+yc
+        st[key+' cases'] += 1
+        if ol[0]:
+            st[key+' r exact'] += ol[2]==R; st[key+' y exact'] += ol[1][1]==X; st[key+' x exact'] += ol[1][0]==R
+        out[yc].append((c, ol))
+pickle.dump(dict(out), open('/tmp/f8/yex.pkl','wb'))
+for k in sorted(st): print(k, st[k])
