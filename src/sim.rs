@@ -11,6 +11,7 @@ use crate::input::geo::Geometry;
 use crate::integrate::{integrate, Spin};
 use crate::interactions::body::Gravity;
 use crate::interactions::damping::Damping;
+use crate::interactions::lost::{self, LostPair, Place};
 use crate::interactions::order::{CellOrder, EsysCells};
 use crate::interactions::wall::WallGroup;
 use crate::interactions::GroupSpec;
@@ -117,6 +118,10 @@ pub struct Simulation {
     /// from every list, contact and saver, but goes on moving them under gravity and damping,
     /// and their displacement still triggers neighbour rebuilds ([`Simulation::keeps_lost`]).
     lost: Particles,
+    /// Interactions that touched a particle when it left the domain, and go on (ESyS's).
+    lost_pairs: Vec<crate::interactions::lost::LostPair>,
+    /// Forces and moments the lost pairs put on lost particles this step (index into `lost`).
+    lost_kicks: Vec<(usize, Vec3, Vec3)>,
     /// The energy budget, when the deck asked for it (`EnergyBudgetSaverPrms`).
     pub ledger: Option<Ledger>,
     /// Measurement planes (`FluxPlaneSaverPrms`).
@@ -184,6 +189,8 @@ impl Simulation {
             deleted: 0,
             removal_steps: 0,
             lost: Particles::default(),
+            lost_pairs: Vec::new(),
+            lost_kicks: Vec::new(),
             ledger: None,
             flux: Vec::new(),
             forces_ready: false,
@@ -968,8 +975,13 @@ impl Simulation {
             return;
         }
         self.lost.force.iter_mut().for_each(|f| *f = Vec3::zeros());
+        self.lost.moment.iter_mut().for_each(|m| *m = Vec3::zeros());
         for g in self.gravity.iter().filter(|g| g.fluid.is_none()) {
             g.apply(&mut self.lost);
+        }
+        for (k, f, m) in self.lost_kicks.drain(..) {
+            self.lost.force[k] += f;
+            self.lost.moment[k] += m;
         }
         for d in &self.damping {
             d.apply(&mut self.lost, self.dt);
@@ -980,7 +992,78 @@ impl Simulation {
         integrate(&mut self.lost, self.dt, spin);
     }
 
+    /// Where a particle of a lost pair is now, by id.
+    fn place(&self, id: i64) -> Option<Place> {
+        let inside = self.p.id.binary_search(&id).ok();
+        inside
+            .map(Place::Inside)
+            .or_else(|| self.lost.id.iter().position(|&x| x == id).map(Place::Lost))
+    }
+
+    /// At a rebuild that removes the particles marked `gone`: the touching interactions they
+    /// have go on as lost pairs (ESyS's, findings/lost_contacts/).
+    fn keep_lost_pairs(&mut self, gone: &[bool]) {
+        let p = &self.p;
+        for (gi, g) in self.pairs.iter().enumerate() {
+            for c in &g.contacts {
+                let (i, j) = (c.i as usize, c.j as usize);
+                let r0 = p.radius[i] + p.radius[j];
+                if (gone[i] || gone[j])
+                    && c.twin.is_none()
+                    && (p.pos[i] - p.pos[j]).norm_squared() <= r0 * r0
+                {
+                    self.lost_pairs.push(LostPair {
+                        group: gi,
+                        ids: [p.id[i], p.id[j]],
+                        c: c.clone(),
+                    });
+                }
+            }
+        }
+    }
+
+    /// The lost pairs on the current state: forces on the particles inside now, on the lost ones
+    /// at their move (after gravity, as the contacts of the particles inside).
+    fn lost_pair_forces(&mut self, group: usize) {
+        if self.lost_pairs.is_empty() {
+            return;
+        }
+        let mut pairs = std::mem::take(&mut self.lost_pairs);
+        for lp in pairs.iter_mut().filter(|lp| lp.group == group) {
+            let (Some(a), Some(b)) = (self.place(lp.ids[0]), self.place(lp.ids[1])) else {
+                continue;
+            };
+            let law = &self.pairs[group].law;
+            if !lost::eval(law, lp, a, b, [&self.p, &self.lost], self.dt) {
+                continue;
+            }
+            let c = &lp.c;
+            for (place, fs, m) in [(a, [c.fn1, c.ft], c.m1), (b, [-c.fn1, -c.ft], c.m2)] {
+                match place {
+                    Place::Inside(i) => {
+                        self.p.force[i] += fs[0];
+                        self.p.force[i] += fs[1];
+                        self.p.moment[i] += m;
+                    }
+                    Place::Lost(k) => self.lost_kicks.push((k, fs[0] + fs[1], m)),
+                }
+            }
+        }
+        self.lost_pairs = pairs;
+    }
+
+    /// At a rebuild: the lost pairs that still touch go on.
+    fn prune_lost_pairs(&mut self) {
+        let mut pairs = std::mem::take(&mut self.lost_pairs);
+        pairs.retain(|lp| match (self.place(lp.ids[0]), self.place(lp.ids[1])) {
+            (Some(a), Some(b)) => lost::persists(a, b, [&self.p, &self.lost]),
+            _ => false,
+        });
+        self.lost_pairs = pairs;
+    }
+
     fn rebuild_neighbours(&mut self) {
+        self.prune_lost_pairs();
         let dom = self.domain.clone().expect("checked in start");
         // wrap periodic axes; drop particles that left ESyS's neighbour table (ESyS deletes them
         // silently)
@@ -1039,6 +1122,9 @@ impl Simulation {
             let mut gone = vec![false; self.p.len()];
             for &i in &outside {
                 gone[i] = true;
+            }
+            if keep_lost {
+                self.keep_lost_pairs(&gone);
             }
             let keep: Vec<usize> = (0..self.p.len()).filter(|&i| !gone[i]).collect();
             self.p.permute(&keep);
@@ -1162,6 +1248,8 @@ impl Simulation {
 
     /// The forces of every interaction on the current state.
     fn contact_forces(&mut self, state: i64) {
+        // the lost pairs' kicks of this evaluation only (move_lost takes them)
+        self.lost_kicks.clear();
         let track = self.ledger.is_some();
         let p = &mut self.p;
         p.force
@@ -1200,9 +1288,11 @@ impl Simulation {
         for g in &self.gravity {
             g.apply(p);
         }
-        for g in self.pairs.iter_mut() {
-            g.apply(p, self.dt);
+        for k in 0..self.pairs.len() {
+            self.pairs[k].apply(&mut self.p, self.dt);
+            self.lost_pair_forces(k);
         }
+        let p = &mut self.p;
         if self.two_d {
             flatten(p);
         }

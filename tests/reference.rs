@@ -270,6 +270,7 @@ cases!(
     gravity_deposit,
     periodic_x,
     runnable_wall,
+    lost_contact,
     column_small,
     api_mix,
     column_small_30k,

@@ -14,6 +14,7 @@ pub mod dashpot;
 pub mod elastic;
 pub mod friction;
 pub mod line_mesh;
+pub mod lost;
 pub mod mesh;
 pub mod order;
 pub mod rolling;
@@ -475,6 +476,9 @@ impl Law {
     }
     pub fn count(&self, c: &Contact) -> f64 {
         with_law!(self, l => l.count(c))
+    }
+    pub fn eval(&self, c: &mut Contact, k: &PairKin, dt: f64) {
+        with_law!(self, l => l.eval(c, k, dt))
     }
 }
 
