@@ -15,7 +15,7 @@ use crate::interactions::lost::{self, LostPair, Place};
 use crate::interactions::order::{CellOrder, EsysCells};
 use crate::interactions::wall::WallGroup;
 use crate::interactions::GroupSpec;
-use crate::interactions::{PairGroup, Rebuild, TagFilter};
+use crate::interactions::{Contact, PairGroup, Rebuild, TagFilter};
 use crate::math::{Vec3, ESYS_PI};
 use crate::model::domain::Domain;
 use crate::model::particles::{tag_matches, ParticleData, Particles};
@@ -114,9 +114,11 @@ pub struct Simulation {
     /// Neighbour rebuilds that removed particles; only the first [`REMOVALS_WARNED`] are warned
     /// one by one (a slope deck removes at hundreds of rebuilds), the rest at the run's end.
     removal_steps: u64,
-    /// Particles that left ESyS's neighbour table in a deck with linear damping. ESyS drops them
-    /// from every list, contact and saver, but goes on moving them under gravity and damping,
-    /// and their displacement still triggers neighbour rebuilds ([`Simulation::keeps_lost`]).
+    /// Particles that left the domain (ESyS's table widened to whole cells) in a deck with linear
+    /// damping. ESyS drops them from every listing and saver, but goes on moving them under
+    /// gravity, damping and their interactions ([`Simulation::lost_pairs`]) while they are within
+    /// one cell beyond the face, lists them again when they come back, and their displacement
+    /// still triggers neighbour rebuilds ([`Simulation::keeps_lost`]; findings/lost_contacts/).
     lost: Particles,
     /// Interactions that touched a particle when it left the domain, and go on (ESyS's).
     lost_pairs: Vec<crate::interactions::lost::LostPair>,
@@ -968,8 +970,9 @@ impl Simulation {
         moved(&self.p) || moved(&self.lost)
     }
 
-    /// Move the lost particles one step under the per-particle forces: gravity and damping, no
-    /// contacts (measured: with damping the deck_2d rebuild steps are ESyS's, without it not).
+    /// Move the lost particles one step under gravity, their interactions and damping (measured:
+    /// with damping the deck_2d rebuild steps are ESyS's, without it not; the interactions:
+    /// findings/lost_contacts/).
     fn move_lost(&mut self, spin: Spin) {
         if self.lost.is_empty() {
             return;
@@ -1052,23 +1055,124 @@ impl Simulation {
         self.lost_pairs = pairs;
     }
 
-    /// At a rebuild: the lost pairs that still touch go on.
-    fn prune_lost_pairs(&mut self) {
-        let mut pairs = std::mem::take(&mut self.lost_pairs);
-        pairs.retain(|lp| match (self.place(lp.ids[0]), self.place(lp.ids[1])) {
-            (Some(a), Some(b)) => lost::persists(a, b, [&self.p, &self.lost]),
-            _ => false,
-        });
-        self.lost_pairs = pairs;
+    /// At a rebuild, the particles that left the domain: deleted once they are beyond the
+    /// table's layer of one cell, listed again once they are back in the table (both measured:
+    /// findings/lost_contacts/).
+    fn return_lost(&mut self, table: &EsysCells, periodic: [bool; 3]) {
+        if self.lost.is_empty() {
+            return;
+        }
+        let mut stay = Vec::new();
+        let mut back = Vec::new();
+        for k in 0..self.lost.len() {
+            let x = self.lost.pos[k];
+            if table.in_table(&x, periodic) {
+                back.push(k);
+            } else if table.in_layer(&x, periodic) {
+                stay.push(k);
+            }
+        }
+        if stay.len() == self.lost.len() {
+            return;
+        }
+        for &k in &back {
+            self.p.push(&self.lost.get(k));
+            let i = self.p.len() - 1;
+            self.p.dynamic[i] = self.lost.dynamic[k];
+            self.p.translational[i] = self.lost.translational[k];
+            self.wrapped.push(false);
+        }
+        self.lost.permute(&stay);
+        if !back.is_empty() {
+            let mut order: Vec<usize> = (0..self.p.len()).collect();
+            order.sort_by_key(|&i| self.p.id[i]);
+            self.p.permute(&order);
+            self.wrapped = order
+                .iter()
+                .map(|&i| self.wrapped.get(i).copied().unwrap_or(false))
+                .collect();
+        }
+    }
+
+    /// At a rebuild, after the particles that left were unlisted: the interactions of the
+    /// particles that left, with every particle within `r1 + r2 + skin` (the candidate rule of
+    /// [`Grid::pairs`]) that the group's tags accept. A pair that touched keeps its history (the
+    /// survival rule of [`PairGroup::rebuild`]); the others start afresh.
+    fn refresh_lost_pairs(&mut self) {
+        if self.lost.is_empty() {
+            self.lost_pairs.clear();
+            return;
+        }
+        let old = std::mem::take(&mut self.lost_pairs);
+        let (p, l) = (&self.p, &self.lost);
+        let all = |place: Place| match place {
+            Place::Inside(i) => (p.id[i], p.tag[i], p.pos[i], p.radius[i]),
+            Place::Lost(k) => (l.id[k], l.tag[k], l.pos[k], l.radius[k]),
+        };
+        let mut cands: Vec<(Place, Place)> = Vec::new();
+        let places: Vec<Place> = (0..p.len()).map(Place::Inside).collect();
+        for k in 0..l.len() {
+            let (_, _, xk, rk) = all(Place::Lost(k));
+            let others = places
+                .iter()
+                .copied()
+                .chain((k + 1..l.len()).map(Place::Lost));
+            for o in others {
+                let (_, _, xo, ro) = all(o);
+                let cut = rk + ro + self.skin;
+                if (xk - xo).norm_squared() <= cut * cut {
+                    cands.push((Place::Lost(k), o));
+                }
+            }
+        }
+        let mut out = Vec::new();
+        for (gi, g) in self.pairs.iter().enumerate() {
+            for &(a, b) in &cands {
+                let (ia, ta, xa, ra) = all(a);
+                let (ib, tb, xb, rb) = all(b);
+                // p1 is the smaller id, as in the candidate lists
+                let ((i1, t1, x1, r1), (i2, t2, x2, r2)) = if ia < ib {
+                    ((ia, ta, xa, ra), (ib, tb, xb, rb))
+                } else {
+                    ((ib, tb, xb, rb), (ia, ta, xa, ra))
+                };
+                if g.filter.as_ref().is_some_and(|f| !f.accepts(t1, t2)) {
+                    continue;
+                }
+                let r0 = r1 + r2;
+                let prev = old
+                    .iter()
+                    .find(|lp| lp.group == gi && lp.ids == [i1, i2])
+                    .filter(|_| (x1 - x2).norm_squared() <= r0 * r0);
+                let c = match prev {
+                    Some(lp) => lp.c.clone(),
+                    None => {
+                        let (k, ks) = g.law.stiffness(r1, r2);
+                        let pos = if g.law.initial_contact_point() {
+                            x2 + (x1 - x2) * (r2 / r0)
+                        } else {
+                            Vec3::zeros()
+                        };
+                        Contact::new(0, 0, Vec3::zeros(), k, ks, pos)
+                    }
+                };
+                out.push(LostPair {
+                    group: gi,
+                    ids: [i1, i2],
+                    c,
+                });
+            }
+        }
+        self.lost_pairs = out;
     }
 
     fn rebuild_neighbours(&mut self) {
-        self.prune_lost_pairs();
         let dom = self.domain.clone().expect("checked in start");
-        // wrap periodic axes; drop particles that left ESyS's neighbour table (ESyS deletes them
-        // silently)
-        self.wrap_positions();
         let table = EsysCells::new(&dom, self.grid_spacing);
+        self.return_lost(&table, dom.periodic);
+        // wrap periodic axes; unlist particles that left ESyS's neighbour table (ESyS drops them
+        // from its listings and savers, silently)
+        self.wrap_positions();
         let outside: Vec<usize> = (0..self.p.len())
             .filter(|&i| !table.in_table(&self.p.pos[i], dom.periodic))
             .collect();
@@ -1133,6 +1237,7 @@ impl Simulation {
                 .map(|&i| self.wrapped.get(i).copied().unwrap_or(false))
                 .collect();
         }
+        self.refresh_lost_pairs();
         self.p.rebuild_pos.clone_from(&self.p.pos);
         self.lost.rebuild_pos.clone_from(&self.lost.pos);
         let rmax = self.p.radius.iter().cloned().fold(0.0, f64::max);

@@ -185,12 +185,10 @@ fn insertions_track_esys_sphere_for_sphere() {
     // every stored list of ESyS's random packers: boxes plain, periodic in x, flat (2D), offset
     // and sparse (the tutorial's slope), and the bounding sphere. The trial decisions are ESyS's
     // (the fitters' pre-checks and neighbour queries: findings/packer_fitters.md,
-    // packer_fitters2.md) and so are the tangent solvers' operations in 3D (findings/
-    // fillin5.md, fillin6.md): every 3D list is ESyS's bit for bit. In 2D the disc on a wall
-    // line is esys-rs's own arithmetic (Sphere2D::FillInWP is not known: fillin7.md), so the
-    // 2D lists agree in count and in every disc to 1e-5 (at most 2.4e-14 today); before the
-    // 3D solvers were ESyS's the 3D lists differed by up to 6e-6, nearly degenerate fits
-    // amplifying the round-off.
+    // packer_fitters2.md) and so are the tangent solvers' operations (findings/fillin3.md,
+    // fillin5.md, fillin6.md): every 3D list is ESyS's bit for bit. The disc on a wall line
+    // (2D) is ESyS's on every exactly representable probe but not on every generic one
+    // (fillin9.md): 880 of the 881 discs are ESyS's to the bit, the last 1.1e-16 apart.
     let mut files: Vec<_> = lists(&geometry(), "random")
         .into_iter()
         .filter(|f| !f.to_string_lossy().contains("lattice_only"))
@@ -222,7 +220,7 @@ fn insertions_track_esys_sphere_for_sphere() {
             })
             .fold(0.0, f64::max);
         assert!(
-            worst < 1e-5,
+            worst <= 1e-15,
             "{name}: a sphere differs from ESyS's by {worst:e}"
         );
         let same = g

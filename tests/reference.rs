@@ -271,6 +271,8 @@ cases!(
     periodic_x,
     runnable_wall,
     lost_contact,
+    lost_meets,
+    lost_return,
     column_small,
     api_mix,
     column_small_30k,

@@ -228,16 +228,17 @@ fn shearcell_follows_esys_for_its_first_2000_rows() {
 
 /// The slope (5167 spheres from RandomBoxPacker, friction, gravity, 50 000 steps): its packing is
 /// ESyS's bit for bit (tests/packers.rs), and so is the run to the checkpoints' printed digits:
-/// every number of every particle at t = 19 000 equals ESyS's (the rows in id order; ESyS writes
-/// its storage order). At t = 20 000 two particles at the domain's x = -20 face, where particles
-/// have been leaving since step 18 781, part from ESyS's (tutorial_rerun.md, 2026-12-25 addendum).
+/// every number of every particle at t = 21 000 equals ESyS's (the rows in id order; ESyS writes
+/// its storage order), particles that left the domain through its faces having gone on
+/// meeting the slope's particles as in ESyS (findings/lost_contacts/). At t = 22 000 one
+/// particle parts (tutorial_rerun.md, 2026-12-25 addendum).
 #[test]
-fn slope_fail_is_esys_s_to_every_printed_digit_until_t_19000() {
+fn slope_fail_is_esys_s_to_every_printed_digit_until_t_21000() {
     let all = listings();
     let dir = stage(all.path(), "slope_fail.py", &[]);
     let out = common::run(dir.path(), "slope_fail.py", &[], 1);
     common::check_ok(&out, "slope_fail.py");
-    let f = "slope_data_t=19000_1.txt";
+    let f = "slope_data_t=21000_1.txt";
     let rows = |t: &str| -> (String, Vec<String>) {
         let mut lines = t.lines();
         let count = lines.next().unwrap_or_default().to_string();

@@ -4,7 +4,7 @@
 # here), run unchanged by Debian's esys-particle. Kept: bingle_output.py's standard output,
 # bingle_chk.py's checkpoints, the first 2001 rows of shearcell.py's three savers (the whole
 # files are 21 MB; tests/tutorial.rs compares those rows) and slope_fail.py's particle file at
-# t = 19000 (its last checkpoint before the two runs part; 1.1 MB).
+# t = 21000 (its last checkpoint before the two runs part; 1.1 MB).
 # usage: esys_scripts/tutorial/make_tutorial_reference.sh   (needs esys-particle, poppler-utils)
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -29,7 +29,7 @@ w=$(run bingle_chk.py 2); cp "$w"/bingle_data_t=*.txt "$out/bingle_chk/"; rm -rf
 w=$(run shearcell.py 3)
 for f in ekin.dat out_Force.dat out_Position.dat; do head -n 2001 "$w/$f" > "$out/shearcell/$f"; done
 rm -rf "$w"
-w=$(run slope_fail.py 2); cp "$w/slope_data_t=19000_1.txt" "$out/slope_fail/"
+w=$(run slope_fail.py 2); cp "$w/slope_data_t=21000_1.txt" "$out/slope_fail/"
 rm -rf "$w" "$decks"
 version=$(dpkg-query -W -f '${Version}' esys-particle)
 cat > "$out/PROVENANCE.md" <<TXT
@@ -37,7 +37,7 @@ cat > "$out/PROVENANCE.md" <<TXT
 - Produced by: Debian package esys-particle $version (it reports itself as 2.3.4)
 - Decks: rebuilt from $pdf by esys_scripts/tutorial/extract_tutorial.py (poppler $(pdftotext -v 2>&1 | head -1 | awk '{print $3}')), unchanged
 - Runs: \`mpirun --oversubscribe -np N esysparticle DECK\` in a fresh folder, N = 2 for bingle_output.py, bingle_chk.py and slope_fail.py, 3 for shearcell.py (its mpiDimList [2,1,1])
-- Kept: bingle_output/stdout.txt (standard output), bingle_chk/ (every checkpoint file), shearcell/ (the first 2001 rows of ekin.dat, out_Force.dat, out_Position.dat), slope_fail/ (the particle file of the checkpoint at t = 19000)
+- Kept: bingle_output/stdout.txt (standard output), bingle_chk/ (every checkpoint file), shearcell/ (the first 2001 rows of ekin.dat, out_Force.dat, out_Position.dat), slope_fail/ (the particle file of the checkpoint at t = 21000)
 - Date: $(date -u +%Y-%m-%d), machine: $(nproc) cores, $(uname -m)
 - Regenerate: \`esys_scripts/tutorial/make_tutorial_reference.sh\`
 TXT

@@ -1,11 +1,13 @@
-//! Interactions with particles that left the domain. ESyS drops a particle that leaves its
-//! neighbour table from the table, the listings and the savers, and (with a linear damping
-//! group) goes on moving it; its interactions that touch at that rebuild go on acting, on the
-//! particles still inside too (measured: reference_data/esys/findings/lost_contacts/, a pair
-//! leaving together, and the tutorial's slope, where 4397 went on being pushed by 3691 after
-//! 3691 left through z = -20). Such a pair keeps the law of its group and its history, and
-//! survives each rebuild while it touches (`|D| <= r0`, the rule of every other interaction,
-//! [`super::PairGroup::rebuild`]); its particles are found by id, in the domain or lost.
+//! Interactions of particles that left the domain. ESyS drops a particle whose centre leaves
+//! the domain (its table, widened to whole cells) from its listings and savers at a rebuild, but
+//! keeps it in the neighbour table while it is within one cell beyond the face: it goes on
+//! moving, keeps its interactions, meets new neighbours, and is listed again if it comes back;
+//! beyond that layer it is deleted (measured: reference_data/esys/findings/lost_contacts/;
+//! reference cases lost_contact, lost_meets, lost_return). esys-rs keeps such particles apart
+//! (unlisted) and their interactions here: at each rebuild every pair of a particle that left
+//! with any particle within `r1 + r2 + skin` that the group's tags accept, a pair that touched
+//! keeping its history (the survival rule of [`super::PairGroup::rebuild`]); the particles are
+//! found by id, in the domain or not.
 
 use super::{Contact, Law, PairKin};
 use crate::math::Vec3;
@@ -73,11 +75,4 @@ pub fn eval(
     };
     law.eval(&mut lp.c, &kin, dt);
     lp.c.touching
-}
-
-/// Whether a lost pair survives a rebuild: it touches, `|D|^2 <= r0^2`.
-pub fn persists(a: Place, b: Place, ps: [&Particles; 2]) -> bool {
-    let (x1, _, _, r1, _) = at(a, ps[0], ps[1]);
-    let (x2, _, _, r2, _) = at(b, ps[0], ps[1]);
-    (x1 - x2).norm_squared() <= (r1 + r2) * (r1 + r2)
 }

@@ -73,6 +73,19 @@ impl EsysCells {
         })
     }
 
+    /// Whether `x` lies in the table with its layer of one cell beyond each non-periodic face: a
+    /// particle that left the domain stays in ESyS's table (unlisted, but moving and meeting
+    /// neighbours) until it leaves this layer too (measured: a particle thrown up through
+    /// z = 20 of a -20..20 domain in 2.5 cells comes back from an apex of 22.4, not from 22.6;
+    /// reference_data/esys/findings/lost_contacts/).
+    pub fn in_layer(&self, x: &Vec3, periodic: [bool; 3]) -> bool {
+        (0..3).all(|k| {
+            let lo = self.base[k] - self.cell;
+            let hi = self.base[k] + (self.n[k] + 1) as f64 * self.cell;
+            periodic[k] || (x[k] >= lo && x[k] <= hi)
+        })
+    }
+
     pub fn cell_of(&self, x: &Vec3) -> [i64; 3] {
         let mut c = [0i64; 3];
         for k in 0..3 {

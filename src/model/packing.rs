@@ -12,10 +12,10 @@
 //! nearest wall, and the move to the nearest neighbour's surface. The fitters' pre-checks, the
 //! neighbour queries (up to three in a box, one in a ball), the 2D and bounding-sphere fitters
 //! were traced (findings/packer_fitters.md, packer_fitters2.md), and the tangent-sphere solvers
-//! ([`super::tangent`]) are ESyS's in 3D: every stored 3D list of ESyS's (boxes, periodic, ball,
-//! the tutorial's sparse slope of 5167 spheres) is ESyS's bit for bit. Not exact: the 2D disc
-//! on a wall line (own arithmetic, ~1e-15), so the 2D lists are ESyS's sphere for sphere to
-//! round-off; periodic clones in wide boxes are not traced.
+//! ([`super::tangent`]) are ESyS's: every stored 3D list of ESyS's (boxes, periodic, ball, the
+//! tutorial's sparse slope of 5167 spheres) is ESyS's bit for bit, and of the 2D lists 880 of
+//! 881 discs (the 2D wall solver is a few ulp off in some generic fits). Periodic clones in wide
+//! boxes are not traced.
 
 use super::tangent::fit;
 use crate::math::{v3, Vec3};
@@ -579,10 +579,10 @@ impl Packer<'_, '_> {
     fn solve(&self, nb: &[(Vec3, f64, f64)], plane: Option<(Vec3, Vec3)>) -> Option<(Vec3, f64)> {
         if self.two_d {
             let s: Vec<([f64; 2], f64)> = nb.iter().map(|q| ([q.0.x, q.0.y], q.1)).collect();
-            // ESyS's Sphere2D::FillInWP(p1, p2, q, n) fits the disc to the line through q
-            // ALONG n, not to the line normal to n (traced: 1263 of 1263 results); so the wall
-            // used is the perpendicular one through the same corner, normal (n.y, n.x)
-            let (c, r) = fit::<2>(&s, plane.map(|(q, n)| ([q.x, q.y], [n.y, n.x])))?;
+            // ESyS's packer passes its wall's normal n as Sphere2D::FillInWP's line direction, so
+            // the disc is fitted to the line through q ALONG n, the perpendicular wall through
+            // the same corner (traced: 1263 of 1263 results)
+            let (c, r) = fit::<2>(&s, plane.map(|(q, n)| ([q.x, q.y], [n.x, n.y])))?;
             Some((v3(c[0], c[1], self.lo.z), r))
         } else {
             let s: Vec<([f64; 3], f64)> = nb.iter().map(|q| (q.0.into(), q.1)).collect();

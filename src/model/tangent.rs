@@ -1,217 +1,13 @@
 //! Tangent-sphere solvers of the random packers: the sphere (or disc) touching three or four given
-//! objects, each a sphere (touched from outside), a plane (the sphere on the side its normal points
-//! to) or a bounding sphere (touched from inside).
-//!
-//! The sphere touching four spheres and the one touching three spheres and a plane (3D), and the
-//! disc touching three discs (2D), follow ESyS's `Sphere3D::FillIn`, `Sphere3D::FillInWP` and
-//! `Sphere2D::FillIn` operation for operation and are bit-identical to them (`fill_in_3d`,
-//! `fill_in_wp_3d`, `fill_in_2d`; reference_data/esys/findings/fillin3.md, fillin5.md,
-//! fillin6.md). A bounding sphere (C, R) touched from inside, `|x - C| = R - r`, squares to the
-//! sphere equation with radius `-R` (ESyS passes it so to FillIn).
-//!
-//! The disc touching two discs and a line (2D) is esys-rs's own arithmetic, as ESyS's
-//! `Sphere2D::FillInWP` is not known (fillin4.md, fillin7.md): each object gives one equation in
-//! the centre `x` and radius `r`, a disc `|x - p_i| = r + r_i`, the line (q, n) `n.(x - q) = r`.
-//! With `y = x - p_1`, subtracting the first disc's squared equation `|y|^2 = (r + r_1)^2` from
-//! the others makes them linear,
-//!   disc i:  d_i.y = (|d_i|^2 - r_i^2 + r_1^2)/2 - r (r_i - r_1),   d_i = p_i - p_1
-//!   line:    n.y   = n.(q - p_1) + r,
-//! so `y = u + r v` (two linear solves with the same matrix), and the first equation becomes the
-//! quadratic `(v.v - 1) r^2 + 2 (u.v - r_1) r + (u.u - r_1^2) = 0`, of which the smaller positive
-//! radius is kept as ESyS keeps it (packers.md §7.4). Those discs agree with ESyS's to about
-//! 1e-15, not to the bit.
-
-use std::cmp::Ordering;
-
-/// One linear equation `row . y = e + r w` of the system.
-#[derive(Clone, Copy)]
-struct Eq<const N: usize> {
-    row: [f64; N],
-    e: f64,
-    w: f64,
-}
-
-fn dot<const N: usize>(a: &[f64; N], b: &[f64; N]) -> f64 {
-    let mut s = 0.0;
-    for k in 0..N {
-        s += a[k] * b[k];
-    }
-    s
-}
-
-/// Gaussian elimination with partial pivoting; none if the matrix is singular (a pivot below
-/// 1e-12 of the largest row entry: the objects are coplanar or collinear).
-fn solve<const N: usize>(mut a: [[f64; N]; N], mut b: [[f64; 2]; N]) -> Option<[[f64; 2]; N]> {
-    let scale = a.iter().flatten().fold(0.0f64, |m, x| m.max(x.abs()));
-    if scale == 0.0 || !scale.is_finite() {
-        return None;
-    }
-    for c in 0..N {
-        let p = (c..N).max_by(|&i, &j| a[i][c].abs().total_cmp(&a[j][c].abs()))?;
-        if a[p][c].abs() < 1e-12 * scale {
-            return None;
-        }
-        a.swap(c, p);
-        b.swap(c, p);
-        let (pivot_row, pivot_b) = (a[c], b[c]);
-        for (row, rb) in a.iter_mut().zip(b.iter_mut()).skip(c + 1) {
-            let f = row[c] / pivot_row[c];
-            for (x, y) in row.iter_mut().zip(&pivot_row).skip(c) {
-                *x -= f * y;
-            }
-            for (x, y) in rb.iter_mut().zip(&pivot_b) {
-                *x -= f * y;
-            }
-        }
-    }
-    let mut x = [[0.0; 2]; N];
-    for c in (0..N).rev() {
-        for k in 0..2 {
-            let mut s = b[c][k];
-            for j in c + 1..N {
-                s -= a[c][j] * x[j][k];
-            }
-            x[c][k] = s / a[c][c];
-        }
-    }
-    Some(x)
-}
-
-/// The smallest positive root of `a r^2 + 2 h r + c = 0`.
-fn smallest_positive_root(a: f64, h: f64, c: f64) -> Option<f64> {
-    let roots: Vec<f64> = if a.abs() < 1e-12 {
-        if h == 0.0 {
-            return None;
-        }
-        vec![-c / (2.0 * h)]
-    } else {
-        let disc = h * h - a * c;
-        if disc < 0.0 {
-            return None;
-        }
-        let s = disc.sqrt();
-        vec![(-h - s) / a, (-h + s) / a]
-    };
-    roots
-        .into_iter()
-        .filter(|r| *r > 0.0 && r.is_finite())
-        .min_by(f64::total_cmp)
-}
-
-/// Solve the system of `eqs` with the first disc `(p1, r1)`: the centre `p1 + u + r v` and `r`.
-fn finish<const N: usize>(p1: [f64; N], r1: f64, eqs: [Eq<N>; N]) -> Option<([f64; N], f64)> {
-    let a = eqs.map(|q| q.row);
-    let b = eqs.map(|q| [q.e, q.w]);
-    let Some(x) = solve(a, b) else {
-        return joint(p1, r1, &eqs);
-    };
-    let u: [f64; N] = std::array::from_fn(|k| x[k][0]);
-    let v: [f64; N] = std::array::from_fn(|k| x[k][1]);
-    let a = dot(&v, &v) - 1.0;
-    let r = smallest_positive_root(a, dot(&u, &v) - r1, dot(&u, &u) - r1 * r1)?;
-    Some((std::array::from_fn(|k| p1[k] + u[k] + r * v[k]), r))
-}
-
-/// The fit when the centre's matrix is singular but the system in centre and radius together is
-/// not: two discs of one radius mirrored about a point of the line's normal (a grain's two
-/// halves beside a box wall), where `d_2` along the wall's normal makes two rows parallel and
-/// fixes `r` instead of a direction. ESyS fits these (300 of 300 oracle cases,
-/// reference_data/esys/findings/grain_fits.md). The `N` equations `row.y - w r = e` in the
-/// `N + 1` unknowns `z = (y, r)` leave the line `z0 + t k`, with `k` the generalised cross
-/// product of the rows (signed `N x N` minors) and `z0` the solution with the unknown of the
-/// largest minor set to 0; the first disc's equation `|y|^2 = (r + r_1)^2` becomes a quadratic
-/// in `t`, whose two roots give two fits of one radius; ESyS's choice between them is kept
-/// (below).
-fn joint<const N: usize>(p1: [f64; N], r1: f64, eqs: &[Eq<N>; N]) -> Option<([f64; N], f64)> {
-    // column j of the N x (N + 1) matrix: the centre's coordinates, then -w for r
-    let col = |i: usize, j: usize| if j < N { eqs[i].row[j] } else { -eqs[i].w };
-    let minor = |skip: usize| -> f64 {
-        let cols: Vec<usize> = (0..=N).filter(|&j| j != skip).collect();
-        det(&std::array::from_fn::<[f64; N], N, _>(|i| {
-            std::array::from_fn(|c| col(i, cols[c]))
-        }))
-    };
-    let minors: Vec<f64> = (0..=N).map(minor).collect();
-    let k: Vec<f64> = minors
-        .iter()
-        .enumerate()
-        .map(|(j, m)| if j % 2 == 0 { *m } else { -m })
-        .collect();
-    let skip = (0..=N).max_by(|&i, &j| minors[i].abs().total_cmp(&minors[j].abs()))?;
-    let scale = k.iter().fold(0.0f64, |m, x| m.max(x.abs()));
-    if scale == 0.0 || !scale.is_finite() {
-        return None;
-    }
-    let cols: Vec<usize> = (0..=N).filter(|&j| j != skip).collect();
-    let a: [[f64; N]; N] = std::array::from_fn(|i| std::array::from_fn(|c| col(i, cols[c])));
-    let b: [[f64; 2]; N] = std::array::from_fn(|i| [eqs[i].e, 0.0]);
-    let x = solve(a, b)?;
-    let mut z0 = vec![0.0; N + 1];
-    for (c, &j) in cols.iter().enumerate() {
-        z0[j] = x[c][0];
-    }
-    // |y0 + t ky|^2 = (r0 + t kr + r_1)^2
-    let (y0, ky): ([f64; N], [f64; N]) = (
-        std::array::from_fn(|c| z0[c]),
-        std::array::from_fn(|c| k[c]),
-    );
-    let (s0, kr) = (z0[N] + r1, k[N]);
-    let qa = dot(&ky, &ky) - kr * kr;
-    let qh = dot(&y0, &ky) - s0 * kr;
-    let qc = dot(&y0, &y0) - s0 * s0;
-    let disc = qh * qh - qa * qc;
-    if qa.abs() < 1e-12 * scale * scale || disc < 0.0 {
-        return None;
-    }
-    let root = disc.sqrt();
-    let fits = [(-qh - root) / qa, (-qh + root) / qa].map(|t| {
-        let c: [f64; N] = std::array::from_fn(|c| p1[c] + y0[c] + t * ky[c]);
-        (c, z0[N] + t * kr)
-    });
-    // the singular matrix makes `kr` zero: both fits have one radius, and ESyS keeps the one
-    // with the smaller y, then the smaller x (oracle: 600 of 600; grain_fits.md §3)
-    fits.into_iter()
-        .filter(|(_, r)| *r > 0.0 && r.is_finite())
-        .min_by(|a, b| {
-            let (x, y) = (a.0.iter().rev(), b.0.iter().rev());
-            x.partial_cmp(y).unwrap_or(Ordering::Equal)
-        })
-}
-
-/// The determinant of a 2 x 2 or 3 x 3 matrix (the only sizes the packers use).
-fn det<const N: usize>(m: &[[f64; N]; N]) -> f64 {
-    let e = |i: usize, j: usize| m[i][j];
-    match N {
-        2 => e(0, 0) * e(1, 1) - e(0, 1) * e(1, 0),
-        3 => {
-            e(0, 0) * (e(1, 1) * e(2, 2) - e(1, 2) * e(2, 1))
-                - e(0, 1) * (e(1, 0) * e(2, 2) - e(1, 2) * e(2, 0))
-                + e(0, 2) * (e(1, 0) * e(2, 1) - e(1, 1) * e(2, 0))
-        }
-        // the packers fit in 2D and 3D only; NaN makes any other size no fit
-        _ => f64::NAN,
-    }
-}
-
-/// The equation of sphere `(p, r)` relative to the first sphere `(p1, r1)`.
-fn sphere_eq<const N: usize>(p1: [f64; N], r1: f64, p: [f64; N], r: f64) -> Eq<N> {
-    let d: [f64; N] = std::array::from_fn(|k| p[k] - p1[k]);
-    Eq {
-        row: d,
-        e: 0.5 * (dot(&d, &d) - r * r + r1 * r1),
-        w: -(r - r1),
-    }
-}
-
-/// The equation of the plane through `q` with unit normal `n` (the sphere on the `n` side).
-fn plane_eq<const N: usize>(p1: [f64; N], q: [f64; N], n: [f64; N]) -> Eq<N> {
-    let d: [f64; N] = std::array::from_fn(|k| q[k] - p1[k]);
-    Eq {
-        row: n,
-        e: dot(&n, &d),
-        w: 1.0,
-    }
-}
+//! objects, each a sphere (touched from outside), a plane or line, or a bounding sphere (touched
+//! from inside), computed as ESyS-Particle's own solvers compute them, operation for operation:
+//! `Sphere3D::FillIn` (four spheres), `Sphere3D::FillInWP` (three spheres and a plane),
+//! `Sphere2D::FillIn` (three discs) and `Sphere2D::FillInWP` (two discs and a line), each fitted
+//! black box to the library through its exported functions (reference_data/esys/findings/
+//! fillin3.md, fillin5.md, fillin6.md, fillin9.md). The first three are bit-identical to ESyS's on
+//! every oracle vector and probe; the last on every exactly representable probe and 89 % of
+//! generic fits, a few ulp off otherwise. A bounding sphere (C, R) touched from inside,
+//! `|x - C| = R - r`, is the sphere of radius `-R` (ESyS passes it so to FillIn).
 
 /// The disc touching the discs `s` (centres in the plane), computed as ESyS's
 /// `Sphere2D::FillIn(p1, p2, p3, r1, r2, r3)` computes it, so that its packings keep ESyS's
@@ -411,39 +207,125 @@ fn fill_in_wp_3d(
     Some((std::array::from_fn(|i| q[i] + local[i]), r))
 }
 
-/// The sphere touching the spheres `s[0..N]` and, with `plane` some, the plane (then only
-/// `s[0..N-1]` are used). `N` is 3 in 3D and 2 in 2D (discs in the plane z = const).
+/// The disc touching two discs and a line, as ESyS's `Sphere2D::FillInWP(p1, p2, Q, D, r1, r2)`
+/// computes it (fitted black box, findings/fillin9.md: bit-exact on every grid-valued probe of
+/// axis lines and on 89 % of fits with generic doubles; decisions everywhere). The line runs
+/// through Q along D; the arithmetic is relative to a point O = Q - 2 (|t1| + |t2|) D̂ behind Q
+/// on the line (t_i the discs' coordinates along it), with the normal turned towards disc 1 (disc
+/// 2 behind the line: no disc). The circle-difference row gives the centre on a line in the
+/// free coordinate (x, or y where the row is nearly parallel to x); the quadratic is disc 1's;
+/// the smaller positive radius is kept and the radius returned is n.(local centre).
+fn fill_in_wp_2d(s: [([f64; 2], f64); 2], q: [f64; 2], d: [f64; 2]) -> Option<([f64; 2], f64)> {
+    let dot = |a: [f64; 2], b: [f64; 2]| a[0] * b[0] + a[1] * b[1];
+    let len = dot(d, d).sqrt();
+    let dh = [d[0] / len, d[1] / len];
+    let mut n = [dh[1], -dh[0]];
+    let [(p1, r1), (p2, r2)] = s;
+    let rel = |p: [f64; 2]| [p[0] - q[0], p[1] - q[1]];
+    let t = |p: [f64; 2]| (p[0] - q[0]) * dh[0] + (p[1] - q[1]) * dh[1];
+    let c = 2.0 * (t(p1).abs() + t(p2).abs());
+    let o = [q[0] - c * dh[0], q[1] - c * dh[1]];
+    if dot(n, rel(p1)) < 0.0 {
+        n = [-n[0], -n[1]];
+    }
+    if dot(n, rel(p2)) < 0.0 {
+        return None;
+    }
+    let (a1, a2) = ([p1[0] - o[0], p1[1] - o[1]], [p2[0] - o[0], p2[1] - o[1]]);
+    let a = [a2[0] - a1[0], a2[1] - a1[1]];
+    let e0 = 0.5 * (((dot(a2, a2) - dot(a1, a1)) - r2 * r2) + r1 * r1);
+    let e1 = r1 - r2;
+    let row = [a[0] - e1 * n[0], a[1] - e1 * n[1]];
+    // measured: the exact cases with e0 == 0 fail
+    if e0 == 0.0 {
+        return None;
+    }
+    // a row (nearly) parallel to x takes y as the parameter (Sphere2D::NearZero, 1e-8)
+    let y_free = (2.0 * row[1]).abs() < 1e-8;
+    let (v0, v1) = if y_free {
+        if row[0] == 0.0 {
+            return None;
+        }
+        ([e0 / row[0], 0.0], [-row[1] / row[0], 1.0])
+    } else {
+        ([0.0, e0 / row[1]], [1.0, -row[0] / row[1]])
+    };
+    let (rad0, rad1) = (dot(n, v0), dot(n, v1));
+    let sr = rad0 + r1;
+    let qa = dot(v1, v1) - rad1 * rad1;
+    let qb = 2.0 * (((dot(v0, v1) - a1[0] * v1[0]) - a1[1] * v1[1]) - sr * rad1);
+    let qc = (dot(v0, v0) + (dot(a1, a1) - 2.0 * dot(a1, v0))) - sr * sr;
+    let centre = |z: f64| {
+        let local = [v0[0] + v1[0] * z, v0[1] + v1[1] * z];
+        ([o[0] + local[0], o[1] + local[1]], dot(n, local))
+    };
+    let zs: Vec<f64> = if qa == 0.0 {
+        if qb == 0.0 {
+            return None;
+        }
+        let z = -qc / qb;
+        // the linear case with y free returns its disc whatever its radius (measured)
+        if y_free {
+            return Some(centre(z));
+        }
+        vec![z]
+    } else {
+        let disc = qb * qb - 4.0 * qa * qc;
+        if disc.is_nan() || disc < 0.0 {
+            return None;
+        }
+        let root = disc.sqrt();
+        vec![(-qb - root) / (2.0 * qa), (-qb + root) / (2.0 * qa)]
+    };
+    let mut best: Option<(f64, f64)> = None;
+    for z in zs {
+        let r = rad0 + rad1 * z;
+        if r > 0.0 && best.is_none_or(|(_, rb)| r < rb) {
+            best = Some((z, r));
+        }
+    }
+    best.map(|(z, _)| centre(z))
+}
+
+/// The sphere touching the spheres `s[0..N]` or, with `plane` some, `s[0..N-1]` and the plane,
+/// as ESyS's solvers take it: in 3D the plane through Q with normal N, in 2D the line through
+/// Q along the direction D (`Sphere2D::FillInWP`'s argument). `N` is 3 in 3D and 2 in 2D (discs
+/// in the plane z = const).
 pub fn fit<const N: usize>(
     s: &[([f64; N], f64)],
     plane: Option<([f64; N], [f64; N])>,
 ) -> Option<([f64; N], f64)> {
-    let (p1, r1) = s[0];
     let n_spheres = if plane.is_some() { N } else { N + 1 };
     if s.len() < n_spheres {
         return None;
     }
-    if N == 2 && plane.is_none() {
-        let disc = |i: usize| ([s[i].0[0], s[i].0[1]], s[i].1);
-        let (c, r) = fill_in_2d([disc(0), disc(1), disc(2)])?;
-        return Some((std::array::from_fn(|k| c[k]), r));
-    }
-    if N == 3 {
-        let ball = |i: usize| ([s[i].0[0], s[i].0[1], s[i].0[2]], s[i].1);
-        let v3 = |v: [f64; N]| [v[0], v[1], v[2]];
-        let (c, r) = match plane {
-            None => fill_in_3d([ball(0), ball(1), ball(2), ball(3)])?,
-            Some((q, n)) => fill_in_wp_3d([ball(0), ball(1), ball(2)], v3(q), v3(n))?,
-        };
-        return Some((std::array::from_fn(|k| c[k]), r));
-    }
-    let mut eqs = Vec::with_capacity(N);
-    for &(p, r) in &s[1..n_spheres] {
-        eqs.push(sphere_eq(p1, r1, p, r));
-    }
-    if let Some((q, n)) = plane {
-        eqs.push(plane_eq(p1, q, n));
-    }
-    finish(p1, r1, eqs.try_into().ok()?)
+    let two = |v: [f64; N]| [v[0], v[1]];
+    let three = |v: [f64; N]| [v[0], v[1], v[2]];
+    let (c, r): (Vec<f64>, f64) = match (N, plane) {
+        (2, None) => {
+            let disc = |i: usize| (two(s[i].0), s[i].1);
+            let (c, r) = fill_in_2d([disc(0), disc(1), disc(2)])?;
+            (c.to_vec(), r)
+        }
+        (2, Some((q, d))) => {
+            let disc = |i: usize| (two(s[i].0), s[i].1);
+            let (c, r) = fill_in_wp_2d([disc(0), disc(1)], two(q), two(d))?;
+            (c.to_vec(), r)
+        }
+        (3, None) => {
+            let ball = |i: usize| (three(s[i].0), s[i].1);
+            let (c, r) = fill_in_3d([ball(0), ball(1), ball(2), ball(3)])?;
+            (c.to_vec(), r)
+        }
+        (3, Some((q, n))) => {
+            let ball = |i: usize| (three(s[i].0), s[i].1);
+            let (c, r) = fill_in_wp_3d([ball(0), ball(1), ball(2)], three(q), three(n))?;
+            (c.to_vec(), r)
+        }
+        // the packers fit in 2D and 3D only
+        _ => return None,
+    };
+    Some((std::array::from_fn(|k| c[k]), r))
 }
 
 #[cfg(test)]
@@ -600,6 +482,41 @@ mod tests {
             &[0, 1, 2, 3],
         );
         assert_eq!(fits, 521);
+    }
+
+    #[test]
+    fn sphere2d_fill_in_wp_is_esys_s_on_axis_lines() {
+        // inputs p1 p2 Q D (x y z) r1 r2; kind A: lines along an axis (the packers' walls), G:
+        // general directions. Every decision is ESyS's; on axis lines 408 of the 458 fits are
+        // bit-equal and the rest differ by a few ulp (findings/fillin9.md: the rounding of the
+        // shifted origin is not fully known), on general lines the recipe is not ESyS's.
+        let path = format!(
+            "{}/reference_data/esys/findings/fillin/fillinwp2d_vectors.txt",
+            env!("CARGO_MANIFEST_DIR")
+        );
+        let text = std::fs::read_to_string(path).unwrap();
+        let (mut decisions, mut cases, mut exact, mut worst) = (0, 0, 0, 0.0f64);
+        for line in text.lines().filter(|l| !l.starts_with('#')) {
+            let f: Vec<&str> = line.split_whitespace().collect();
+            let v: Vec<f64> = f[1..=14].iter().map(|t| hex_f64(t)).collect();
+            let s = [([v[0], v[1]], v[12]), ([v[3], v[4]], v[13])];
+            let got = fill_in_wp_2d(s, [v[6], v[7]], [v[9], v[10]]);
+            let ok = f[15] == "1";
+            cases += 1;
+            decisions += usize::from(got.is_some() == ok);
+            if let (Some((c, r)), true, "A") = (got, ok, f[0]) {
+                let want = [16, 17, 19].map(|k| hex_f64(f[k]));
+                let d = (c[0] - want[0])
+                    .abs()
+                    .max((c[1] - want[1]).abs())
+                    .max((r - want[2]).abs());
+                worst = worst.max(d);
+                exact += usize::from(d == 0.0);
+            }
+        }
+        assert_eq!(decisions, cases, "decisions");
+        assert_eq!(exact, 408, "bit-equal fits on axis lines");
+        assert!(worst < 1e-9, "largest difference on axis lines {worst:e}");
     }
 
     #[test]
