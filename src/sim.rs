@@ -114,8 +114,8 @@ pub struct Simulation {
     /// Neighbour rebuilds that removed particles; only the first [`REMOVALS_WARNED`] are warned
     /// one by one (a slope deck removes at hundreds of rebuilds), the rest at the run's end.
     removal_steps: u64,
-    /// Particles that left the domain (ESyS's table widened to whole cells) in a deck with linear
-    /// damping. ESyS drops them from every listing and saver, but goes on moving them under
+    /// Particles that left the domain (ESyS's table widened to whole cells), in a deck without
+    /// local damping. ESyS drops them from every listing and saver, but goes on moving them under
     /// gravity, damping and their interactions ([`Simulation::lost_pairs`]) while they are within
     /// one cell beyond the face, lists them again when they come back, and their displacement
     /// still triggers neighbour rebuilds ([`Simulation::keeps_lost`]; findings/lost_contacts/).
@@ -942,22 +942,23 @@ impl Simulation {
         self.rebuild_neighbours();
     }
 
-    /// ESyS's rebuild rule: some particle moved more than skin/2 since the last rebuild.
-    /// Whether particles that leave the table go on moving (see [`Simulation::lost`]): with a
-    /// linear damping group, yes (measured: deck_2d's rebuild steps after a disc fell out, and
-    /// particle_api with LinDampingPrms, every file ESyS's only so); with local damping or none,
-    /// no (particle_api as it is: an out-of-domain particle stays listed for 500 steps, no
-    /// rebuild; findings/laws_stale.md §2).
+    /// Whether particles that leave the table go on moving (see [`Simulation::lost`]): yes, unless
+    /// a local damping group is present (measured: deck_2d's rebuild steps after a disc fell
+    /// out; particle_api with LinDampingPrms, every file ESyS's only so; lost_return and
+    /// lost_return_undamped, a particle that comes back with or without damping); with local
+    /// damping, no (particle_api as it is: an out-of-domain particle stays listed for 500 steps,
+    /// no rebuild; findings/laws_stale.md §2).
     fn keeps_lost(&self) -> bool {
-        self.damping.iter().any(|d| {
+        !self.damping.iter().any(|d| {
             matches!(
                 d.kind,
-                crate::interactions::damping::DampingKind::Linear { .. }
+                crate::interactions::damping::DampingKind::Local { .. }
             )
         })
     }
 
-    /// Lost particles count too (see [`Simulation::lost`]).
+    /// ESyS's rebuild rule: some particle moved more than skin/2 since the last rebuild; the
+    /// particles that left the domain count too (see [`Simulation::lost`]).
     fn needs_rebuild(&self) -> bool {
         let lim = 0.25 * self.skin * self.skin;
         let moved = |p: &Particles| {

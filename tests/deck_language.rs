@@ -35,26 +35,34 @@ fn python3_subset_prints_what_cpython_prints() {
     );
 }
 
-#[test]
-fn standard_library_prints_what_cpython_prints() {
+/// `deck` (in tests/decks) run by `python` and by esys-rs, each in its own copy of the folder:
+/// the same standard output. Returns what `python` printed.
+fn prints_as(python: &str, deck: &str) -> std::process::Output {
     let dir = common::root().join("tests/decks");
     let (theirs, ours) = (common::stage(&dir), common::stage(&dir));
-    let py = Command::new("python3")
-        .arg("stdlib_py3.py")
+    let py = Command::new(python)
+        .arg(deck)
         .current_dir(theirs.path())
         .output()
-        .expect("python3 is on PATH (CI installs it)");
+        .unwrap_or_else(|e| panic!("{python} (CI installs it): {e}"));
     assert!(
         py.status.success(),
-        "CPython failed: {}",
+        "{python} failed: {}",
         String::from_utf8_lossy(&py.stderr)
     );
-    let out = common::run(ours.path(), "stdlib_py3.py", &[], 1);
-    common::check_ok(&out, "esys-rs on stdlib_py3.py");
+    let out = common::run(ours.path(), deck, &[], 1);
+    common::check_ok(&out, &format!("esys-rs on {deck}"));
     assert_eq!(
         String::from_utf8_lossy(&out.stdout),
         String::from_utf8_lossy(&py.stdout)
     );
+    py
+}
+
+#[test]
+fn standard_library_prints_what_cpython_prints() {
+    let dir = common::root().join("tests/decks");
+    let py = prints_as("python3", "stdlib_py3.py");
     // check sees the folders it makes and the files it copies, moves and removes, in memory:
     // the same output, and nothing written
     let dry = common::stage(&dir);
@@ -284,22 +292,5 @@ fn a_deck_that_grows_forever_gets_a_memory_error() {
 /// differ on purpose: README.)
 #[test]
 fn install_info_answers_as_esys_s_does() {
-    let dir = common::root().join("tests/decks");
-    let (theirs, ours) = (common::stage(&dir), common::stage(&dir));
-    let py = Command::new("/usr/bin/python3")
-        .arg("install_info.py")
-        .current_dir(theirs.path())
-        .output()
-        .expect("Debian's python3 (CI installs esys-particle)");
-    assert!(
-        py.status.success(),
-        "ESyS's python failed: {}",
-        String::from_utf8_lossy(&py.stderr)
-    );
-    let out = common::run(ours.path(), "install_info.py", &[], 1);
-    common::check_ok(&out, "esys-rs on install_info.py");
-    assert_eq!(
-        String::from_utf8_lossy(&out.stdout),
-        String::from_utf8_lossy(&py.stdout)
-    );
+    prints_as("/usr/bin/python3", "install_info.py");
 }

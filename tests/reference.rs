@@ -273,6 +273,7 @@ cases!(
     lost_contact,
     lost_meets,
     lost_return,
+    lost_return_undamped,
     column_small,
     api_mix,
     column_small_30k,

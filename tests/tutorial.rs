@@ -184,11 +184,11 @@ fn bingle_chk_writes_esys_s_checkpoints() {
 }
 
 /// The shear cell (2D, bonded walls under a servo, two helper modules): ESyS's first 2000 saver
-/// rows. The packing is ESyS's disc for disc, to 7e-13 (the tangent solver's round-off), so the
-/// runs agree to round-off at the saver's scale: every number within 1e-11 (the savers' 11
-/// printed digits) of its file's largest value. The walls' shear forces start as round-off noise
-/// (2e-5 against the normal force's 400) and differ there in their 6th digit, 2e-10 absolute;
-/// the wall's position parts at the 11th digit at row 3259 (tutorial_rerun.md).
+/// rows. Its 511 discs are ESyS's (the 2D wall solver: findings/fillin9.md), so the kinetic
+/// energy and the wall position are ESyS's in every row here (in the whole run: 61 170 and
+/// 12 806 rows of 100 000); the walls' forces start as round-off noise (2e-5 against the normal
+/// force's 400) and part in their last printed digit from row 1626, so there every number is
+/// held to 1e-11 of its file's largest value (the savers' 11 printed digits).
 #[test]
 fn shearcell_follows_esys_for_its_first_2000_rows() {
     let all = listings();
@@ -206,8 +206,20 @@ fn shearcell_follows_esys_for_its_first_2000_rows() {
                 .map(|l| l.split_whitespace().map(|w| w.parse().unwrap()).collect())
                 .collect()
         };
-        let want = rows(&std::fs::read_to_string(reference("shearcell").join(f)).unwrap());
-        let got = rows(&std::fs::read_to_string(dir.path().join(f)).unwrap());
+        let want_text = std::fs::read_to_string(reference("shearcell").join(f)).unwrap();
+        let got_text = std::fs::read_to_string(dir.path().join(f)).unwrap();
+        if f != "out_Force.dat" {
+            for (k, (a, b)) in got_text
+                .lines()
+                .zip(want_text.lines())
+                .take(2001)
+                .enumerate()
+            {
+                assert_eq!(a, b, "{f}: row {k}");
+            }
+        }
+        let want = rows(&want_text);
+        let got = rows(&got_text);
         assert_eq!(got.len(), want.len(), "{f}: rows");
         let columns = want[0].len();
         let scale = want.iter().flatten().map(|x| x.abs()).fold(0.0, f64::max);

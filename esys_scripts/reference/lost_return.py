@@ -4,12 +4,16 @@
 # 22.4 (within the cell beyond the face: it comes back and is listed again), C to 22.6 (beyond:
 # deleted); B rests on a floor wall. A Runnable
 # writes the particle count whenever it changes, and a saver A's and C's positions while listed.
-# usage: esysparticle lost_return.py [NWORKERS]
+# With "undamped", no damping group: ESyS moves the particles that left all the same.
+# usage: esysparticle lost_return.py [undamped] [NWORKERS]
 import sys, math
 from esys.lsm import *
 from esys.lsm.util import *
 
-nw = int(sys.argv[1]) if len(sys.argv) > 1 else 1
+args = sys.argv[1:]
+undamped = "undamped" in args
+args = [a for a in args if a != "undamped"]
+nw = int(args[0]) if args else 1
 sim = LsmMpi(numWorkerProcesses=nw, mpiDimList=[nw, 1, 1])
 sim.initNeighbourSearch(particleType="NRotSphere", gridSpacing=2.5, verletDist=0.1)
 sim.setSpatialDomain(BoundingBox(Vec3(-20, -20, -20), Vec3(20, 20, 20)))
@@ -26,7 +30,8 @@ sim.createInteractionGroup(GravityPrms(name="g", acceleration=Vec3(0, 0, -g)))
 sim.createInteractionGroup(NRotElasticPrms(name="e", normalK=10.0, scaling=False))
 sim.createWall(name="floor", posn=Vec3(0, 0, -19.5), normal=Vec3(0, 0, 1))
 sim.createInteractionGroup(NRotElasticWallPrms(name="fw", wallName="floor", normalK=1000.0))
-sim.createInteractionGroup(LinDampingPrms(name="d", viscosity=1e-9, maxIterations=10))
+if not undamped:
+    sim.createInteractionGroup(LinDampingPrms(name="d", viscosity=1e-9, maxIterations=10))
 sim.createFieldSaver(
     TaggedParticleVectorFieldSaverPrms(
         fieldName="position", fileName="thrown.dat", fileFormat="RAW_SERIES",

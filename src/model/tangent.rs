@@ -179,29 +179,8 @@ fn fill_in_wp_3d(
     let qa = dot(v1, v1) - rad1 * rad1;
     let qb = 2.0 * dot(w, v1) - 2.0 * sr * rad1;
     let qc = (dot(v0, v0) + (n2(p3) - 2.0 * dot(p3, v0))) - sr * sr;
-    let zs: Vec<f64> = if qa == 0.0 {
-        // spheres of one radius on a z wall: the quadratic is linear (fillin6.md; qb = 0 too
-        // was not measured and gives no sphere)
-        if qb == 0.0 {
-            return None;
-        }
-        vec![-qc / qb]
-    } else {
-        let d = qb * qb - 4.0 * qa * qc;
-        if d.is_nan() || d < 0.0 {
-            return None;
-        }
-        let root = d.sqrt();
-        vec![(-qb - root) / (2.0 * qa), (-qb + root) / (2.0 * qa)]
-    };
-    let mut best: Option<(f64, f64)> = None;
-    for z in zs {
-        let r = rad0 + rad1 * z;
-        if r > 0.0 && best.is_none_or(|(_, rb)| r < rb) {
-            best = Some((z, r));
-        }
-    }
-    let (z, _) = best?;
+    // spheres of one radius on a z wall make the quadratic linear (fillin6.md)
+    let z = smaller_radius(wall_roots(qa, qb, qc)?, rad0, rad1)?;
     let local: [f64; 3] = std::array::from_fn(|i| v0[i] + v1[i] * z);
     let r = dot(n, local);
     Some((std::array::from_fn(|i| q[i] + local[i]), r))
@@ -259,24 +238,32 @@ fn fill_in_wp_2d(s: [([f64; 2], f64); 2], q: [f64; 2], d: [f64; 2]) -> Option<([
         let local = [v0[0] + v1[0] * z, v0[1] + v1[1] * z];
         ([o[0] + local[0], o[1] + local[1]], dot(n, local))
     };
-    let zs: Vec<f64> = if qa == 0.0 {
-        if qb == 0.0 {
-            return None;
-        }
-        let z = -qc / qb;
-        // the linear case with y free returns its disc whatever its radius (measured)
-        if y_free {
-            return Some(centre(z));
-        }
-        vec![z]
-    } else {
-        let disc = qb * qb - 4.0 * qa * qc;
-        if disc.is_nan() || disc < 0.0 {
-            return None;
-        }
-        let root = disc.sqrt();
-        vec![(-qb - root) / (2.0 * qa), (-qb + root) / (2.0 * qa)]
-    };
+    // the linear case with y free returns its disc whatever its radius (measured)
+    if qa == 0.0 && y_free {
+        return (qb != 0.0).then(|| centre(-qc / qb));
+    }
+    let z = smaller_radius(wall_roots(qa, qb, qc)?, rad0, rad1)?;
+    Some(centre(z))
+}
+
+/// The roots of the wall solvers' quadratic `qa z^2 + qb z + qc = 0` as ESyS takes them,
+/// `(-qb -+ sqrt(qb^2 - 4 qa qc)) / (2 qa)`, or the one of the linear equation when `qa` is
+/// exactly 0; none for a negative or NaN discriminant or `qa = qb = 0` (not measured).
+fn wall_roots(qa: f64, qb: f64, qc: f64) -> Option<Vec<f64>> {
+    if qa == 0.0 {
+        return (qb != 0.0).then(|| vec![-qc / qb]);
+    }
+    let d = qb * qb - 4.0 * qa * qc;
+    if d.is_nan() || d < 0.0 {
+        return None;
+    }
+    let root = d.sqrt();
+    Some(vec![(-qb - root) / (2.0 * qa), (-qb + root) / (2.0 * qa)])
+}
+
+/// Of the roots `zs`, the one whose radius `rad0 + rad1 z` is the smallest positive (the first
+/// on a tie: the library compares with `<`).
+fn smaller_radius(zs: Vec<f64>, rad0: f64, rad1: f64) -> Option<f64> {
     let mut best: Option<(f64, f64)> = None;
     for z in zs {
         let r = rad0 + rad1 * z;
@@ -284,7 +271,7 @@ fn fill_in_wp_2d(s: [([f64; 2], f64); 2], q: [f64; 2], d: [f64; 2]) -> Option<([
             best = Some((z, r));
         }
     }
-    best.map(|(z, _)| centre(z))
+    best.map(|(z, _)| z)
 }
 
 /// The sphere touching the spheres `s[0..N]` or, with `plane` some, `s[0..N-1]` and the plane,

@@ -139,3 +139,17 @@ def read_global(name):
 
 
 print(made_0, made_1, read_global("made_1"), "nothere" in globals())
+# with: files are closed (and written) when the block ends; new-style classes
+with open("with_test.txt", "w") as fh, open("with_test2.txt", "w") as fh2:
+    fh.write("a line\n")
+    fh2.write("%d %s\n" % (3, "x"))
+with open("with_test.txt") as fh:
+    print(fh.read().strip(), open("with_test2.txt").read().split())
+
+
+class Holder(object):
+    def __init__(self, v):
+        self.v = v
+
+
+print(Holder(5).v, isinstance(Holder(1), Holder))

@@ -55,6 +55,13 @@ impl Stmt {
                     .collect(),
             ),
             While(c, body, _) => (vec![c], vec![body.as_slice()]),
+            With(items, body, _) => (
+                items
+                    .iter()
+                    .flat_map(|(e, t)| std::iter::once(e).chain(t.as_ref()))
+                    .collect(),
+                vec![body.as_slice()],
+            ),
             Return(e, _) | Raise(e, _) => (e.iter().collect(), vec![]),
             Def(f) => (vec![], vec![f.body.as_slice()]),
             Class(_, bases, body, _) => (bases.iter().collect(), vec![body.as_slice()]),
@@ -137,6 +144,8 @@ pub enum Stmt {
     If(Vec<(Expr, Vec<Stmt>)>, Option<Vec<Stmt>>, Sp),
     For(Expr, Expr, Vec<Stmt>, Option<Vec<Stmt>>, Sp),
     While(Expr, Vec<Stmt>, Sp),
+    /// `with a as x, b as y:` (files only): each item's expression and optional target.
+    With(Vec<(Expr, Option<Expr>)>, Vec<Stmt>, Sp),
     Break(Sp),
     Continue(Sp),
     Pass,

@@ -391,6 +391,7 @@ impl Interp {
                     }
                 }
             }
+            Stmt::With(items, body, sp) => self.exec_with(items, body, *sp)?,
             Stmt::Break(_) => return Err(Ctl::Break),
             Stmt::Continue(_) => return Err(Ctl::Continue),
             Stmt::Pass => {}
@@ -750,6 +751,50 @@ impl Interp {
         }
     }
 
+    /// `with open(...) as f:`: the deck language's context managers are files, closed (and
+    /// flushed) when the block ends, however it ends.
+    fn exec_with(&mut self, items: &[(Expr, Option<Expr>)], body: &[Stmt], sp: Sp) -> R<()> {
+        let mut files = Vec::new();
+        let mut r = Ok(());
+        for (e, target) in items {
+            let v = match self.eval(e) {
+                Ok(v) => v,
+                Err(err) => {
+                    r = Err(err);
+                    break;
+                }
+            };
+            let Value::File(f) = &v else {
+                r = Err(self.err(
+                    e.sp(),
+                    format!(
+                        "'with' takes a file (open(...)) in the deck language, found {}",
+                        v.type_name()
+                    ),
+                ));
+                break;
+            };
+            files.push(f.clone());
+            if let Some(t) = target {
+                if let Err(err) = self.assign(t, v.clone()) {
+                    r = Err(err);
+                    break;
+                }
+            }
+        }
+        if r.is_ok() {
+            r = self.exec_block(body);
+        }
+        for f in files.iter().rev() {
+            let close = Value::NativeMethod(Box::new(Value::File(f.clone())), Rc::from("close"));
+            let closed = self.call(close, vec![], vec![], sp);
+            if let (Ok(()), Err(e)) = (&r, closed) {
+                r = Err(e);
+            }
+        }
+        r
+    }
+
     // ---------------------------------------------------------------- imports
 
     #[inline(never)] // keeps its large frame off the recursion path (see limits.rs)
@@ -889,6 +934,14 @@ impl Interp {
             "None" => return Ok(Value::None),
             "True" => return Ok(Value::Bool(true)),
             "False" => return Ok(Value::Bool(false)),
+            // the base of new-style classes (`class Loader(object):`), with nothing in it
+            "object" => {
+                return Ok(Value::Class(Rc::new(Class {
+                    name: "object".into(),
+                    bases: Vec::new(),
+                    attrs: RefCell::new(HashMap::new()),
+                })))
+            }
             _ => {}
         }
         if let Some(b) = BUILTINS.iter().find(|b| **b == n) {

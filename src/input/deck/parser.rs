@@ -21,7 +21,6 @@ pub struct Parser<'a> {
 
 const UNSUPPORTED: &[(&str, &str)] = &[
     ("try", "'try'/'except' blocks"),
-    ("with", "'with' statements"),
     ("yield", "generators ('yield')"),
     ("async", "'async'"),
     ("await", "'await'"),
@@ -252,6 +251,25 @@ impl<'a> Parser<'a> {
                         orelse,
                         sp(s0, self.prev_end()),
                     ));
+                    return Ok(());
+                }
+                "with" => {
+                    self.bump();
+                    let mut items = Vec::new();
+                    loop {
+                        let e = self.expr()?;
+                        let target = if self.eat_kw("as") {
+                            Some(self.expr()?)
+                        } else {
+                            None
+                        };
+                        items.push((e, target));
+                        if !self.eat_op(",") {
+                            break;
+                        }
+                    }
+                    let body = self.block()?;
+                    out.push(Stmt::With(items, body, sp(s0, self.prev_end())));
                     return Ok(());
                 }
                 "while" => {

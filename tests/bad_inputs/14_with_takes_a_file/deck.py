@@ -4,5 +4,5 @@ sim = LsmMpi(numWorkerProcesses=1, mpiDimList=[1, 1, 1])
 sim.initNeighbourSearch(particleType="RotSphere", gridSpacing=2.5, verletDist=0.2)
 sim.setTimeStepSize(1.0e-4)
 sim.setNumTimeSteps(10)
-with open("log.txt", "w") as f:
-    f.write("x")
+with sim as s:
+    s.run()
