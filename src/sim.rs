@@ -120,8 +120,10 @@ pub struct Simulation {
     /// one cell beyond the face, lists them again when they come back, and their displacement
     /// still triggers neighbour rebuilds ([`Simulation::keeps_lost`]; findings/lost_contacts/).
     lost: Particles,
-    /// Interactions that touched a particle when it left the domain, and go on (ESyS's).
-    lost_pairs: Vec<crate::interactions::lost::LostPair>,
+    /// The interactions of the particles that left the domain, rebuilt at every neighbour
+    /// rebuild ([`Simulation::refresh_lost_pairs`]; cost: each such particle against every
+    /// particle, fine for the few a deck has at a time, a grid query if many sit in the layer).
+    lost_pairs: Vec<LostPair>,
     /// Forces and moments the lost pairs put on lost particles this step (index into `lost`).
     lost_kicks: Vec<(usize, Vec3, Vec3)>,
     /// The energy budget, when the deck asked for it (`EnergyBudgetSaverPrms`).
