@@ -15,7 +15,7 @@ use crate::interactions::lost::{self, LostPair, Place};
 use crate::interactions::order::{CellOrder, EsysCells};
 use crate::interactions::wall::WallGroup;
 use crate::interactions::GroupSpec;
-use crate::interactions::{Contact, PairGroup, Rebuild, TagFilter};
+use crate::interactions::{PairGroup, Rebuild, TagFilter};
 use crate::math::{Vec3, ESYS_PI};
 use crate::model::domain::Domain;
 use crate::model::particles::{tag_matches, ParticleData, Particles};
@@ -1083,18 +1083,10 @@ impl Simulation {
             let i = self.p.len() - 1;
             self.p.dynamic[i] = self.lost.dynamic[k];
             self.p.translational[i] = self.lost.translational[k];
-            self.wrapped.push(false);
         }
         self.lost.permute(&stay);
-        if !back.is_empty() {
-            let mut order: Vec<usize> = (0..self.p.len()).collect();
-            order.sort_by_key(|&i| self.p.id[i]);
-            self.p.permute(&order);
-            self.wrapped = order
-                .iter()
-                .map(|&i| self.wrapped.get(i).copied().unwrap_or(false))
-                .collect();
-        }
+        // (no wrap flag to carry: they are cleared after every rebuild)
+        self.sort_by_id();
     }
 
     /// At a rebuild, after the particles that left were unlisted: the interactions of the
@@ -1149,15 +1141,8 @@ impl Simulation {
                     .filter(|_| (x1 - x2).norm_squared() <= r0 * r0);
                 let c = match prev {
                     Some(lp) => lp.c.clone(),
-                    None => {
-                        let (k, ks) = g.law.stiffness(r1, r2);
-                        let pos = if g.law.initial_contact_point() {
-                            x2 + (x1 - x2) * (r2 / r0)
-                        } else {
-                            Vec3::zeros()
-                        };
-                        Contact::new(0, 0, Vec3::zeros(), k, ks, pos)
-                    }
+                    // (indices unused: lost pairs find their particles by id)
+                    None => g.law.new_contact([0, 0], Vec3::zeros(), [x1, x2], [r1, r2]),
                 };
                 out.push(LostPair {
                     group: gi,

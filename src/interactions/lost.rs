@@ -9,7 +9,7 @@
 //! keeping its history (the survival rule of [`super::PairGroup::rebuild`]); the particles are
 //! found by id, in the domain or not.
 
-use super::{Contact, Law, PairKin};
+use super::{eval_pair, Contact, Law, Motion};
 use crate::math::Vec3;
 use crate::model::particles::Particles;
 
@@ -30,17 +30,18 @@ pub enum Place {
     Lost(usize),
 }
 
-fn at(place: Place, inside: &Particles, lost: &Particles) -> (Vec3, Vec3, Vec3, f64, f64) {
+/// A particle's position, radius, velocity, spin and inverse mass, in the domain or lost.
+fn at(place: Place, inside: &Particles, lost: &Particles) -> (Vec3, f64, Vec3, Vec3, f64) {
     let (p, i) = match place {
         Place::Inside(i) => (inside, i),
         Place::Lost(i) => (lost, i),
     };
     let im = if p.dynamic[i] { 1.0 / p.mass[i] } else { 0.0 };
-    (p.pos[i], p.vel[i], p.angvel[i], p.radius[i], im)
+    (p.pos[i], p.radius[i], p.vel[i], p.angvel[i], im)
 }
 
 /// Evaluate one lost pair on the current state (the same apart test and law as the group's own
-/// contacts). Returns whether it touches, so that its forces apply.
+/// contacts, [`super::eval_pair`]). Returns whether it touches, so that its forces apply.
 pub fn eval(
     law: &Law,
     lp: &mut LostPair,
@@ -49,30 +50,13 @@ pub fn eval(
     ps: [&Particles; 2],
     dt: f64,
 ) -> bool {
-    let (x1, v1, w1, r1, im1) = at(a, ps[0], ps[1]);
-    let (x2, v2, w2, r2, im2) = at(b, ps[0], ps[1]);
-    let r0 = r1 + r2;
-    if (x1 - x2).norm_squared() >= r0 * r0 && !law.reaches_apart() {
-        lp.c.part(law.keeps_last_force());
-        return false;
-    }
-    let (im1, im2) = if law.needs_mass() {
-        (im1, im2)
-    } else {
-        (0.0, 0.0)
+    let (x1, r1, v1, w1, im1) = at(a, ps[0], ps[1]);
+    let (x2, r2, v2, w2, im2) = at(b, ps[0], ps[1]);
+    let load = |mass: bool| Motion {
+        v: [v1, v2],
+        w: [w1, w2],
+        im: if mass { [im1, im2] } else { [0.0; 2] },
     };
-    let kin = PairKin {
-        x1,
-        x2,
-        v1,
-        v2,
-        w1,
-        w2,
-        r1,
-        r2,
-        im1,
-        im2,
-    };
-    law.eval(&mut lp.c, &kin, dt);
+    eval_pair(law, &mut lp.c, [x1, x2], [r1, r2], load, dt);
     lp.c.touching
 }

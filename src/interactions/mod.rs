@@ -477,8 +477,19 @@ impl Law {
     pub fn count(&self, c: &Contact) -> f64 {
         with_law!(self, l => l.count(c))
     }
-    pub fn eval(&self, c: &mut Contact, k: &PairKin, dt: f64) {
-        with_law!(self, l => l.eval(c, k, dt))
+    /// A new interaction object of p1 at `x[0]` and p2 at `x[1]` (its image with `shift`): the
+    /// law's stiffness of the pair, and ESyS's contact point at creation,
+    /// x2 + (R2/r0)(x1 - x2), which savers print for pairs that have not touched yet (the
+    /// elastic and dashpot laws start at the origin instead).
+    pub fn new_contact(&self, ij: [u32; 2], shift: Vec3, x: [Vec3; 2], r: [f64; 2]) -> Contact {
+        let (k, ks) = self.stiffness(r[0], r[1]);
+        let r0 = r[0] + r[1];
+        let pos = if self.initial_contact_point() {
+            x[1] + (x[0] - x[1]) * (r[1] / r0)
+        } else {
+            Vec3::zeros()
+        };
+        Contact::new(ij[0], ij[1], shift, k, ks, pos)
     }
 }
 
@@ -486,14 +497,6 @@ impl Law {
 #[inline]
 fn eval_contact(law: &Law, c: &mut Contact, pp: &Particles, x1: Vec3, x2: Vec3, dt: f64) {
     let (i, j) = (c.i as usize, c.j as usize);
-    let (r1, r2) = (pp.radius[i], pp.radius[j]);
-    // most candidates are apart: decide that before loading velocities (same test as the laws'
-    // own, `dist^2 < r0^2`, so no pair is treated differently)
-    let r0 = r1 + r2;
-    if (x1 - x2).norm_squared() >= r0 * r0 && !law.reaches_apart() {
-        c.part(law.keeps_last_force());
-        return;
-    }
     let inv_mass = |k: usize| {
         if pp.dynamic[k] {
             1.0 / pp.mass[k]
@@ -501,22 +504,54 @@ fn eval_contact(law: &Law, c: &mut Contact, pp: &Particles, x1: Vec3, x2: Vec3, 
             0.0
         }
     };
-    let (im1, im2) = if law.needs_mass() {
-        (inv_mass(i), inv_mass(j))
-    } else {
-        (0.0, 0.0)
+    let load = |mass: bool| Motion {
+        v: [pp.vel[i], pp.vel[j]],
+        w: [pp.angvel[i], pp.angvel[j]],
+        im: if mass {
+            [inv_mass(i), inv_mass(j)]
+        } else {
+            [0.0; 2]
+        },
     };
+    eval_pair(law, c, [x1, x2], [pp.radius[i], pp.radius[j]], load, dt);
+}
+
+/// The velocities, spins and inverse masses (0 unless the law asks) of a pair's particles.
+pub struct Motion {
+    pub v: [Vec3; 2],
+    pub w: [Vec3; 2],
+    pub im: [f64; 2],
+}
+
+/// One pair's step: a pair apart is parted without loading its motion (most candidates are
+/// apart; the test is the laws' own, `dist^2 < r0^2`, so no pair is treated differently), the
+/// others evaluated by the law. `load(needs_mass)` gives the pair's motion.
+#[inline]
+pub fn eval_pair(
+    law: &Law,
+    c: &mut Contact,
+    x: [Vec3; 2],
+    r: [f64; 2],
+    load: impl FnOnce(bool) -> Motion,
+    dt: f64,
+) {
+    let r0 = r[0] + r[1];
+    if (x[0] - x[1]).norm_squared() >= r0 * r0 && !law.reaches_apart() {
+        c.part(law.keeps_last_force());
+        return;
+    }
+    let m = load(law.needs_mass());
     let kin = PairKin {
-        x1,
-        x2,
-        v1: pp.vel[i],
-        v2: pp.vel[j],
-        w1: pp.angvel[i],
-        w2: pp.angvel[j],
-        r1,
-        r2,
-        im1,
-        im2,
+        x1: x[0],
+        x2: x[1],
+        v1: m.v[0],
+        v2: m.v[1],
+        w1: m.w[0],
+        w2: m.w[1],
+        r1: r[0],
+        r2: r[1],
+        im1: m.im[0],
+        im2: m.im[1],
     };
     with_law!(law, l => l.eval(c, &kin, dt));
 }
@@ -608,9 +643,6 @@ impl PairGroup {
                     continue;
                 }
             }
-            let (k, ks) = self.law.stiffness(p.radius[i], p.radius[j]);
-            // A new interaction's contact point is ESyS's formula at creation, x2 + (R2/r0)(x1 - x2);
-            // savers print it for pairs that have not touched yet.
             let shift = shifts(cd.shift);
             let x2 = p.pos[j] + shift;
             let d2 = (p.pos[i] - x2).norm_squared();
@@ -673,12 +705,12 @@ impl PairGroup {
                     (c, keys)
                 }
                 _ => {
-                    let pos = if self.law.initial_contact_point() {
-                        x2 + (p.pos[i] - x2) * (p.radius[j] / r0)
-                    } else {
-                        Vec3::zeros()
-                    };
-                    let mut c = Contact::new(cd.i, cd.j, shift, k, ks, pos);
+                    let mut c = self.law.new_contact(
+                        [cd.i, cd.j],
+                        shift,
+                        [p.pos[i], x2],
+                        [p.radius[i], p.radius[j]],
+                    );
                     if shift != Vec3::zeros() {
                         let mut t = c.clone();
                         t.pos -= shift;

@@ -755,44 +755,42 @@ impl Interp {
     /// flushed) when the block ends, however it ends.
     fn exec_with(&mut self, items: &[(Expr, Option<Expr>)], body: &[Stmt], sp: Sp) -> R<()> {
         let mut files = Vec::new();
-        let mut r = Ok(());
-        for (e, target) in items {
-            let v = match self.eval(e) {
-                Ok(v) => v,
-                Err(err) => {
-                    r = Err(err);
-                    break;
-                }
-            };
-            let Value::File(f) = &v else {
-                r = Err(self.err(
-                    e.sp(),
-                    format!(
-                        "'with' takes a file (open(...)) in the deck language, found {}",
-                        v.type_name()
-                    ),
-                ));
-                break;
-            };
-            files.push(f.clone());
-            if let Some(t) = target {
-                if let Err(err) = self.assign(t, v.clone()) {
-                    r = Err(err);
-                    break;
-                }
-            }
-        }
-        if r.is_ok() {
-            r = self.exec_block(body);
-        }
-        for f in files.iter().rev() {
-            let close = Value::NativeMethod(Box::new(Value::File(f.clone())), Rc::from("close"));
+        let mut r = self
+            .enter_with(items, &mut files)
+            .and_then(|()| self.exec_block(body));
+        for f in files.into_iter().rev() {
+            let close = Value::NativeMethod(Box::new(Value::File(f)), Rc::from("close"));
             let closed = self.call(close, vec![], vec![], sp);
             if let (Ok(()), Err(e)) = (&r, closed) {
                 r = Err(e);
             }
         }
         r
+    }
+
+    /// Open a `with` statement's items in order, each file into `files` as soon as it is open.
+    fn enter_with(
+        &mut self,
+        items: &[(Expr, Option<Expr>)],
+        files: &mut Vec<Rc<RefCell<FileObj>>>,
+    ) -> R<()> {
+        for (e, target) in items {
+            let v = self.eval(e)?;
+            let Value::File(f) = &v else {
+                return Err(self.err(
+                    e.sp(),
+                    format!(
+                        "'with' takes a file (open(...)) in the deck language, found {}",
+                        v.type_name()
+                    ),
+                ));
+            };
+            files.push(f.clone());
+            if let Some(t) = target {
+                self.assign(t, v.clone())?;
+            }
+        }
+        Ok(())
     }
 
     // ---------------------------------------------------------------- imports
@@ -1199,23 +1197,24 @@ impl Interp {
                 let k = self.index(&i, n, sp)?;
                 Ok(Value::Int(range_item(*a, *st, k as u128)))
             }
-            Value::Dict(d) => d
-                .borrow()
-                .iter()
-                .find(|(k, _)| values_eq(k, &i))
-                .map(|(_, v)| v.clone())
-                .ok_or_else(|| match self.repr(&i, sp) {
+            Value::Dict(_) | Value::Namespace(_) => {
+                let found = match o {
+                    Value::Dict(d) => d
+                        .borrow()
+                        .iter()
+                        .find(|(k, _)| values_eq(k, &i))
+                        .map(|(_, v)| v.clone()),
+                    Value::Namespace(d) => match &i {
+                        Value::Str(k) => d.borrow().get(&**k).cloned(),
+                        _ => None,
+                    },
+                    _ => None,
+                };
+                found.ok_or_else(|| match self.repr(&i, sp) {
                     Ok(k) => self.err(sp, format!("KeyError: {k}")),
                     Err(e) => e,
-                }),
-            Value::Namespace(d) => match &i {
-                Value::Str(k) => d.borrow().get(&**k).cloned(),
-                _ => None,
+                })
             }
-            .ok_or_else(|| match self.repr(&i, sp) {
-                Ok(k) => self.err(sp, format!("KeyError: {k}")),
-                Err(e) => e,
-            }),
             Value::Obj(x) if lsm::items_of(x).is_some() => {
                 let items = lsm::items_of(x).unwrap_or_default();
                 let k = self.index(&i, items.len(), sp)?;
